@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(FatigueSim VERSION 0.1.0 LANGUAGES CXX)
+
+# FatigueSim: Hill-type muscles with three-compartment fatigue, a Simbody plugin, an independent
+# natural-coordinate formulation and an Ipopt static optimizer. See README.md and DESIGN.md.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Simbody trap (NOTES.md): Debian's Simbody was built without NDEBUG and StateImpl.h has members
+# that exist only without it, so no file that includes Simbody may be compiled with NDEBUG. The
+# simplest safe rule is project-wide: optimised builds here never define NDEBUG.
+foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " " CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
+endforeach()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(FSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(FSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/FatigueSim.cmake)
+
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+if(FSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Layers, lowest first (DESIGN.md). Each folder owns its CMakeLists.txt, library and tests; a layer
+# that does not exist yet is simply skipped, so layers can land one at a time.
+foreach(layer muscle plugin natural_coords ida validation examples cli bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+if(FSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
