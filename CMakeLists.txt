@@ -46,8 +46,9 @@ endif()
 
 # Layers, lowest first (DESIGN.md). Each folder owns its CMakeLists.txt, library and tests; a layer
 # that does not exist yet is simply skipped, so layers can land one at a time.
+set(FSIM_SKIP_LAYERS "" CACHE STRING "Layers to leave out of this build (a ;-list), e.g. for a quick muscle-only build")
 foreach(layer muscle plugin natural_coords ida validation examples cli bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST FSIM_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()
 endforeach()

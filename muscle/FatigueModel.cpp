@@ -87,11 +87,14 @@ public:
             EC = e * (1.0 + z * (1.0 / 2 + z * (1.0 / 24 + z * (1.0 / 720))));
             ES = e * t * (1.0 + z * (1.0 / 6 + z * (1.0 / 120 + z * (1.0 / 5040))));
         } else if (qq_ > 0.0) {
+            // e^{st} cosh(qt) = e1 (1 - x/2), e^{st} sinh(qt)/q = e1 x / (2q), with the slower
+            // exponential e1 = e^{(s+q)t} <= 1 and x = 1 - e^{-2qt} in [0, 1): no overflow, no
+            // cancellation, whatever t is.
             const double q = std::sqrt(qq_);
-            const double e2 = std::exp((s_ - q) * t);  // slower-decaying product form, no overflow
-            const double x = std::expm1(2.0 * q * t);
-            EC = e2 * (0.5 * x + 1.0);
-            ES = e2 * x / (2.0 * q);
+            const double e1 = std::exp((s_ + q) * t);
+            const double x = -std::expm1(-2.0 * q * t);
+            EC = e1 * (1.0 - 0.5 * x);
+            ES = e1 * x / (2.0 * q);
         } else {
             const double w = std::sqrt(-qq_);
             const double e = std::exp(s_ * t);
@@ -291,8 +294,18 @@ FatigueState FatigueModel::advance(const FatigueState& s0, double TL, double dt)
         const Segment seg(p_, classify(p_, MA, MF, TL), MA, MF, TL);
         double tExit = -1.0;
         int which = -1;
+        // Fast path, the common case: the end state is inside the region and the switching
+        // function is monotone over the step (h' keeps its sign), so no boundary was crossed.
+        double MAend, MFend, dA0, dF0, dAend, dFend;
+        seg.at(tau, MAend, MFend);
+        seg.rate(MA, MF, dA0, dF0);
+        seg.rate(MAend, MFend, dAend, dFend);
+        const bool onePiece = seg.monotonePieceLength(tau) >= tau;
         if (switches < kMaxSwitches) {
             for (int i = 0; i < seg.switchCount(); ++i) {
+                const Switch& sw = seg.getSwitch(i);
+                const double dh0 = sw.wA * dA0 + sw.wF * dF0, dhEnd = sw.wA * dAend + sw.wF * dFend;
+                if (onePiece && sw.eval(MAend, MFend) >= 0.0 && (dh0 >= 0.0) == (dhEnd >= 0.0)) continue;
                 const double te = firstExit(seg, i, tExit > 0.0 ? tExit : tau);
                 if (te >= 0.0 && (tExit < 0.0 || te < tExit)) {
                     tExit = te;
@@ -301,7 +314,8 @@ FatigueState FatigueModel::advance(const FatigueState& s0, double TL, double dt)
             }
         }
         if (which < 0) {
-            seg.at(tau, MA, MF);
+            MA = MAend;
+            MF = MFend;
             break;
         }
         seg.at(tExit, MA, MF);
