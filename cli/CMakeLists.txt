@@ -1,5 +1,5 @@
 # The `fatiguesim` command-line tool: one file per subcommand.
-add_library(fsim_cli_support STATIC AtomicFile.cpp LoadTable.cpp Xia.cpp)
+add_library(fsim_cli_support STATIC AtomicFile.cpp LoadTable.cpp Plot.cpp Xia.cpp)
 target_include_directories(fsim_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_cli_support PUBLIC fsim_muscle)
 fsim_warnings(fsim_cli_support)

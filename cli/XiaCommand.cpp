@@ -1,6 +1,7 @@
 // `fatiguesim xia`: the three-compartment fatigue calculator (issue 2).
 #include "cli/AtomicFile.h"
 #include "cli/Commands.h"
+#include "cli/Plot.h"
 #include "cli/UsageError.h"
 #include "cli/Xia.h"
 #include "muscle/FatiguePresets.h"
@@ -10,6 +11,7 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -27,6 +29,7 @@ struct XiaOptions {
     std::optional<double> duration;
     double dt = 0.1;
     std::string out;
+    std::string plot;
     bool json = false;
 };
 
@@ -83,9 +86,15 @@ int runXiaCommand(const XiaOptions& o) {
     if (s.duration / o.dt > 1e8) throw UsageError("--duration / --dt is over 1e8 steps; use a larger --dt");
     s.dt = o.dt;
 
+    // A figure needs the rows on disk: use --out, or a scratch CSV next to the figure.
+    std::string csvPath = o.out;
+    if (csvPath.empty() && !o.plot.empty()) csvPath = o.plot + ".csv";
+    if (!o.plot.empty() && !(o.plot.size() > 4 && (o.plot.substr(o.plot.size() - 4) == ".png" ||
+                                                  o.plot.substr(o.plot.size() - 4) == ".svg")))
+        throw UsageError("--plot '" + o.plot + "': use a .png or .svg file name");
     std::unique_ptr<AtomicFile> csv;
-    if (!o.out.empty()) {
-        csv = std::make_unique<AtomicFile>(o.out);
+    if (!csvPath.empty()) {
+        csv = std::make_unique<AtomicFile>(csvPath);
         csv->stream() << "time_s,TL,MA,MR,MF,RC\n";
     }
     std::function<void(double, double, const FatigueState&)> onRow;
@@ -98,6 +107,21 @@ int runXiaCommand(const XiaOptions& o) {
     }
     const XiaResult r = runXia(s, onRow);
     if (csv) csv->commit();
+    if (!o.plot.empty()) {
+        PlotSpec spec;
+        spec.title = fmt::format("Three-compartment fatigue: F={} R={} LD={} LR={} [1/s]", s.parameters.F,
+                                 s.parameters.R, s.parameters.LD, s.parameters.LR);
+        spec.xLabel = "time [s]";
+        spec.yLabel = "fraction of motor units";
+        spec.series = {{2, "target load TL", true}, {3, "M_A active"}, {4, "M_R resting"}, {5, "M_F fatigued"},
+                       {6, "RC = M_A + M_R", true}};
+        if (r.enduranceTime) {
+            spec.markerX = *r.enduranceTime;
+            spec.markerLabel = fmt::format("endurance {:.1f} s", *r.enduranceTime);
+        }
+        plotCsv(csvPath, o.plot, spec);
+        if (o.out.empty()) std::remove(csvPath.c_str());
+    }
 
     if (o.json) {
         nlohmann::json j;
@@ -115,7 +139,8 @@ int runXiaCommand(const XiaOptions& o) {
             fmt::print("endurance time: none (capacity stays above the target load)\n");
         fmt::print("final state: MA={:.6f} MR={:.6f} MF={:.6f} RC={:.6f}\n", r.finalState.MA, r.finalState.MR,
                    r.finalState.MF, r.finalState.residualCapacity());
-        if (csv) fmt::print("wrote {} rows to {}\n", r.rows, o.out);
+        if (!o.out.empty()) fmt::print("wrote {} rows to {}\n", r.rows, o.out);
+        if (!o.plot.empty()) fmt::print("wrote figure {}\n", o.plot);
     }
     return kExitOk;
 }
@@ -143,6 +168,7 @@ void addXiaCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--duration", o->duration, "Simulated time [s] (default 3600, or the load file's end)");
     cmd->add_option("--dt", o->dt, "Output interval [s] (default 0.1)");
     cmd->add_option("--out", o->out, "Write CSV time_s,TL,MA,MR,MF,RC");
+    cmd->add_option("--plot", o->plot, "Draw M_A, M_R, M_F, RC and TL against time (.png or .svg)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->callback([o, load, file, &run] {
         if (load->count() == 0 && file->count() == 0) throw UsageError("xia: give --load TL or --load-file FILE.csv");

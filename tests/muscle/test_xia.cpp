@@ -133,6 +133,20 @@ TEST(XiaCommand, CsvOutputRowsAndLoadFile) {
     EXPECT_LT(k["final_state"]["MA"].get<double>(), 1e-12);
 }
 
+TEST(XiaCommand, FigureIsAPngImage) {
+    const fs::path png = scratch() / "xia.png";
+    fs::remove(png);
+    const ToolRun r = run("xia --load 0.5 --duration 120 --plot " + png.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream in(png, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+    EXPECT_GT(fs::file_size(png), 10000u) << "an empty plot is a few kB; five curves are more";
+    EXPECT_FALSE(fs::exists(png.string() + ".csv")) << "scratch CSV left behind";
+    EXPECT_EQ(run("xia --load 0.5 --plot fig.jpg").status, 2);
+}
+
 TEST(XiaCommand, BadInputGetsOneLineAndStatus2) {
     const fs::path dir = scratch();
     const fs::path out = dir / "never.csv";

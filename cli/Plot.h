@@ -1,0 +1,29 @@
+#pragma once
+/// @file Plot.h
+/// Figures through gnuplot (Debian's gnuplot-nox): line plots of CSV columns against the first
+/// column, written as PNG (pngcairo) or SVG according to the image file's extension.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fsim::cli {
+
+struct PlotSeries {
+    int column;         ///< 1-based CSV column plotted against column 1
+    std::string title;  ///< legend entry
+    bool dashed = false;
+};
+
+struct PlotSpec {
+    std::string title, xLabel, yLabel;
+    std::vector<PlotSeries> series;
+    std::optional<double> markerX;  ///< a dashed vertical line (e.g. the endurance time)
+    std::string markerLabel;
+};
+
+/// Draws `csv` (with one header line) into `image` (.png or .svg). Throws UsageError for another
+/// extension and std::runtime_error when gnuplot is missing or fails.
+void plotCsv(const std::string& csv, const std::string& image, const PlotSpec& spec);
+
+}  // namespace fsim::cli
