@@ -1,0 +1,14 @@
+# Formulation-free static optimizer (paper Sec. 2.4): one Ipopt TNLP per frame, linear equalities,
+# bounds, separable convex cost. Depends on the muscle-physics library only (no Simbody, no
+# natural coordinates).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_library(fsim_ida STATIC
+  StaticOptimizer.cpp
+  FrameTnlp.cpp
+  FatigueLoop.cpp)
+target_include_directories(fsim_ida PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fsim_ida PUBLIC fsim_muscle PkgConfig::IPOPT)
+fsim_warnings(fsim_ida)
+add_library(fsim::ida ALIAS fsim_ida)

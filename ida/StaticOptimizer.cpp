@@ -1,0 +1,385 @@
+#include "ida/StaticOptimizer.h"
+
+#include "ida/FrameTnlp.h"
+
+#include <IpIpoptApplication.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace fsim::ida {
+
+// ---------------------------------------------------------------------------------------------
+// ProblemStructure
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what) {
+    throw std::invalid_argument("fsim::ida::ProblemStructure: " + what);
+}
+
+}  // namespace
+
+ProblemStructure::ProblemStructure(int numVariables, int numEqualities, std::vector<int> jacRows,
+                                   std::vector<int> jacCols, std::vector<double> exponents,
+                                   std::vector<QuadraticGroup> groups)
+    : n_(numVariables),
+      m_(numEqualities),
+      jacRows_(std::move(jacRows)),
+      jacCols_(std::move(jacCols)),
+      exponents_(std::move(exponents)),
+      groups_(std::move(groups)) {
+    if (n_ <= 0) fail("numVariables must be positive, got " + std::to_string(n_));
+    if (m_ < 0) fail("numEqualities must be >= 0, got " + std::to_string(m_));
+    if (jacRows_.size() != jacCols_.size())
+        fail("jacRows and jacCols differ in size (" + std::to_string(jacRows_.size()) + " vs " +
+             std::to_string(jacCols_.size()) + ")");
+    {
+        std::vector<std::pair<int, int>> seen;
+        seen.reserve(jacRows_.size());
+        for (std::size_t e = 0; e < jacRows_.size(); ++e) {
+            if (jacRows_[e] < 0 || jacRows_[e] >= m_ || jacCols_[e] < 0 || jacCols_[e] >= n_)
+                fail("Jacobian entry " + std::to_string(e) + " (" + std::to_string(jacRows_[e]) +
+                     ", " + std::to_string(jacCols_[e]) + ") is outside the " +
+                     std::to_string(m_) + " x " + std::to_string(n_) + " matrix");
+            seen.emplace_back(jacRows_[e], jacCols_[e]);
+        }
+        std::sort(seen.begin(), seen.end());
+        auto d = std::adjacent_find(seen.begin(), seen.end());
+        if (d != seen.end())
+            fail("Jacobian entry (" + std::to_string(d->first) + ", " + std::to_string(d->second) +
+                 ") is listed twice");
+    }
+    if (static_cast<int>(exponents_.size()) != n_)
+        fail("exponents has " + std::to_string(exponents_.size()) + " entries, expected " +
+             std::to_string(n_));
+    for (int i = 0; i < n_; ++i) {
+        if (!(exponents_[i] >= 2.0) || !std::isfinite(exponents_[i]))
+            fail("exponent of variable " + std::to_string(i) + " must be a finite number >= 2, got " +
+                 std::to_string(exponents_[i]));
+        if (exponents_[i] != 2.0) quadratic_ = false;
+    }
+
+    // Hessian pattern: diagonal first, then the off-diagonal entries of the groups (lower
+    // triangle, row > col), shared between groups that touch the same pair.
+    hessRows_.resize(n_);
+    hessCols_.resize(n_);
+    for (int i = 0; i < n_; ++i) hessRows_[i] = hessCols_[i] = i;
+    std::map<std::pair<int, int>, int> offDiag;
+    groupHess_.resize(groups_.size());
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+        QuadraticGroup& G = groups_[g];
+        const std::string who = "group " + std::to_string(g) + (G.name.empty() ? "" : " '" + G.name + "'");
+        const std::size_t k = G.variables.size();
+        if (k == 0) fail(who + " has no variables");
+        for (std::size_t j = 0; j < k; ++j) {
+            if (G.variables[j] < 0 || G.variables[j] >= n_)
+                fail(who + ": variable index " + std::to_string(G.variables[j]) + " out of range");
+            for (std::size_t l = 0; l < j; ++l)
+                if (G.variables[l] == G.variables[j])
+                    fail(who + ": variable " + std::to_string(G.variables[j]) + " listed twice");
+        }
+        if (!G.map.empty()) {
+            if (G.rows <= 0 || G.map.size() != static_cast<std::size_t>(G.rows) * k)
+                fail(who + ": map must have rows x variables = " + std::to_string(G.rows) + " x " +
+                     std::to_string(k) + " entries, has " + std::to_string(G.map.size()));
+            for (double v : G.map)
+                if (!std::isfinite(v)) fail(who + ": map has a non-finite entry");
+        }
+        // (R^T R)_{jl} = sum_r R_rj R_rl; identity map gives the identity.
+        for (std::size_t j = 0; j < k; ++j)
+            for (std::size_t l = 0; l <= j; ++l) {
+                double rtr = 0;
+                if (G.map.empty()) {
+                    rtr = (j == l) ? 1.0 : 0.0;
+                } else {
+                    for (int r = 0; r < G.rows; ++r) rtr += G.map[r * k + j] * G.map[r * k + l];
+                }
+                if (rtr == 0.0) continue;
+                int a = G.variables[j], b = G.variables[l];
+                if (a < b) std::swap(a, b);
+                int entry;
+                if (a == b) {
+                    entry = a;
+                } else {
+                    auto it = offDiag.find({a, b});
+                    if (it == offDiag.end()) {
+                        entry = static_cast<int>(hessRows_.size());
+                        hessRows_.push_back(a);
+                        hessCols_.push_back(b);
+                        offDiag.emplace(std::make_pair(a, b), entry);
+                    } else {
+                        entry = it->second;
+                    }
+                }
+                // d2/dx_j dx_l of ||R x||^2 = 2 (R^T R)_{jl}; an off-diagonal lower entry stands
+                // for both (j,l) and (l,j) of the symmetric matrix, so it is 2 (R^T R)_{jl} once.
+                groupHess_[g].push_back({entry, 2.0 * rtr});
+            }
+    }
+}
+
+FrameProblem makeFrame(const ProblemStructure& s) {
+    FrameProblem f;
+    f.jacobianValues.assign(s.numJacobianNonzeros(), 0.0);
+    f.rhs.assign(s.numEqualities(), 0.0);
+    f.lower.assign(s.numVariables(), -kInf);
+    f.upper.assign(s.numVariables(), kInf);
+    f.weights.assign(s.numVariables(), 0.0);
+    f.groupWeights.assign(s.numGroups(), 0.0);
+    return f;
+}
+
+const char* toString(FrameStatus s) {
+    switch (s) {
+        case FrameStatus::Solved: return "solved";
+        case FrameStatus::Infeasible: return "infeasible";
+        case FrameStatus::Failed: return "failed";
+    }
+    return "unknown";
+}
+
+// ---------------------------------------------------------------------------------------------
+// StaticOptimizer
+
+namespace {
+
+const char* statusName(Ipopt::ApplicationReturnStatus s) {
+    using namespace Ipopt;
+    switch (s) {
+        case Solve_Succeeded: return "Solve_Succeeded";
+        case Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+        case Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+        case Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+        case Diverging_Iterates: return "Diverging_Iterates";
+        case User_Requested_Stop: return "User_Requested_Stop";
+        case Feasible_Point_Found: return "Feasible_Point_Found";
+        case Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+        case Restoration_Failed: return "Restoration_Failed";
+        case Error_In_Step_Computation: return "Error_In_Step_Computation";
+        case Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+        case Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+        case Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+        case Invalid_Option: return "Invalid_Option";
+        case Invalid_Number_Detected: return "Invalid_Number_Detected";
+        case Unrecoverable_Exception: return "Unrecoverable_Exception";
+        case NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+        case Insufficient_Memory: return "Insufficient_Memory";
+        case Internal_Error: return "Internal_Error";
+    }
+    return "Unknown_Ipopt_Status";
+}
+
+bool converged(Ipopt::ApplicationReturnStatus s) {
+    return s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level;
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApp(const SolverOptions& o, bool quadratic) {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+        new Ipopt::IpoptApplication(/*create_console_out=*/o.printLevel > 0);
+    auto opt = app->Options();
+    bool ok = true;
+    ok &= opt->SetIntegerValue("print_level", o.printLevel);
+    ok &= opt->SetStringValue("sb", "yes");  // no banner
+    ok &= opt->SetNumericValue("tol", o.tolerance);
+    ok &= opt->SetNumericValue("constr_viol_tol", o.constraintTolerance);
+    ok &= opt->SetIntegerValue("max_iter", o.maxIterations);
+    ok &= opt->SetStringValue("mu_strategy", o.muStrategy);
+    ok &= opt->SetStringValue("hessian_approximation", "exact");
+    ok &= opt->SetStringValue("jac_c_constant", "yes");  // A is constant within a frame
+    ok &= opt->SetStringValue("hessian_constant", quadratic ? "yes" : "no");
+    ok &= opt->SetNumericValue("warm_start_bound_push", o.warmStartBoundPush);
+    ok &= opt->SetNumericValue("warm_start_bound_frac", o.warmStartBoundPush);
+    ok &= opt->SetNumericValue("warm_start_slack_bound_push", o.warmStartBoundPush);
+    ok &= opt->SetNumericValue("warm_start_slack_bound_frac", o.warmStartBoundPush);
+    ok &= opt->SetNumericValue("warm_start_mult_bound_push", o.warmStartBoundPush);
+    if (!ok) throw std::runtime_error("fsim::ida::StaticOptimizer: an Ipopt option was rejected");
+    if (app->Initialize("") != Ipopt::Solve_Succeeded)
+        throw std::runtime_error("fsim::ida::StaticOptimizer: Ipopt initialisation failed");
+    return app;
+}
+
+// The feasibility problem of a structure: variables [x; r], A x - r = b, cost 1/2 sum r^2.
+ProblemStructure makeFeasibilityStructure(const ProblemStructure& s) {
+    const int n = s.numVariables(), m = s.numEqualities();
+    std::vector<int> rows = s.jacobianRows(), cols = s.jacobianCols();
+    for (int j = 0; j < m; ++j) {
+        rows.push_back(j);
+        cols.push_back(n + j);
+    }
+    return ProblemStructure(n + m, m, std::move(rows), std::move(cols),
+                            std::vector<double>(n + m, 2.0));
+}
+
+}  // namespace
+
+struct StaticOptimizer::Impl {
+    Impl(const ProblemStructure& s, const SolverOptions& o)
+        : tnlp(new FrameTNLP(s)),
+          app(makeApp(o, s.isQuadratic())),
+          feasStructure(makeFeasibilityStructure(s)),
+          feasFrame(makeFrame(feasStructure)),
+          feasTnlp(new FrameTNLP(feasStructure)),
+          feasApp(makeApp(o, true)),
+          x0(s.numVariables(), 0.0) {
+        const int n = s.numVariables(), m = s.numEqualities();
+        for (int j = 0; j < m; ++j) {
+            feasFrame.jacobianValues[s.numJacobianNonzeros() + j] = -1.0;
+            feasFrame.weights[n + j] = 0.5;
+        }
+    }
+
+    /// Set the options that differ between cold and warm starts, only when the mode changes.
+    void setMode(bool warm, const SolverOptions& o) {
+        if (warmMode == warm && modeSet) return;
+        auto opt = app->Options();
+        opt->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+        opt->SetNumericValue("mu_init", warm ? o.warmStartMuInit : 0.1);
+        warmMode = warm;
+        modeSet = true;
+    }
+
+    Ipopt::SmartPtr<FrameTNLP> tnlp;
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+    ProblemStructure feasStructure;
+    FrameProblem feasFrame;
+    Ipopt::SmartPtr<FrameTNLP> feasTnlp;
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> feasApp;
+    std::vector<double> x0;
+    bool haveX0 = false;
+    bool warmMode = false, modeSet = false;
+};
+
+StaticOptimizer::StaticOptimizer(const ProblemStructure& structure, const SolverOptions& options)
+    : structure_(structure), options_(options) {
+    impl_ = std::make_unique<Impl>(structure_, options_);
+    result_.x.assign(structure_.numVariables(), 0.0);
+    result_.equalityMultipliers.assign(structure_.numEqualities(), 0.0);
+}
+
+StaticOptimizer::~StaticOptimizer() = default;
+
+void StaticOptimizer::resetWarmStart() { impl_->tnlp->clearWarmIterate(); }
+
+void StaticOptimizer::setInitialGuess(const std::vector<double>& x0) {
+    if (static_cast<int>(x0.size()) != structure_.numVariables())
+        throw std::invalid_argument("fsim::ida::StaticOptimizer::setInitialGuess: size mismatch");
+    impl_->x0 = x0;
+    impl_->haveX0 = true;
+}
+
+namespace {
+
+void checkSizes(const ProblemStructure& s, const FrameProblem& f) {
+    auto bad = [](const char* what, std::size_t got, int want) {
+        std::ostringstream os;
+        os << "fsim::ida::StaticOptimizer::solve: FrameProblem::" << what << " has " << got
+           << " entries, the structure needs " << want << " (use makeFrame)";
+        throw std::invalid_argument(os.str());
+    };
+    if (f.jacobianValues.size() != static_cast<std::size_t>(s.numJacobianNonzeros()))
+        bad("jacobianValues", f.jacobianValues.size(), s.numJacobianNonzeros());
+    if (f.rhs.size() != static_cast<std::size_t>(s.numEqualities()))
+        bad("rhs", f.rhs.size(), s.numEqualities());
+    if (f.lower.size() != static_cast<std::size_t>(s.numVariables()))
+        bad("lower", f.lower.size(), s.numVariables());
+    if (f.upper.size() != static_cast<std::size_t>(s.numVariables()))
+        bad("upper", f.upper.size(), s.numVariables());
+    if (f.weights.size() != static_cast<std::size_t>(s.numVariables()))
+        bad("weights", f.weights.size(), s.numVariables());
+    if (f.groupWeights.size() != static_cast<std::size_t>(s.numGroups()))
+        bad("groupWeights", f.groupWeights.size(), s.numGroups());
+}
+
+Ipopt::ApplicationReturnStatus runIpopt(Ipopt::IpoptApplication& app,
+                                        const Ipopt::SmartPtr<FrameTNLP>& tnlp) {
+    try {
+        return app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    } catch (...) {
+        return Ipopt::NonIpopt_Exception_Thrown;
+    }
+}
+
+}  // namespace
+
+const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
+    const auto t0 = std::chrono::steady_clock::now();
+    checkSizes(structure_, frame);
+    Impl& I = *impl_;
+    FrameTNLP& T = *I.tnlp;
+    FrameResult& R = result_;
+    const int n = structure_.numVariables(), m = structure_.numEqualities();
+
+    // Bounds must be ordered; a crossed bound is an infeasible frame, not an Ipopt error.
+    bool crossed = false;
+    for (int i = 0; i < n; ++i)
+        if (!(frame.lower[i] <= frame.upper[i])) crossed = true;
+
+    T.setFrame(&frame);
+    const bool warm = options_.warmStart && T.hasWarmIterate();
+    if (warm) {
+        T.setWarmStart();
+    } else {
+        T.setColdStart(I.haveX0 ? I.x0.data() : nullptr);
+    }
+    I.setMode(warm, options_);
+    T.resetSolveRecord();
+    R.warmStarted = warm;
+    R.feasibilityIterations = 0;
+
+    Ipopt::ApplicationReturnStatus st =
+        crossed ? Ipopt::Infeasible_Problem_Detected : runIpopt(*I.app, I.tnlp);
+    R.ipoptStatus = crossed ? "Crossed_Bounds" : statusName(st);
+    R.iterations = T.lastIteration();
+    std::copy(T.solutionX().begin(), T.solutionX().end(), R.x.begin());
+    std::copy(T.solutionLambda().begin(), T.solutionLambda().end(),
+              R.equalityMultipliers.begin());
+
+    if (converged(st) && !crossed) {
+        R.status = FrameStatus::Solved;
+    } else {
+        T.clearWarmIterate();  // the next frame starts cold
+        R.status = FrameStatus::Failed;
+        const bool ipoptSaysInfeasible = st == Ipopt::Infeasible_Problem_Detected;
+        if (crossed) {
+            R.status = FrameStatus::Infeasible;
+        } else if (!options_.confirmInfeasibility) {
+            if (ipoptSaysInfeasible) R.status = FrameStatus::Infeasible;
+        } else {
+            // Feasibility problem: same A, b and bounds on x; r free.
+            FrameProblem& F = I.feasFrame;
+            std::copy(frame.jacobianValues.begin(), frame.jacobianValues.end(),
+                      F.jacobianValues.begin());
+            std::copy(frame.rhs.begin(), frame.rhs.end(), F.rhs.begin());
+            std::copy(frame.lower.begin(), frame.lower.end(), F.lower.begin());
+            std::copy(frame.upper.begin(), frame.upper.end(), F.upper.begin());
+            FrameTNLP& FT = *I.feasTnlp;
+            FT.setFrame(&F);
+            FT.setColdStart(nullptr);
+            FT.resetSolveRecord();
+            const auto fst = runIpopt(*I.feasApp, I.feasTnlp);
+            R.feasibilityIterations = FT.lastIteration();
+            if (converged(fst)) {
+                const double* xf = FT.solutionX().data();
+                const double resid = T.evalConstraintViolation(xf);  // the x part of [x; r]
+                if (resid > options_.infeasibilityThreshold) {
+                    R.status = FrameStatus::Infeasible;
+                    std::copy(xf, xf + n, R.x.begin());
+                }
+            }
+        }
+    }
+    (void)m;
+    R.objective = T.evalCost(R.x.data());
+    R.constraintViolation = T.evalConstraintViolation(R.x.data());
+    R.boundViolation = T.evalBoundViolation(R.x.data());
+    R.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return R;
+}
+
+}  // namespace fsim::ida

@@ -1,0 +1,128 @@
+// The fatigue-aware frame loop against the standalone FatigueModel.
+//
+// One muscle, one joint, constant demanded torque T, no passive force, no driver help. Each
+// frame the optimizer must give a = T / (r RC F^_CE), so the target load the loop feeds the
+// fatigue model, TL = a RC = T / (r F^_CE), is constant; the standalone model advanced with that
+// constant TL predicts the first frame at which RC < TL, i.e. a > 1: the endurance time.
+//
+// Tolerances: the loop's TL differs from the exact constant by Ipopt's error on a (~1e-8
+// relative), so its states differ from the standalone ones by ~1e-8 at most; RC falls by ~5e-4
+// per frame near the crossing, so the first infeasible frame must be exactly the predicted one
+// (an ambiguity would need RC - TL within ~1e-8 at a frame: not the case here, asserted below).
+// The continuous-time endurance time must lie in the last frame interval (t_end - dt, t_end].
+#include "ida/FatigueLoop.h"
+#include "tests/ida/JointProblem.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace fsim::ida {
+namespace {
+
+using test::JointProblem;
+
+TEST(FatigueLoop, EnduranceTimeMatchesStandaloneFatigueModel) {
+    const FatigueParameters P{0.016, 0.0024, 10.0, 10.0};  // paper Table 1
+    const double r = 0.03, Fmax = 1000.0, TL = 0.6, dt = 0.1;
+    JointProblem jp;
+    jp.momentArm = {r};
+    jp.maxForce = {Fmax};
+    jp.passiveForce = {0.0};
+    jp.pcsa = {Fmax / 0.6e6};
+    jp.eps = {0.0};
+    jp.torque = {TL * r * Fmax};
+    ProblemStructure s = jp.structure();
+    StaticOptimizer opt(s);
+    FatigueLoop loop(opt, {jp.activation(0)}, {FatigueModel(P)});
+
+    std::vector<double> act, rcs;
+    const auto summary = loop.run(
+        0.0, dt, 100000,
+        [&](int, double, const std::vector<double>& rc, FrameProblem& f) { jp.fill(rc, f); },
+        [&](int, double, const FrameResult& res, const std::vector<FatigueState>&) {
+            if (res.status == FrameStatus::Solved) act.push_back(res.x[jp.activation(0)]);
+            return true;
+        });
+
+    // Standalone prediction: first k with RC_k < TL.
+    const FatigueModel model(P);
+    FatigueState st;
+    int kPred = 0;
+    double closest = 1.0;
+    while (st.residualCapacity() >= TL) {
+        closest = std::min(closest, st.residualCapacity() - TL);
+        st = model.advance(st, TL, dt);
+        ++kPred;
+        ASSERT_LT(kPred, 100000);
+    }
+    closest = std::min(closest, TL - st.residualCapacity());
+    ASSERT_GT(closest, 1e-6) << "RC too close to TL at a frame: the comparison would be ambiguous";
+
+    EXPECT_EQ(summary.lastStatus, FrameStatus::Infeasible) << summary.lastIpoptStatus;
+    EXPECT_EQ(summary.firstInfeasibleFrame, kPred);
+    EXPECT_NEAR(summary.enduranceTime, kPred * dt, 1e-9);
+    EXPECT_EQ(summary.framesSolved, kPred);
+    EXPECT_EQ(summary.failedFrames, 0);
+
+    // Continuous-time endurance: RC(t) = TL, by bisection on the exact advance from rest.
+    double lo = 0, hi = summary.enduranceTime;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (model.advance(FatigueState(), TL, mid).residualCapacity() >= TL ? lo : hi) = mid;
+    }
+    EXPECT_GT(summary.enduranceTime, hi - 1e-9);
+    EXPECT_LE(summary.enduranceTime - hi, dt + 1e-9);
+    std::printf("[ info ] endurance: loop %.1f s (frame %d), continuous %.4f s, TL %.2f\n",
+                summary.enduranceTime, summary.firstInfeasibleFrame, hi, TL);
+
+    // Activation rises as RC falls, from TL (fresh) towards 1.
+    ASSERT_EQ(static_cast<int>(act.size()), kPred);
+    EXPECT_NEAR(act.front(), TL, 1e-7);
+    for (std::size_t k = 1; k < act.size(); ++k)
+        ASSERT_GE(act[k], act[k - 1] - 1e-9) << "frame " << k;
+    EXPECT_GT(act.back(), 0.99);
+    EXPECT_LE(act.back(), 1.0);
+
+    // The loop's final state equals the standalone state after kPred frames.
+    FatigueState ref;
+    for (int k = 0; k < kPred; ++k) ref = model.advance(ref, TL, dt);
+    EXPECT_NEAR(loop.states()[0].MF, ref.MF, 1e-7);
+    EXPECT_NEAR(loop.states()[0].MA, ref.MA, 1e-7);
+}
+
+TEST(FatigueLoop, FatiguedMuscleSharesLessLoad) {
+    // Two identical muscles; one starts half fatigued. RC enters the weights and the Jacobian, so
+    // the fresh muscle must carry more force: F_i ~ (RC_i^3)^{-1/2} RC_i ... in closed form, with
+    // F_i = a_i RC_i F^ and cost sum (F_i / PCSA)^3 the split of force is equal (same PCSA),
+    // so a_fatigued = a_fresh * RC_fresh / RC_fatigued.
+    JointProblem jp;
+    jp.muscles = 2;
+    jp.momentArm = {0.03, 0.03};
+    jp.maxForce = {1000, 1000};
+    jp.passiveForce = {0, 0};
+    jp.pcsa = {1000 / 0.6e6, 1000 / 0.6e6};
+    jp.eps = {0.0};
+    jp.torque = {9.0};
+    ProblemStructure s = jp.structure();
+    StaticOptimizer opt(s);
+    FatigueLoop loop(opt, {jp.activation(0), jp.activation(1)},
+                     {FatigueModel(), FatigueModel()});
+    loop.setStates({FatigueState{0.0, 0.5, 0.5}, FatigueState{}});
+    const auto summary = loop.run(
+        0.0, 0.05, 1,
+        [&](int, double, const std::vector<double>& rc, FrameProblem& f) { jp.fill(rc, f); },
+        [&](int, double, const FrameResult& res, const std::vector<FatigueState>&) {
+            const double a0 = res.x[jp.activation(0)], a1 = res.x[jp.activation(1)];
+            EXPECT_NEAR(a0 * 0.5, a1 * 1.0, 1e-7);          // equal forces
+            EXPECT_NEAR(a0 * 0.5 * 1000 + a1 * 1000, 300.0, 1e-5);  // sum = T / r
+            return true;
+        });
+    EXPECT_EQ(summary.framesSolved, 1);
+    // The fatigued muscle's state advanced with TL = a RC.
+    EXPECT_GT(loop.states()[0].MA, 0.0);
+}
+
+}  // namespace
+}  // namespace fsim::ida
