@@ -1,0 +1,54 @@
+#include "plugin/MusclePath.h"
+
+#include <stdexcept>
+
+namespace fsim {
+
+MusclePath::MusclePath(const SimTK::MobilizedBody& origin, const SimTK::Vec3& p_BO,
+                       const SimTK::MobilizedBody& insertion, const SimTK::Vec3& p_BI) {
+    addPoint(origin, p_BO);
+    addPoint(insertion, p_BI);
+}
+
+MusclePath& MusclePath::addPoint(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BS) {
+    // An empty handle has no index: keep it, the subsystem reports it with the muscle's name.
+    const SimTK::MobilizedBodyIndex index =
+        (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex()
+                                                       : body.getMobilizedBodyIndex();
+    points_.push_back(MusclePathPoint{index, p_BS});
+    bodies_.push_back(body);
+    return *this;
+}
+
+MusclePath& MusclePath::addViaPoint(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BS) {
+    if (points_.size() < 2)
+        throw std::logic_error("MusclePath::addViaPoint: give the origin and insertion first");
+    const SimTK::MobilizedBodyIndex index =
+        (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex()
+                                                       : body.getMobilizedBodyIndex();
+    points_.insert(points_.end() - 1, MusclePathPoint{index, p_BS});
+    bodies_.insert(bodies_.end() - 1, body);
+    return *this;
+}
+
+namespace path_geometry {
+
+double calcLengthAndDirections(const SimTK::Vec3* p_GP, int n, SimTK::Vec3* e_G) {
+    double length = 0;
+    for (int i = 0; i + 1 < n; ++i) {
+        const SimTK::Vec3 d_G = p_GP[i + 1] - p_GP[i];
+        const double len = d_G.norm();
+        length += len;
+        e_G[i] = len > 1e-12 ? SimTK::Vec3(d_G / len) : SimTK::Vec3(0);
+    }
+    return length;
+}
+
+double calcLengtheningSpeed(const SimTK::Vec3* v_GP, const SimTK::Vec3* e_G, int n) {
+    double speed = 0;
+    for (int i = 0; i + 1 < n; ++i) speed += SimTK::dot(e_G[i], v_GP[i + 1] - v_GP[i]);
+    return speed;
+}
+
+}  // namespace path_geometry
+}  // namespace fsim

@@ -1,0 +1,83 @@
+#pragma once
+/// @file MusclePath.h
+/// The geometric path of one muscle: origin, any number of via points, insertion, each a station
+/// fixed on a MobilizedBody; straight segments between consecutive points (paper Sec. 2.2).
+///
+/// With the points P_0 .. P_n located in Ground, the segment vectors d_i = p_GP(i+1) - p_GP(i),
+/// their lengths |d_i| and unit vectors e_i = d_i / |d_i|:
+///
+///   L  = sum_i |d_i|                                      path length
+///   L' = sum_i e_i . (v_GP(i+1) - v_GP(i))                lengthening speed
+///
+/// The same tension F acts in every segment, so at every point the applied force is the
+/// difference of the unit vectors of its two adjacent segments times F (paper Eq. 4-6):
+///
+///   F_G(0) = F e_0,   F_G(i) = F (e_i - e_{i-1}) (via points),   F_G(n) = -F e_{n-1}
+///
+/// whose power is -F L' (virtual power), and whose generalized force on mobility u_j is
+/// -F dL'/du_j: the moment arm about u_j is r_j = -dL'/du_j (= -dL/dq_j for a pin joint).
+/// A segment shorter than 1e-12 m has no direction: it contributes nothing to L' or to the forces.
+///
+/// Only this header and FatigueMuscleSubsystem.h of the plugin include Simbody.
+
+#include <SimTKcommon.h>
+#include <simbody/internal/MobilizedBody.h>
+
+#include <vector>
+
+namespace fsim {
+
+/// One path point: station p_BS (in the body frame B) fixed on a mobilized body.
+struct MusclePathPoint {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 p_BS;
+};
+
+/// An ordered list of path points, origin first, insertion last. A value type: it holds body
+/// indices, not bodies, and is checked against the system when the muscle is added to a
+/// FatigueMuscleSubsystem (at least two points; every body in that subsystem's system).
+class MusclePath {
+public:
+    MusclePath() = default;
+    /// Origin p_BO on body `origin` and insertion p_BI on body `insertion`; add via points between
+    /// them with addViaPoint().
+    MusclePath(const SimTK::MobilizedBody& origin, const SimTK::Vec3& p_BO,
+               const SimTK::MobilizedBody& insertion, const SimTK::Vec3& p_BI);
+
+    /// Append a point at the end of the path (use for building a path point by point, origin
+    /// first).
+    MusclePath& addPoint(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BS);
+    /// Insert a via point just before the insertion (the last point); needs a path of at least
+    /// two points.
+    MusclePath& addViaPoint(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BS);
+
+    int getNumPoints() const { return int(points_.size()); }
+    const MusclePathPoint& getPoint(int i) const { return points_.at(i); }
+    const std::vector<MusclePathPoint>& getPoints() const { return points_; }
+
+    /// For validation: the bodies as given (handles refer to the bodies of some matter subsystem).
+    const std::vector<SimTK::MobilizedBody>& getBodies() const { return bodies_; }
+
+private:
+    std::vector<MusclePathPoint> points_;
+    std::vector<SimTK::MobilizedBody> bodies_;  // parallel to points_, kept for checks only
+};
+
+/// Geometry helpers shared by the subsystem (no caching, no allocation). Points are given in
+/// Ground; e_G receives the segment unit vectors (zero for a degenerate segment).
+namespace path_geometry {
+/// Fills e_G[i] (size n-1) and returns the path length L.
+double calcLengthAndDirections(const SimTK::Vec3* p_GP, int n, SimTK::Vec3* e_G);
+/// Lengthening speed L' from the point velocities v_GP and the directions of
+/// calcLengthAndDirections.
+double calcLengtheningSpeed(const SimTK::Vec3* v_GP, const SimTK::Vec3* e_G, int n);
+/// Force on point i (0 <= i < n) of a path with tension F (paper Eq. 4-6).
+inline SimTK::Vec3 calcPointForce(const SimTK::Vec3* e_G, int n, int i, double tension) {
+    SimTK::Vec3 f(0);
+    if (i < n - 1) f += e_G[i];
+    if (i > 0) f -= e_G[i - 1];
+    return tension * f;
+}
+}  // namespace path_geometry
+
+}  // namespace fsim
