@@ -1,0 +1,17 @@
+# Natural-coordinate multibody formulation (paper Sec. 2.1-2.3). Eigen only; never Simbody.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(fsim_natural_coords STATIC
+  TimeFunction.cpp
+  Inertia.cpp
+  Model.cpp
+  Data.cpp
+  LinearAlgebra.cpp
+  Constraints.cpp
+  Forces.cpp
+  Kinematics.cpp
+  InverseDynamics.cpp
+  ForwardDynamics.cpp)
+target_include_directories(fsim_natural_coords PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fsim_natural_coords PUBLIC fsim_muscle Eigen3::Eigen)
+fsim_warnings(fsim_natural_coords)
+add_library(fsim::natural_coords ALIAS fsim_natural_coords)

@@ -1,0 +1,86 @@
+#pragma once
+/// @file Data.h
+/// The reusable workspace of one Model (Pinocchio's Model/Data split): state, constraint
+/// values and Jacobian, forces, analysis results and every scratch vector/matrix the analyses
+/// need, all sized once here so that the step/frame loops do not allocate.
+///
+/// Layout of the constraint Jacobian Phi_q (m x n, Eq. 3): row r touches at most two bodies;
+/// `jac(r, 0..11)` is dPhi_r/dq of body `rowBody[r][0]`, `jac(r, 12..23)` that of `rowBody[r][1]`
+/// (-1 when absent). Use applyJacobian / applyJacobianTranspose / assembleJacobian (Constraints.h)
+/// rather than the raw layout.
+
+#include "natural_coords/LinearAlgebra.h"
+#include "natural_coords/Model.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace fsim::nc {
+
+using VecX = Eigen::VectorXd;
+using Vec3d = Eigen::Vector3d;
+
+/// Reaction of a joint on its child body, exerted by the parent, in ground axes: force [N] and
+/// moment [N*m] about the joint centre `point` [m]. Excludes the joint's driver torque.
+struct JointReaction {
+    Vec3d force = Vec3d::Zero();
+    Vec3d moment = Vec3d::Zero();
+    Vec3d point = Vec3d::Zero();
+};
+
+/// Effort of a driver on the child body of its joint: torque [N*m] about `axis` (unit, ground
+/// axes, right-hand rule) = -lambda of the driver row.
+struct DriverEffort {
+    double torque = 0;
+    Vec3d axis = Vec3d::Zero();
+};
+
+class Data {
+public:
+    explicit Data(const Model& model);
+
+    int n = 0, m = 0, nm = 0;
+
+    // ---- state ----
+    double t = 0;
+    VecX q, qd, qdd;  ///< [12 nb]
+    VecX lambda;      ///< constraint multipliers [m], units of (force) / (unit of Phi_r)
+
+    // ---- constraints (Constraints.h) ----
+    VecX phi, phit, gamma;  ///< Phi, dPhi/dt, acceleration right-hand side (Eq. 3)
+    JacobianRows jac;
+    std::vector<std::array<int, 2>> rowBody;
+
+    // ---- forces (Forces.h) ----
+    VecX gExt;               ///< gravity + point forces [N, N*m per unit vector coordinate]
+    VecX gPE;                ///< passive muscle forces, sum F_PE unitTension (Eq. 13)
+    VecX g;                  ///< total applied: gExt + sum (F_PE + a RC F^_CE) unitTension (Eq. 9)
+    Eigen::MatrixXd unitTension;  ///< [nm x n] generalised force of 1 N muscle tension (Eq. 5-6)
+    Eigen::MatrixXd chi;          ///< [nm x n] rows g^_CE = F^_CE unitTension (Eq. 13)
+    VecX pathLength, pathSpeed;   ///< [m], [m/s] per muscle
+    VecX activation;              ///< per muscle, as used by the last computeForces
+    VecX residualCapacity;        ///< RC per muscle (Eq. 21-22), 1 unless the caller sets it
+    VecX tension;                 ///< F per muscle [N]
+    std::vector<MuscleForceState> muscleState;
+
+    // ---- inverse dynamics (InverseDynamics.h) ----
+    VecX Mqdd;                        ///< M q''
+    std::vector<JointReaction> jointReactions;  ///< per joint
+    std::vector<DriverEffort> driverEfforts;    ///< per driver
+    double idaResidual = 0;           ///< |Phi_q^T lambda - (g - M q'')|_inf [N or N*m]
+
+    // ---- diagnostics of the last analysis ----
+    int iterations = 0;
+
+    // ---- workspace (no allocation in loops) ----
+    SystemMatrix A;  ///< D + c Phi_q^T Phi_q, sparse LDL^T
+    VecX wn1, wn2, wn3, wn4, wn5;     ///< n-sized scratch
+    VecX wm1, wm2;                    ///< m-sized scratch
+    VecX rkQ, rkQd, rkK[4], rkKd[4];  ///< RK4 stages
+    VecX qhatd, qhatdd;               ///< trapezoidal-rule predictors
+    std::vector<Vec3d> pathPos, pathVel;  ///< muscle path points
+};
+
+}  // namespace fsim::nc

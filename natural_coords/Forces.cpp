@@ -1,0 +1,124 @@
+#include "natural_coords/Forces.h"
+
+#include "natural_coords/Constraints.h"
+
+#include <stdexcept>
+
+namespace fsim::nc {
+
+namespace {
+inline Vec3d E(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+/// g_b += C_p^T F.
+inline void addPointLoad(VecX& g, int body, const Vec3& p, const Vec3d& F) {
+    if (body < 0) return;
+    double* gb = g.data() + 12 * body;
+    for (int k = 0; k < 3; ++k) {
+        gb[k] += F[k];
+        for (int i = 0; i < 3; ++i) gb[3 + 3 * i + k] += p[i] * F[k];
+    }
+}
+template <class Row>
+inline void addPointLoadRow(Row&& g, int body, const Vec3& p, const Vec3d& F) {
+    if (body < 0) return;
+    for (int k = 0; k < 3; ++k) {
+        g(12 * body + k) += F[k];
+        for (int i = 0; i < 3; ++i) g(12 * body + 3 + 3 * i + k) += p[i] * F[k];
+    }
+}
+}  // namespace
+
+void multiplyMass(const Model& model, const VecX& v, VecX& out) {
+    const auto& bodies = model.bodies();
+    for (int b = 0; b < model.numBodies(); ++b) {
+        const auto& M = bodies[b].mbar;
+        for (int i = 0; i < 4; ++i) {
+            Vec3d s = Vec3d::Zero();
+            for (int j = 0; j < 4; ++j) s += M[4 * i + j] * v.segment<3>(12 * b + 3 * j);
+            out.segment<3>(12 * b + 3 * i) = s;
+        }
+    }
+}
+
+Vec3d centreOfMass(const Model& model, const Data& data, int body) {
+    return pointPosition(data, body, model.bodies()[body].com);
+}
+
+void computeForces(const Model& model, Data& D) {
+    D.gExt.setZero();
+    const Vec3d grav = E(model.gravity());
+    for (int b = 0; b < model.numBodies(); ++b) {
+        const Body& body = model.bodies()[b];
+        addPointLoad(D.gExt, b, body.com, body.mass * grav);
+    }
+    for (const PointForce& f : model.pointForces()) {
+        Vec3d F(f.components[0].value(D.t), f.components[1].value(D.t), f.components[2].value(D.t));
+        if (f.inBodyAxes) F = direction(D, f.body, {F[0], F[1], F[2]});
+        addPointLoad(D.gExt, f.body, f.point, F);
+    }
+    D.g = D.gExt;
+    D.gPE.setZero();
+    const auto& muscles = model.muscles();
+    for (int mi = 0; mi < D.nm; ++mi) {
+        const Muscle& mu = muscles[mi];
+        const std::size_t k = mu.path.size();
+        for (std::size_t p = 0; p < k; ++p) {
+            D.pathPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
+            D.pathVel[p] = pointVelocity(D, mu.path[p].body, mu.path[p].point);
+        }
+        double L = 0, Ld = 0;
+        auto row = D.unitTension.row(mi);
+        row.setZero();
+        for (std::size_t p = 0; p + 1 < k; ++p) {
+            const Vec3d d = D.pathPos[p + 1] - D.pathPos[p];
+            const double len = d.norm();
+            if (!(len > 0))
+                throw std::runtime_error("muscle '" + mu.name() + "': path segment " + std::to_string(p) +
+                                         " has zero length");
+            const Vec3d u = d / len;
+            L += len;
+            Ld += u.dot(D.pathVel[p + 1] - D.pathVel[p]);
+            // +u at the segment's start point, -u at its end point.
+            addPointLoadRow(row, mu.path[p].body, mu.path[p].point, u);
+            addPointLoadRow(row, mu.path[p + 1].body, mu.path[p + 1].point, -u);
+        }
+        D.pathLength[mi] = L;
+        D.pathSpeed[mi] = Ld;
+        const MuscleForceState s = mu.physics.calcForceState(L, Ld);
+        D.muscleState[mi] = s;
+        D.chi.row(mi) = s.maxContractileForce * row;
+        D.gPE += s.passiveForce * row.transpose();
+        D.activation[mi] = mu.activation.value(D.t);
+        D.tension[mi] = HillMuscle::calcTension(s, D.activation[mi], D.residualCapacity[mi]);
+        D.g += D.tension[mi] * row.transpose();
+    }
+}
+
+double kineticEnergy(const Model& model, const Data& D) {
+    double T = 0;
+    for (int b = 0; b < model.numBodies(); ++b) {
+        const auto& M = model.bodies()[b].mbar;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                T += M[4 * i + j] * D.qd.segment<3>(12 * b + 3 * i).dot(D.qd.segment<3>(12 * b + 3 * j));
+    }
+    return 0.5 * T;
+}
+
+double potentialEnergy(const Model& model, const Data& D) {
+    double V = 0;
+    const Vec3d grav = E(model.gravity());
+    for (int b = 0; b < model.numBodies(); ++b) V -= model.bodies()[b].mass * grav.dot(centreOfMass(model, D, b));
+    for (int mi = 0; mi < D.nm; ++mi) {
+        const Muscle& mu = model.muscles()[mi];
+        double L = 0;
+        for (std::size_t p = 0; p + 1 < mu.path.size(); ++p)
+            L += (pointPosition(D, mu.path[p + 1].body, mu.path[p + 1].point) -
+                  pointPosition(D, mu.path[p].body, mu.path[p].point))
+                     .norm();
+        V += mu.physics.calcPassiveEnergy(L);
+    }
+    return V;
+}
+
+}  // namespace fsim::nc

@@ -1,0 +1,135 @@
+#include "natural_coords/ForwardDynamics.h"
+
+#include "natural_coords/Constraints.h"
+#include "natural_coords/Forces.h"
+#include "natural_coords/Kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fsim::nc {
+
+namespace {
+double maxMassDiagonal(const Model& model) {
+    double mx = 0;
+    for (const Body& b : model.bodies())
+        for (int i = 0; i < 4; ++i) mx = std::max(mx, b.mbar[5 * i]);
+    return mx;
+}
+}  // namespace
+
+void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& opt) {
+    evaluateConstraints(model, D);
+    computeForces(model, D);
+    // gamma_B = gamma - 2 alpha (Phi_q q' + Phi_t) - beta^2 Phi   -> wm2
+    applyJacobian(D, D.qd, D.wm1);
+    D.wm2 = D.gamma - 2.0 * opt.alpha * (D.wm1 + D.phit) - opt.beta * opt.beta * D.phi;
+    const double a = opt.penalty > 0 ? opt.penalty : 1e6 * maxMassDiagonal(model);
+    D.A.assemble(D.jac, a, true, 0.0);
+    D.A.factorize();
+    const double scale = 1.0 + D.wm2.lpNorm<Eigen::Infinity>();
+    // Warm start from data.lambda: rhs = g - Phi_q^T lambda + a Phi_q^T gamma_B.
+    int it = 0;
+    for (; it < opt.maxIterations; ++it) {
+        D.wm1 = a * D.wm2 - D.lambda;
+        applyJacobianTranspose(D, D.wm1, D.wn1);
+        D.wn1 += D.g;
+        D.A.solve(D.wn1, D.qdd);
+        applyJacobian(D, D.qdd, D.wm1);
+        D.wm1 -= D.wm2;  // constraint residual
+        D.lambda += a * D.wm1;
+        if (D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale) break;
+    }
+    D.iterations = it + 1;
+}
+
+void stepBaumgarteRK4(const Model& model, Data& D, double h, const BaumgarteOptions& opt) {
+    const double t0 = D.t;
+    D.rkQ = D.q;
+    D.rkQd = D.qd;
+    static const double c[4] = {0.0, 0.5, 0.5, 1.0};
+    for (int s = 0; s < 4; ++s) {
+        if (s > 0) {
+            D.q = D.rkQ + (c[s] * h) * D.rkK[s - 1];
+            D.qd = D.rkQd + (c[s] * h) * D.rkKd[s - 1];
+        }
+        D.t = t0 + c[s] * h;
+        computeAccelerations(model, D, opt);
+        D.rkK[s] = D.qd;
+        D.rkKd[s] = D.qdd;
+    }
+    D.q = D.rkQ + (h / 6.0) * (D.rkK[0] + 2.0 * D.rkK[1] + 2.0 * D.rkK[2] + D.rkK[3]);
+    D.qd = D.rkQd + (h / 6.0) * (D.rkKd[0] + 2.0 * D.rkKd[1] + 2.0 * D.rkKd[2] + D.rkKd[3]);
+    D.t = t0 + h;
+    computeAccelerations(model, D, opt);
+}
+
+int stepAugmentedLagrangian(const Model& model, Data& D, double h, const AugmentedLagrangianOptions& opt) {
+    const double c = h * h / 4.0;
+    const double alpha = opt.penalty > 0 ? opt.penalty : 1e4 * maxMassDiagonal(model) / c;
+    D.qhatd = (2.0 / h) * D.q + D.qd;
+    D.qhatdd = (4.0 / (h * h)) * D.q + (4.0 / h) * D.qd + D.qdd;
+    D.q += h * D.qd + (0.5 * h * h) * D.qdd;  // predictor
+    D.t += h;
+    int it = 0;
+    double dq = INFINITY;
+    for (; it < opt.maxIterations; ++it) {
+        D.qd = (2.0 / h) * D.q - D.qhatd;
+        D.qdd = (4.0 / (h * h)) * D.q - D.qhatdd;
+        evaluateConstraints(model, D);
+        computeForces(model, D);
+        if (it > 0) D.lambda += alpha * D.phi;
+        // f = c [M q'' + Phi_q^T (alpha Phi + lambda) - g]
+        multiplyMass(model, D.qdd, D.wn1);
+        D.wm1 = alpha * D.phi + D.lambda;
+        applyJacobianTranspose(D, D.wm1, D.wn2);
+        D.wn1 = c * (D.wn1 + D.wn2 - D.g);
+        D.A.assemble(D.jac, c * alpha, true, 0.0);
+        D.A.factorize();
+        D.A.solve(D.wn1, D.wn2);
+        D.q -= D.wn2;
+        dq = D.wn2.lpNorm<Eigen::Infinity>();
+        if (dq <= opt.tolerance * (1.0 + D.q.lpNorm<Eigen::Infinity>())) break;
+    }
+    if (it == opt.maxIterations) {
+        std::ostringstream s;
+        s << "natural_coords: augmented-Lagrangian step did not converge at t = " << D.t << " s: |dq|_inf = " << dq
+          << " after " << opt.maxIterations << " iterations (reduce the step h = " << h << " s)";
+        throw std::runtime_error(s.str());
+    }
+    // Final multiplier update and projections at the converged positions.
+    D.qd = (2.0 / h) * D.q - D.qhatd;
+    D.qdd = (4.0 / (h * h)) * D.q - D.qhatdd;
+    evaluateConstraints(model, D);
+    D.lambda += alpha * D.phi;
+    D.A.assemble(D.jac, c * alpha, true, 0.0);
+    D.A.factorize();
+    multiplyMass(model, D.qd, D.wn1);
+    D.wm1 = (c * alpha) * D.phit;
+    applyJacobianTranspose(D, D.wm1, D.wn2);
+    D.wn1 -= D.wn2;
+    D.A.solve(D.wn1, D.qd);
+    evaluateConstraints(model, D);  // gamma with the projected velocities
+    multiplyMass(model, D.qdd, D.wn1);
+    D.wm1 = (c * alpha) * D.gamma;
+    applyJacobianTranspose(D, D.wm1, D.wn2);
+    D.wn1 += D.wn2;
+    D.A.solve(D.wn1, D.qdd);
+    D.iterations = it + 1;
+    return it + 1;
+}
+
+DynamicsReport report(const Model& model, Data& D) {
+    DynamicsReport r;
+    r.time = D.t;
+    r.kinetic = kineticEnergy(model, D);
+    r.potential = potentialEnergy(model, D);
+    r.energy = r.kinetic + r.potential;
+    r.positionViolation = positionViolation(model, D);
+    r.velocityViolation = velocityViolation(model, D);
+    return r;
+}
+
+}  // namespace fsim::nc

@@ -1,0 +1,66 @@
+#pragma once
+/// @file ForwardDynamics.h
+/// Forward dynamics (paper Sec. 2.2): the EoM of Eq. 3/10 as an initial-value problem, with two
+/// stabilisations.
+///
+/// ## Index-1 with Baumgarte stabilisation, explicit RK4 (stepBaumgarteRK4)
+/// Accelerations from M q'' + Phi_q^T lambda = g, Phi_q q'' = gamma - 2 alpha Phi' - beta^2 Phi
+/// (Phi' = Phi_q q' + Phi_t), solved by the index-1 augmented Lagrangian iteration
+///   (M + a Phi_q^T Phi_q) q''_{i+1} = g - Phi_q^T lambda_i + a Phi_q^T gamma_B,
+///   lambda_{i+1} = lambda_i + a (Phi_q q''_{i+1} - gamma_B),
+/// which converges to the minimum-norm multipliers and tolerates redundant constraints;
+/// a = 1e6 * max diag(M) by default.
+///
+/// ## Index-3 augmented Lagrangian with mass-orthogonal projections, trapezoidal rule
+/// (Bayo & Ledesma 1996; de Jalon & Bayo Ch. 5; stepAugmentedLagrangian). With
+///   q'_{n+1} = 2/h q_{n+1} - qhat',   qhat'  = 2/h q_n + q'_n,
+///   q''_{n+1} = 4/h^2 q_{n+1} - qhat'', qhat'' = 4/h^2 q_n + 4/h q'_n + q''_n,
+/// Newton iterations on f(q) = h^2/4 [M q'' + Phi_q^T (alpha Phi + lambda) - g] = 0 with the
+/// approximate tangent A = M + h^2/4 alpha Phi_q^T Phi_q and lambda_{i+1} = lambda_i + alpha Phi,
+/// then projections of the velocities and accelerations, minimising the kinetic metric:
+///   A q' = M q'* - h^2/4 alpha Phi_q^T Phi_t,   A q'' = M q''* + h^2/4 alpha Phi_q^T gamma.
+/// alpha = 4e4 * max diag(M) / h^2 by default (h^2/4 alpha = 1e4 max diag M).
+/// Both report constraint violation and energy (report()).
+
+#include "natural_coords/Data.h"
+
+namespace fsim::nc {
+
+struct BaumgarteOptions {
+    double alpha = 10.0;   ///< [1/s]  velocity feedback (Phi'' + 2 alpha Phi' + beta^2 Phi = 0)
+    double beta = 10.0;    ///< [1/s]  position feedback
+    double penalty = 0.0;  ///< a of the index-1 iteration [kg]; 0: automatic
+    int maxIterations = 20;
+    double tolerance = 1e-12;  ///< on |Phi_q q'' - gamma_B|_inf relative to (1 + |gamma_B|_inf)
+};
+
+struct AugmentedLagrangianOptions {
+    double penalty = 0.0;  ///< alpha [kg/s^2]; 0: automatic (see file comment)
+    int maxIterations = 30;
+    double tolerance = 1e-11;  ///< Newton stops when |dq|_inf <= tolerance (1 + |q|_inf)
+};
+
+/// Accelerations and multipliers at the current state (index-1 iteration with the Baumgarte
+/// terms of opt; alpha = beta = 0 gives the exact index-1 accelerations). Evaluates
+/// constraints and forces.
+void computeAccelerations(const Model& model, Data& data, const BaumgarteOptions& opt = {});
+
+/// One RK4 step of the Baumgarte-stabilised index-1 EoM; data.t advances by h. Leaves qdd and
+/// lambda at the new state.
+void stepBaumgarteRK4(const Model& model, Data& data, double h, const BaumgarteOptions& opt = {});
+
+/// One trapezoidal index-3 augmented-Lagrangian step with projections; data.t advances by h.
+/// The state must be consistent (q, q' assembled, q'' from computeAccelerations) on the first
+/// call. Throws std::runtime_error naming the time and the residual if Newton does not converge.
+/// Returns the Newton iterations.
+int stepAugmentedLagrangian(const Model& model, Data& data, double h, const AugmentedLagrangianOptions& opt = {});
+
+struct DynamicsReport {
+    double time = 0;
+    double kinetic = 0, potential = 0, energy = 0;  ///< [J]
+    double positionViolation = 0;  ///< |Phi|_inf [m or 1]
+    double velocityViolation = 0;  ///< |Phi_q q' + Phi_t|_inf [m/s or 1/s]
+};
+DynamicsReport report(const Model& model, Data& data);
+
+}  // namespace fsim::nc

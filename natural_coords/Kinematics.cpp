@@ -1,0 +1,87 @@
+#include "natural_coords/Kinematics.h"
+
+#include "natural_coords/Constraints.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace fsim::nc {
+
+int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x) {
+    // Factorise eps I + G, G = Phi_q^T Phi_q.
+    D.A.assemble(D.jac, 1.0, false, 0.0);
+    const double eps = 1e-8 * (1.0 + D.A.maxConstraintDiagonal());
+    D.A.assemble(D.jac, 1.0, false, eps);
+    D.A.factorize();
+    // r = rhs - Phi_q x; x += (eps I + G)^{-1} Phi_q^T r, repeated until r stops shrinking.
+    double prev = INFINITY;
+    int k = 0;
+    for (; k < 12; ++k) {
+        applyJacobian(D, x, D.wm1);
+        D.wm1 = rhs - D.wm1;
+        const double res = D.wm1.lpNorm<Eigen::Infinity>();
+        if (res <= 1e-15 * (1.0 + rhs.lpNorm<Eigen::Infinity>()) || res > 0.5 * prev) break;
+        prev = res;
+        applyJacobianTranspose(D, D.wm1, D.wn1);
+        D.A.solve(D.wn1, D.wn2);
+        x += D.wn2;
+    }
+    return k;
+}
+
+int assemblePositions(const Model& model, Data& D, double t, const KinematicsOptions& opt) {
+    D.t = t;
+    double res = 0;
+    for (int it = 0; it <= opt.maxIterations; ++it) {
+        evaluateConstraints(model, D);
+        res = D.phi.lpNorm<Eigen::Infinity>();
+        if (res <= opt.tolerance) {
+            D.iterations = it;
+            return it;
+        }
+        if (!std::isfinite(res) || it == opt.maxIterations) break;
+        D.wn3.setZero();
+        D.wm2 = -D.phi;
+        minimumNormCorrection(D, D.wm2, D.wn3);
+        D.q += D.wn3;
+    }
+    int worst = 0;
+    D.phi.cwiseAbs().maxCoeff(&worst);
+    std::ostringstream s;
+    s << "natural_coords: cannot assemble the model at t = " << t << " s: after " << opt.maxIterations
+      << " Newton-Raphson iterations |Phi|_inf = " << res << " (tolerance " << opt.tolerance
+      << "), largest in constraint '" << model.rows()[worst].label << "' = " << D.phi[worst];
+    throw AssemblyError(s.str(), res);
+}
+
+void solveVelocities(const Model& model, Data& D) {
+    evaluateConstraints(model, D);
+    D.wm2 = -D.phit;
+    minimumNormCorrection(D, D.wm2, D.qd);
+}
+
+void solveAccelerations(const Model& model, Data& D) {
+    evaluateConstraints(model, D);  // gamma depends on qd
+    D.wm2 = D.gamma;
+    minimumNormCorrection(D, D.wm2, D.qdd);
+}
+
+int solveKinematics(const Model& model, Data& D, double t, const KinematicsOptions& opt) {
+    const int it = assemblePositions(model, D, t, opt);
+    solveVelocities(model, D);
+    solveAccelerations(model, D);
+    return it;
+}
+
+double positionViolation(const Model& model, Data& D) {
+    evaluateConstraints(model, D);
+    return D.phi.lpNorm<Eigen::Infinity>();
+}
+
+double velocityViolation(const Model& model, Data& D) {
+    evaluateConstraints(model, D);
+    applyJacobian(D, D.qd, D.wm1);
+    return (D.wm1 + D.phit).lpNorm<Eigen::Infinity>();
+}
+
+}  // namespace fsim::nc

@@ -1,0 +1,5 @@
+# Natural-coordinate formulation tests (label natural_coords); run with `ctest -L natural_coords`.
+fsim_add_test(NAME test_nc_model LABEL natural_coords
+  SOURCES test_model.cpp LIBS fsim_natural_coords)
+fsim_add_test(NAME test_nc_jacobians LABEL natural_coords
+  SOURCES test_jacobians.cpp LIBS fsim_natural_coords)
