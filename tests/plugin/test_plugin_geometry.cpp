@@ -101,8 +101,11 @@ TEST(PluginGeometry, MomentArmsMatchFiniteDifferencesOneJointAndBiarticular) {
                 const double fd = -(Lp - Lm) / (2 * h);
                 const double r = model.muscles.calcMomentArm(s, m, *joints[j]);
                 EXPECT_NEAR(r, fd, 1e-8) << model.muscles.getMuscleName(m) << " joint " << j + 1;
-                if (m == m1 && j == 1) EXPECT_EQ(r, 0.0);
-                else EXPECT_GT(std::abs(r), 1e-3) << "moment arm too small to test";
+                if (m == m1 && j == 1) {
+                    EXPECT_EQ(r, 0.0);
+                } else {
+                    EXPECT_GT(std::abs(r), 1e-3) << "moment arm too small to test";
+                }
             }
         }
     }

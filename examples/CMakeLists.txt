@@ -1,0 +1,20 @@
+# Example programs. Each is built in CI and exercised by a ctest (label `examples`).
+
+# Forward dynamics of the paper's arm with a fatiguing flexor on the Simbody plugin (issue 3).
+add_executable(fatiguing_arm fatiguing_arm.cpp)
+target_link_libraries(fatiguing_arm PRIVATE fsim_plugin)
+fsim_warnings(fatiguing_arm)
+
+# The README snippet "Adding fatiguing muscles to your Simbody model": compiled so it cannot rot.
+add_executable(snippet_add_fatiguing_muscles snippets/add_fatiguing_muscles.cpp)
+target_link_libraries(snippet_add_fatiguing_muscles PRIVATE fsim_plugin)
+fsim_warnings(snippet_add_fatiguing_muscles)
+
+if(FSIM_BUILD_TESTS)
+  fsim_add_test(NAME test_examples LABEL examples TIMEOUT 300
+    SOURCES test_fatiguing_arm.cpp LIBS fsim_muscle)
+  add_dependencies(test_examples fatiguing_arm snippet_add_fatiguing_muscles)
+  target_compile_definitions(test_examples PRIVATE
+    FSIM_FATIGUING_ARM="$<TARGET_FILE:fatiguing_arm>"
+    FSIM_SNIPPET="$<TARGET_FILE:snippet_add_fatiguing_muscles>")
+endif()
