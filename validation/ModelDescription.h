@@ -18,11 +18,13 @@
 /// `location`, z axis `axis`, x axis `reference`, y = z cross x), given in that body's frame.
 /// All joint coordinates zero <=> the child's joint frame coincides with the parent's. Then
 /// R(parent joint frame -> child joint frame) is
-/// - revolute:  Rz(q0)                       (rotation about the common z = `axis`)
-/// - universal: Rz(q0) Rx(q1)                (body-fixed z-x: first axis = parent `axis`,
-///                                            second axis = child `reference`, always orthogonal)
-/// - spherical: Rz(q0) Rx(q1) Ry(q2)         (body-fixed z-x-y sequence; a universal joint is a
-///                                            spherical joint with q2 = 0)
+/// - revolute:  Rz(q0)              rotation about the common z (`axis`)
+/// - universal: Rx(q0) Ry(q1)        body-fixed x-y: q0 about the parent frame's x (`reference`
+///                                   on the parent side), then q1 about the child frame's y;
+///                                   the two rotation axes stay orthogonal
+/// - spherical: Rx(q0) Ry(q1) Rz(q2) body-fixed x-y-z sequence (as Simbody's Gimbal); a
+///                                   universal joint is a spherical joint with q2 = 0
+/// (the universal convention is the natural-coordinate layer's and Simbody's UniversalJoint's)
 /// - fixed, weld: identity (no coordinates). `fixed` attaches the child to ground, `weld` to any
 ///   body.
 /// and the two frame origins coincide for every joint type (no translational joints).
@@ -240,7 +242,8 @@ struct ModelDescription {
     int findMuscle(const std::string& name) const;
     /// Total number of joint coordinates.
     int coordinateCount() const;
-    /// Joints on the tree path between two bodies (indices into joints).
+    /// Tree joints on the path between two bodies (either may be kGround), indices into joints:
+    /// first those from bodyA up to the common ancestor, then those from bodyB up to it.
     std::vector<int> treePathJoints(int bodyA, int bodyB) const;
 };
 

@@ -945,20 +945,7 @@ private:
             }
         return false;
     }
-    std::vector<int> treePath(int a, int b) const {
-        if (a == b) return {};
-        // ModelDescription::treePathJoints needs body indices; ground is kGround.
-        const ModelDescription& md = m_;
-        if (a == kGround) std::swap(a, b);
-        if (a == kGround) return {};
-        if (b == kGround) {
-            std::vector<int> out;
-            for (int x = a; x != kGround; x = md.graph.inboardBody[static_cast<std::size_t>(x)])
-                out.push_back(md.graph.inboardJoint[static_cast<std::size_t>(x)]);
-            return out;
-        }
-        return md.treePathJoints(a, b);
-    }
+    std::vector<int> treePath(int a, int b) const { return m_.treePathJoints(a, b); }
 
     void readDrivers(const YAML::Node& n) {
         sequence(n, "drivers", false);

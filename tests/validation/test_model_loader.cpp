@@ -165,7 +165,8 @@ TEST(BundledModels, BiarticularMuscleSpansShoulderAndElbow) {
     const Joint& sh = m.joints[static_cast<std::size_t>(m.findJoint("shoulder"))];
     EXPECT_EQ(sh.type, JointType::Spherical);
     ASSERT_EQ(sh.initialAngles.size(), 3u);
-    EXPECT_NEAR(sh.initialAngles[0], 20 * kDeg, 1e-15);
+    EXPECT_NEAR(sh.initialAngles[0], 10 * kDeg, 1e-15);
+    EXPECT_NEAR(sh.initialAngles[2], 20 * kDeg, 1e-15);
     const Muscle& bic = m.muscles[static_cast<std::size_t>(m.findMuscle("BIClong"))];
     EXPECT_EQ(bic.path.size(), 9u);
     EXPECT_EQ(bic.path.front().bodyIndex, kGround);
@@ -173,10 +174,14 @@ TEST(BundledModels, BiarticularMuscleSpansShoulderAndElbow) {
     for (const Driver& d : m.drivers) EXPECT_TRUE(d.spannedByMuscle) << d.name;
     EXPECT_EQ(m.drivers[0].name, "shoulder_0");
     EXPECT_EQ(m.drivers[3].name, "elbow");
-    const std::vector<int> js = m.treePathJoints(kGround == -1 ? m.findBody("forearm") : 0,
-                                                 m.findBody("arm"));
+    const std::vector<int> js = m.treePathJoints(m.findBody("forearm"), m.findBody("arm"));
     ASSERT_EQ(js.size(), 1u);
     EXPECT_EQ(m.joints[static_cast<std::size_t>(js[0])].name, "elbow");
+    const std::vector<int> toGround = m.treePathJoints(kGround, m.findBody("forearm"));
+    ASSERT_EQ(toGround.size(), 2u);
+    EXPECT_EQ(m.joints[static_cast<std::size_t>(toGround[0])].name, "elbow");
+    EXPECT_EQ(m.joints[static_cast<std::size_t>(toGround[1])].name, "shoulder");
+    EXPECT_TRUE(m.treePathJoints(m.findBody("arm"), m.findBody("arm")).empty());
 }
 
 TEST(BundledModels, DoublePendulumHasFullInertiaAndUniversalJoint) {
@@ -192,7 +197,8 @@ TEST(BundledModels, DoublePendulumHasFullInertiaAndUniversalJoint) {
     ASSERT_EQ(mid.initialAngles.size(), 2u);
     EXPECT_NEAR(mid.initialAngles[1], 15 * kDeg, 1e-15);
     const Joint& top = m.joints[static_cast<std::size_t>(m.findJoint("shoulder"))];
-    EXPECT_NEAR(top.initialRates[2], 90 * kDeg, 1e-15);
+    EXPECT_NEAR(top.initialRates[1], 90 * kDeg, 1e-15);
+    EXPECT_EQ(top.initialRates[2], 0.0);
 }
 
 TEST(BundledModels, FourBarSplineDriverIsConstantSpeed) {

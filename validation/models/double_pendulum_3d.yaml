@@ -31,12 +31,13 @@ joints:
     child: upper
     parent_frame: {location: [0, 0, 0]}
     child_frame: {location: [0, 0, 0]}
-    initial_angle_deg: [40, 20, 0]          # body-fixed z-x-y sequence
-    initial_speed_deg_s: [0, 0, 90]         # spin about the bar axis
+    initial_angle_deg: [40, 0, 20]          # body-fixed x-y-z sequence
+    initial_speed_deg_s: [0, 90, 0]         # spin about the bar axis (y)
   - name: middle
     type: universal
     parent: upper
     child: lower
+    # Universal: first about the parent frame's x (reference), then about the child frame's y.
     parent_frame: {location: bottom, axis: [0, 0, 1], reference: [1, 0, 0]}
     child_frame: {location: [0, 0, 0], axis: [0, 0, 1], reference: [1, 0, 0]}
     initial_angle_deg: [-30, 15]

@@ -9,8 +9,9 @@
 # from OpenSim's by a few millimetres near the shoulder.
 #
 # The shoulder is a spherical joint at arm26's r_shoulder location; its three coordinates
-# (body-fixed z-x-y: flexion about z, abduction about x, rotation about the humerus y axis) are
-# driven with free effort (one biarticular muscle cannot hold a 3-DOF shoulder). The elbow
+# (body-fixed x-y-z in arm26 axes: q0 about x (anterior; abduction), q1 about the humerus y axis
+# (axial rotation), q2 about z (flexion)) are driven with free effort (one biarticular muscle
+# cannot hold a 3-DOF shoulder). The elbow
 # follows 70 +- 40 degrees at 0.2 Hz; both muscles span it.
 name: shoulder_elbow
 description: arm26 arm with a spherical shoulder, BIClong (biarticular, via points) and BRA.
@@ -35,7 +36,7 @@ joints:
     child: arm
     parent_frame: {location: [-0.017545, -0.007, 0.17]}
     child_frame: {location: [0, 0, 0]}
-    initial_angle_deg: [20, 10, 0]
+    initial_angle_deg: [10, 0, 20]
   - name: elbow
     type: revolute
     parent: arm
@@ -45,9 +46,9 @@ joints:
     initial_angle_deg: 70
 
 drivers:
-  - {joint: shoulder, coordinate: 0, angle: {type: constant, value_deg: 20}, bounded_effort: false}
-  - {joint: shoulder, coordinate: 1, angle: {type: constant, value_deg: 10}, bounded_effort: false}
-  - {joint: shoulder, coordinate: 2, angle: {type: constant, value_deg: 0}, bounded_effort: false}
+  - {joint: shoulder, coordinate: 0, angle: {type: constant, value_deg: 10}, bounded_effort: false}
+  - {joint: shoulder, coordinate: 1, angle: {type: constant, value_deg: 0}, bounded_effort: false}
+  - {joint: shoulder, coordinate: 2, angle: {type: constant, value_deg: 20}, bounded_effort: false}
   - joint: elbow
     angle: {type: sinusoid, mean_deg: 70, amplitude_deg: 40, frequency: 0.2}
     bounded_effort: true
