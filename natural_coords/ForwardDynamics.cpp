@@ -12,6 +12,23 @@
 namespace fsim::nc {
 
 namespace {
+/// x <- argmin 1/2 x^T M x - x^T Mx* s.t. Phi_q x = sign * rhs (A = M + ca Phi_q^T Phi_q factorised):
+/// A x_{k+1} = Mx* - Phi_q^T (mu_k - ca sign rhs), mu_{k+1} = mu_k + ca (Phi_q x_{k+1} - sign rhs).
+void projectOnto(Data& D, const VecX& Mxstar, const VecX& rhs, double sign, double ca, VecX& x) {
+    D.wm2.setZero();  // mu
+    const double scale = 1.0 + rhs.lpNorm<Eigen::Infinity>() + Mxstar.lpNorm<Eigen::Infinity>();
+    for (int k = 0; k < 6; ++k) {
+        D.wm1 = D.wm2 - (ca * sign) * rhs;
+        applyJacobianTranspose(D, D.wm1, D.wn1);
+        D.wn1 = Mxstar - D.wn1;
+        D.A.solve(D.wn1, x);
+        applyJacobian(D, x, D.wm1);
+        D.wm1 -= sign * rhs;
+        D.wm2 += ca * D.wm1;
+        if (D.wm1.lpNorm<Eigen::Infinity>() <= 1e-15 * scale) break;
+    }
+}
+
 double maxMassDiagonal(const Model& model) {
     double mx = 0;
     for (const Body& b : model.bodies())
@@ -106,17 +123,14 @@ int stepAugmentedLagrangian(const Model& model, Data& D, double h, const Augment
     D.lambda += alpha * D.phi;
     D.A.assemble(D.jac, c * alpha, true, 0.0);
     D.A.factorize();
-    multiplyMass(model, D.qd, D.wn1);
-    D.wm1 = (c * alpha) * D.phit;
-    applyJacobianTranspose(D, D.wm1, D.wn2);
-    D.wn1 -= D.wn2;
-    D.A.solve(D.wn1, D.qd);
+    // Velocity projection: min 1/2 (v - v*)^T M (v - v*) s.t. Phi_q v + Phi_t = 0, by
+    // augmented-Lagrangian iterations on the factorised A (the first one is the classic
+    // single penalty projection; the rest remove its O(M / (c alpha)) residual).
+    multiplyMass(model, D.qd, D.wn3);  // M v*
+    projectOnto(D, D.wn3, D.phit, -1.0, c * alpha, D.qd);
     evaluateConstraints(model, D);  // gamma with the projected velocities
-    multiplyMass(model, D.qdd, D.wn1);
-    D.wm1 = (c * alpha) * D.gamma;
-    applyJacobianTranspose(D, D.wm1, D.wn2);
-    D.wn1 += D.wn2;
-    D.A.solve(D.wn1, D.qdd);
+    multiplyMass(model, D.qdd, D.wn3);  // M a*
+    projectOnto(D, D.wn3, D.gamma, 1.0, c * alpha, D.qdd);
     D.iterations = it + 1;
     return it + 1;
 }

@@ -3,6 +3,8 @@
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Forces.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace fsim::nc {

@@ -3,3 +3,7 @@ fsim_add_test(NAME test_nc_model LABEL natural_coords
   SOURCES test_model.cpp LIBS fsim_natural_coords)
 fsim_add_test(NAME test_nc_jacobians LABEL natural_coords
   SOURCES test_jacobians.cpp LIBS fsim_natural_coords)
+fsim_add_test(NAME test_nc_pendulum LABEL natural_coords
+  SOURCES test_pendulum.cpp LIBS fsim_natural_coords)
+fsim_add_test(NAME test_nc_four_bar LABEL natural_coords
+  SOURCES test_four_bar.cpp LIBS fsim_natural_coords)
