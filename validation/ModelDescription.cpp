@@ -236,6 +236,14 @@ std::string JointGraph::describe(const std::vector<Joint>& joints) const {
     return os.str();
 }
 
+bool JointGraph::reversedInTree(int k, const std::vector<Joint>& joints) const {
+    const Joint& j = joints.at(static_cast<std::size_t>(k));
+    if (std::find(treeJoints.begin(), treeJoints.end(), k) == treeJoints.end()) return false;
+    // The joint is the inboard joint of exactly one of its two bodies.
+    return j.parentIndex != kGround &&
+           inboardJoint.at(static_cast<std::size_t>(j.parentIndex)) == k;
+}
+
 int ModelDescription::findBody(const std::string& n) const {
     if (n == "ground") return kGround;
     for (std::size_t i = 0; i < bodies.size(); ++i)

@@ -218,6 +218,10 @@ struct JointGraph {
     std::vector<int> inboardBody;
 
     bool isTree() const { return closureJoints.empty(); }
+    /// True for a tree joint whose file `parent` is the outboard body (the search reached its
+    /// `child` first): a tree builder must then mount it the other way round (mobilizer from
+    /// child to parent, with the inverse joint transform). False for closure joints.
+    bool reversedInTree(int jointIndex, const std::vector<Joint>& joints) const;
     /// E.g. "tree of 3 joints rooted at ground" or "tree of 3 joints rooted at ground plus 1
     /// closure joint (rocker_ground)".
     std::string describe(const std::vector<Joint>& joints) const;

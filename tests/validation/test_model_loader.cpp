@@ -392,6 +392,25 @@ TEST(Loader, DefaultFatigueIsThePaperPresetAtRest) {
 // ---------------------------------------------------------------------------------------------
 // Bad inputs: file, line and field in every message
 
+TEST(Loader, JointWrittenChildToParentIsReportedReversed) {
+    // The arm hangs from ground; the elbow joint is written with the forearm as parent.
+    const std::string text =
+        "bodies:\n"
+        "  - {name: arm, mass: 1, inertia: [1, 1, 1]}\n"
+        "  - {name: forearm, mass: 1, inertia: [1, 1, 1]}\n"
+        "joints:\n"
+        "  - {name: elbow, type: revolute, parent: forearm, child: arm}\n"
+        "  - {name: shoulder, type: revolute, parent: ground, child: arm}\n";
+    const ModelDescription m = parseModel(text, "rev.yaml");
+    EXPECT_TRUE(m.graph.isTree());
+    ASSERT_EQ(m.graph.treeJoints, (std::vector<int>{1, 0}));  // shoulder first, then elbow
+    EXPECT_FALSE(m.graph.reversedInTree(1, m.joints));
+    EXPECT_TRUE(m.graph.reversedInTree(0, m.joints));
+    EXPECT_EQ(m.graph.inboardBody[1], 0);  // forearm hangs from the arm
+    const ModelDescription fb = loadModelFile(modelPath("four_bar.yaml"));
+    for (int k = 0; k < 4; ++k) EXPECT_FALSE(fb.graph.reversedInTree(k, fb.joints)) << k;
+}
+
 TEST(LoaderErrors, UnknownKey) {
     expectError(replaced(kMinimal, "    mass: 1.5\n", "    mass: 1.5\n    colour: red\n"), 4,
                 "bodies[0].colour", "unknown key 'colour'");

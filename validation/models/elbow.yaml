@@ -14,10 +14,11 @@
 #
 # Scaling (documented here and in validation/README.md): arm26's brachialis has F0 = 987.26 N.
 # The 100 N load at 0.30 m needs up to ~33 N m at the elbow; with the straight-line brachialis
-# path (moment arm 1.7-2.4 cm over 60-120 degrees, computed from the points below) the peak
-# demanded force at full activation is about 1.9 kN (at 60 degrees, fL ~ 0.99, fV ~ 0.91). The
-# single muscle therefore stands for the whole elbow-flexor group, with F0 = 3200 N (3.24 x BRA),
-# so that the unfatigued peak demand is about 0.6 of capacity and the motion starts feasible.
+# path (moment arm 1.7-2.4 cm over 60-120 degrees, from the points below) the flexor must pull up
+# to ~1.6 kN; the worst instant of the motion is near 69 degrees while flexing (fL ~ 0.97,
+# fV ~ 0.94), where full activation would need F0 ~ 1.8 kN. The single muscle therefore stands
+# for the whole elbow-flexor group, with F0 = 3200 N (3.24 x BRA), so that the unfatigued peak
+# demand is about 0.55 of capacity and the motion starts feasible.
 #
 # Motion: elbow angle 90 +- 30 degrees (60..120), period 4 s (0.25 Hz), starting at 90 degrees
 # and flexing. The shoulder is held at 0 degrees (arm hanging) by a driver whose effort is free.
