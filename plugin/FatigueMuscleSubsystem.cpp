@@ -164,6 +164,12 @@ public:
             throw std::logic_error(muscleMessage(
                 d.hill.getName(), "activation is a function of time; it cannot be set in the State"));
         checkActivation(d, a);
+        // With Dynamics realized, first commit the fatigue reached under the old activation at
+        // the state's time, so that the new activation acts from exactly this time on.
+        if (getStage(s) >= SimTK::Stage::Dynamics) {
+            const FatigueRecord reached{getDynamicsCache(s).fatigue[m], s.getTime()};
+            updValue<FatigueRecord>(updDiscreteVariable(s, fatigueDV_[m])) = reached;
+        }
         updValue<double>(updDiscreteVariable(s, activationDV_[m])) = a;
     }
 

@@ -38,8 +38,8 @@
 ///   SimTK::Integrator (or call State::autoUpdateDiscreteVariables() yourself after each step).
 ///
 /// ### Stages
-/// Path length, fiber length, F_PE, moment arms: Position. Lengthening speed, fiber velocity,
-/// F^_CE: Velocity. Activation, TL, fatigue state, RC, F_CE, tension, stress, power: Dynamics.
+/// Path length, fiber length, moment arms: Position. Lengthening speed, fiber velocity, F_PE,
+/// F^_CE: Velocity. TL, fatigue state, RC, F_CE, tension, stress, power: Dynamics.
 /// calcPotentialEnergy() is the energy stored in the passive elements (Position data).
 ///
 /// Errors throw std::invalid_argument / std::logic_error naming the muscle and the problem.
@@ -90,8 +90,11 @@ public:
 
     /// @name State variables
     /// @{
-    /// Set the activation discrete variable (invalidates Dynamics). Throws std::invalid_argument
-    /// naming the muscle unless 0 <= a <= 1, or if the muscle's activation is a function of time.
+    /// Set the activation discrete variable (invalidates Dynamics). If the state is realized to
+    /// Dynamics, the fatigue state reached at the state's time is committed first, so the new
+    /// activation acts from exactly that time (otherwise from the last commit t_c). Re-initialize
+    /// the integrator with the changed state. Throws std::invalid_argument naming the muscle
+    /// unless 0 <= a <= 1; std::logic_error if the activation is a function of time.
     void setActivation(SimTK::State& state, int muscle, double activation) const;
     /// The activation in effect at the state's time (Time stage for a function, any stage for the
     /// discrete variable).

@@ -252,3 +252,46 @@ TEST(PluginDynamics, FatiguingMuscleLosesForceByExactlyRC) {
     std::printf("RC after 100 s at a = 0.8: %.4f\n", rcEnd);
     EXPECT_LT(rcEnd, 0.7) << "the muscle must fatigue for the test to mean much";
 }
+
+// Changing the activation between steps on a state realized to Dynamics commits the fatigue
+// reached so far, so the history equals the standalone advance split exactly at the switch.
+TEST(PluginDynamics, ActivationChangeMidSimulationSplitsTheFatigueHistoryExactly) {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    FatigueMuscleSubsystem muscles(system);
+    const SimTK::Body::Rigid body(fsim::test::massAt(1.0, SimTK::Vec3(0), 0.01));
+    SimTK::MobilizedBody::Pin spinner(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    const int m = muscles.addMuscle(makeMuscle("switched", 500, 0.3),
+                                    MusclePath(matter.Ground(), SimTK::Vec3(0), matter.Ground(), SimTK::Vec3(0.3, 0, 0)));
+    SimTK::State s = system.realizeTopology();
+    muscles.setActivation(s, m, 0.9);
+    spinner.setOneU(s, 0, 1.0);
+    SimTK::RungeKuttaMersonIntegrator integ(system);
+    integ.setMaximumStepSize(0.7);
+    integ.initialize(s);
+    while (integ.getTime() < 20.0) integ.stepTo(20.0);
+    SimTK::State s20 = integ.getState();
+    system.realize(s20, SimTK::Stage::Dynamics);
+    const FatigueState M20 = muscles.getFatigueState(s20, m);
+    muscles.setActivation(s20, m, 0.2);
+    EXPECT_EQ(muscles.getFatigueCommitTime(s20, m), 20.0);
+    EXPECT_EQ(muscles.getCommittedFatigueState(s20, m).MF, M20.MF);
+    integ.initialize(s20);
+    while (integ.getTime() < 40.0) integ.stepTo(40.0);
+    system.realize(integ.getState(), SimTK::Stage::Dynamics);
+    // Constant activation and an isometric muscle: the only step dependence left is the RC
+    // predictor inside TL (second order, tiny); compare with 1 ms standalone steps.
+    const fsim::FatigueModel standalone(fsim::FatigueParameters{});
+    FatigueState M;
+    for (int k = 0; k < 40000; ++k) {
+        const double a = k < 20000 ? 0.9 : 0.2;
+        const double TLp = a * M.residualCapacity();
+        const double TL = a * standalone.advance(M, TLp, 0.5e-3).residualCapacity();
+        M = standalone.advance(M, TL, 1e-3);
+    }
+    const FatigueState& Ms = muscles.getFatigueState(integ.getState(), m);
+    std::printf("M_F(40) plugin %.8f standalone %.8f\n", Ms.MF, M.MF);
+    EXPECT_NEAR(Ms.MF, M.MF, 2e-5);
+    EXPECT_NEAR(Ms.MA, M.MA, 2e-4);
+    EXPECT_GT(M20.MF, 0.15);
+}
