@@ -3,12 +3,14 @@
 # natural coordinates).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(fsim_ida STATIC
   StaticOptimizer.cpp
   FrameTnlp.cpp
+  KktPolisher.cpp
   FatigueLoop.cpp)
 target_include_directories(fsim_ida PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fsim_ida PUBLIC fsim_muscle PkgConfig::IPOPT)
+target_link_libraries(fsim_ida PUBLIC fsim_muscle PkgConfig::IPOPT Eigen3::Eigen)
 fsim_warnings(fsim_ida)
 add_library(fsim::ida ALIAS fsim_ida)

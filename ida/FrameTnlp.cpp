@@ -62,6 +62,16 @@ void FrameTNLP::setColdStart(const double* x0) {
     x0_ = x0;
 }
 
+void FrameTNLP::setIterate(const std::vector<double>& x, const std::vector<double>& zL,
+                           const std::vector<double>& zU, const std::vector<double>& lambda) {
+    std::copy(x.begin(), x.end(), x_.begin());
+    std::copy(zL.begin(), zL.end(), zL_.begin());
+    std::copy(zU.begin(), zU.end(), zU_.begin());
+    std::copy(lambda.begin(), lambda.end(), lambda_.begin());
+    iterateScale_ = scale_;
+    haveIterate_ = true;
+}
+
 void FrameTNLP::setWarmStart() { warm_ = haveIterate_; }
 
 double FrameTNLP::evalCost(const double* x) {

@@ -31,6 +31,11 @@ public:
     void resetSolveRecord() { lastReturn_ = Ipopt::INTERNAL_ERROR; lastIter_ = 0; }
 
     double objectiveScale() const { return scale_; }
+    const FrameProblem* frame() const { return f_; }
+    /// Replace the warm-start iterate (e.g. by a verified active-set solution), given at the
+    /// current objective scale.
+    void setIterate(const std::vector<double>& x, const std::vector<double>& zL,
+                    const std::vector<double>& zU, const std::vector<double>& lambda);
     /// Unscaled f(x) and its pieces, for reporting and tests.
     double evalCost(const double* x);
     /// max_j |(A x - b)_j| and max bound violation of x for the current frame.
@@ -40,6 +45,8 @@ public:
     // Solution of the last solve.
     const std::vector<double>& solutionX() const { return x_; }
     const std::vector<double>& solutionLambda() const { return lambda_; }
+    const std::vector<double>& solutionZL() const { return zL_; }
+    const std::vector<double>& solutionZU() const { return zU_; }
     Ipopt::SolverReturn solverReturn() const { return lastReturn_; }
     int lastIteration() const { return lastIter_; }
 

@@ -1,6 +1,7 @@
 #include "ida/StaticOptimizer.h"
 
 #include "ida/FrameTnlp.h"
+#include "ida/KktPolisher.h"
 
 #include <IpIpoptApplication.hpp>
 
@@ -144,6 +145,15 @@ const char* toString(FrameStatus s) {
     return "unknown";
 }
 
+const char* toString(SolveMethod m) {
+    switch (m) {
+        case SolveMethod::Ipopt: return "ipopt";
+        case SolveMethod::IpoptPolished: return "ipopt+polish";
+        case SolveMethod::ActiveSet: return "active-set";
+    }
+    return "unknown";
+}
+
 // ---------------------------------------------------------------------------------------------
 // StaticOptimizer
 
@@ -226,7 +236,11 @@ struct StaticOptimizer::Impl {
           feasFrame(makeFrame(feasStructure)),
           feasTnlp(new FrameTNLP(feasStructure)),
           feasApp(makeApp(o, true)),
-          x0(s.numVariables(), 0.0) {
+          x0(s.numVariables(), 0.0),
+          polisher(s, *tnlp),
+          wx(s.numVariables()), wLambda(s.numEqualities()), wzL(s.numVariables()),
+          wzU(s.numVariables()), px(s.numVariables()), pLambda(s.numEqualities()),
+          wActive(s.numVariables(), 0), pActive(s.numVariables(), 0) {
         const int n = s.numVariables(), m = s.numEqualities();
         for (int j = 0; j < m; ++j) {
             feasFrame.jacobianValues[s.numJacobianNonzeros() + j] = -1.0;
@@ -240,6 +254,7 @@ struct StaticOptimizer::Impl {
         auto opt = app->Options();
         opt->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
         opt->SetNumericValue("mu_init", warm ? o.warmStartMuInit : 0.1);
+        opt->SetStringValue("mu_strategy", warm ? o.warmMuStrategy : o.muStrategy);
         warmMode = warm;
         modeSet = true;
     }
@@ -252,6 +267,25 @@ struct StaticOptimizer::Impl {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> feasApp;
     std::vector<double> x0;
     bool haveX0 = false;
+
+    // Active-set polish / fast path. w*: work buffers; p*: the last verified frame.
+    KktPolisher polisher;
+    std::vector<double> wx, wLambda, wzL, wzU, px, pLambda;
+    KktPolisher::ActiveSet wActive, pActive;
+    double pScale = 1.0;
+    bool haveActive = false;
+
+    /// Keep the verified work solution as the next frame's starting point; unless told to keep
+    /// Ipopt's own (interior) iterate, it also becomes Ipopt's warm-start iterate.
+    void accept(FrameTNLP& T, bool keepIpoptIterate = false) {
+        std::copy(wx.begin(), wx.end(), px.begin());
+        std::copy(wLambda.begin(), wLambda.end(), pLambda.begin());
+        std::copy(wActive.begin(), wActive.end(), pActive.begin());
+        pScale = T.objectiveScale();
+        haveActive = true;
+        if (!keepIpoptIterate) T.setIterate(wx, wzL, wzU, wLambda);
+    }
+
     bool warmMode = false, modeSet = false;
 };
 
@@ -264,7 +298,10 @@ StaticOptimizer::StaticOptimizer(const ProblemStructure& structure, const Solver
 
 StaticOptimizer::~StaticOptimizer() = default;
 
-void StaticOptimizer::resetWarmStart() { impl_->tnlp->clearWarmIterate(); }
+void StaticOptimizer::resetWarmStart() {
+    impl_->tnlp->clearWarmIterate();
+    impl_->haveActive = false;
+}
 
 void StaticOptimizer::setInitialGuess(const std::vector<double>& x0) {
     if (static_cast<int>(x0.size()) != structure_.numVariables())
@@ -298,6 +335,8 @@ void checkSizes(const ProblemStructure& s, const FrameProblem& f) {
 
 Ipopt::ApplicationReturnStatus runIpopt(Ipopt::IpoptApplication& app,
                                         const Ipopt::SmartPtr<FrameTNLP>& tnlp) {
+    // Measured: ReOptimizeTNLP (reusing the algorithm objects) saved nothing here, so each
+    // frame is a fresh OptimizeTNLP on the same application and TNLP.
     try {
         return app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
     } catch (...) {
@@ -321,6 +360,43 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
         if (!(frame.lower[i] <= frame.upper[i])) crossed = true;
 
     T.setFrame(&frame);
+    R.feasibilityIterations = 0;
+    R.newtonIterations = 0;
+    R.iterations = 0;
+
+    auto finish = [&]() -> const FrameResult& {
+        const double s = T.objectiveScale();
+        for (int j = 0; j < m; ++j) R.equalityMultipliers[j] /= s;  // to the unscaled cost
+        R.objective = T.evalCost(R.x.data());
+        R.constraintViolation = T.evalConstraintViolation(R.x.data());
+        R.boundViolation = T.evalBoundViolation(R.x.data());
+        R.solveSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return R;
+    };
+    const KktPolisher::Settings ps{options_.constraintTolerance, options_.tolerance, 30, 8};
+
+    // 1. Fast path: the previous frame's active set, Newton, KKT test. No Ipopt call.
+    if (!crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive) {
+        std::copy(I.px.begin(), I.px.end(), I.wx.begin());
+        std::copy(I.pActive.begin(), I.pActive.end(), I.wActive.begin());
+        const double r = T.objectiveScale() / I.pScale;  // multipliers scale with the cost
+        for (int j = 0; j < m; ++j) I.wLambda[j] = I.pLambda[j] * r;
+        const auto out = I.polisher.solve(I.wx, I.wActive, I.wLambda, I.wzL, I.wzU, ps);
+        R.newtonIterations += out.newtonIterations;
+        if (out.verified) {
+            I.accept(T);
+            R.status = FrameStatus::Solved;
+            R.method = SolveMethod::ActiveSet;
+            R.ipoptStatus = "Not_Called";
+            R.warmStarted = true;
+            std::copy(I.wx.begin(), I.wx.end(), R.x.begin());
+            std::copy(I.wLambda.begin(), I.wLambda.end(), R.equalityMultipliers.begin());
+            return finish();
+        }
+    }
+
+    // 2. Ipopt, warm from the last iterate when there is one.
     const bool warm = options_.warmStart && T.hasWarmIterate();
     if (warm) {
         T.setWarmStart();
@@ -330,9 +406,9 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     I.setMode(warm, options_);
     T.resetSolveRecord();
     R.warmStarted = warm;
-    R.feasibilityIterations = 0;
+    R.method = SolveMethod::Ipopt;
 
-    Ipopt::ApplicationReturnStatus st =
+    const Ipopt::ApplicationReturnStatus st =
         crossed ? Ipopt::Infeasible_Problem_Detected : runIpopt(*I.app, I.tnlp);
     R.ipoptStatus = crossed ? "Crossed_Bounds" : statusName(st);
     R.iterations = T.lastIteration();
@@ -342,44 +418,57 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
 
     if (converged(st) && !crossed) {
         R.status = FrameStatus::Solved;
+        I.haveActive = false;
+        // 3. Polish: active set identified from Ipopt's answer, Newton, KKT test.
+        if (options_.polish) {
+            std::copy(T.solutionX().begin(), T.solutionX().end(), I.wx.begin());
+            std::copy(T.solutionLambda().begin(), T.solutionLambda().end(), I.wLambda.begin());
+            I.polisher.identify(T.solutionX().data(), T.solutionZL().data(),
+                                T.solutionZU().data(), I.wActive);
+            const auto out = I.polisher.solve(I.wx, I.wActive, I.wLambda, I.wzL, I.wzU, ps);
+            R.newtonIterations += out.newtonIterations;
+            if (out.verified) {
+                I.accept(T, /*keepIpoptIterate=*/true);
+                R.method = SolveMethod::IpoptPolished;
+                std::copy(I.wx.begin(), I.wx.end(), R.x.begin());
+                std::copy(I.wLambda.begin(), I.wLambda.end(), R.equalityMultipliers.begin());
+            }
+        }
+        return finish();
+    }
+
+    T.clearWarmIterate();  // the next frame starts cold
+    I.haveActive = false;
+    R.status = FrameStatus::Failed;
+    const bool ipoptSaysInfeasible = st == Ipopt::Infeasible_Problem_Detected;
+    if (crossed) {
+        R.status = FrameStatus::Infeasible;
+    } else if (!options_.confirmInfeasibility) {
+        if (ipoptSaysInfeasible) R.status = FrameStatus::Infeasible;
     } else {
-        T.clearWarmIterate();  // the next frame starts cold
-        R.status = FrameStatus::Failed;
-        const bool ipoptSaysInfeasible = st == Ipopt::Infeasible_Problem_Detected;
-        if (crossed) {
-            R.status = FrameStatus::Infeasible;
-        } else if (!options_.confirmInfeasibility) {
-            if (ipoptSaysInfeasible) R.status = FrameStatus::Infeasible;
-        } else {
-            // Feasibility problem: same A, b and bounds on x; r free.
-            FrameProblem& F = I.feasFrame;
-            std::copy(frame.jacobianValues.begin(), frame.jacobianValues.end(),
-                      F.jacobianValues.begin());
-            std::copy(frame.rhs.begin(), frame.rhs.end(), F.rhs.begin());
-            std::copy(frame.lower.begin(), frame.lower.end(), F.lower.begin());
-            std::copy(frame.upper.begin(), frame.upper.end(), F.upper.begin());
-            FrameTNLP& FT = *I.feasTnlp;
-            FT.setFrame(&F);
-            FT.setColdStart(nullptr);
-            FT.resetSolveRecord();
-            const auto fst = runIpopt(*I.feasApp, I.feasTnlp);
-            R.feasibilityIterations = FT.lastIteration();
-            if (converged(fst)) {
-                const double* xf = FT.solutionX().data();
-                const double resid = T.evalConstraintViolation(xf);  // the x part of [x; r]
-                if (resid > options_.infeasibilityThreshold) {
-                    R.status = FrameStatus::Infeasible;
-                    std::copy(xf, xf + n, R.x.begin());
-                }
+        // Feasibility problem: same A, b and bounds on x; r free.
+        FrameProblem& F = I.feasFrame;
+        std::copy(frame.jacobianValues.begin(), frame.jacobianValues.end(),
+                  F.jacobianValues.begin());
+        std::copy(frame.rhs.begin(), frame.rhs.end(), F.rhs.begin());
+        std::copy(frame.lower.begin(), frame.lower.end(), F.lower.begin());
+        std::copy(frame.upper.begin(), frame.upper.end(), F.upper.begin());
+        FrameTNLP& FT = *I.feasTnlp;
+        FT.setFrame(&F);
+        FT.setColdStart(nullptr);
+        FT.resetSolveRecord();
+        const auto fst = runIpopt(*I.feasApp, I.feasTnlp);
+        R.feasibilityIterations = FT.lastIteration();
+        if (converged(fst)) {
+            const double* xf = FT.solutionX().data();
+            const double resid = T.evalConstraintViolation(xf);  // the x part of [x; r]
+            if (resid > options_.infeasibilityThreshold) {
+                R.status = FrameStatus::Infeasible;
+                std::copy(xf, xf + n, R.x.begin());
             }
         }
     }
-    (void)m;
-    R.objective = T.evalCost(R.x.data());
-    R.constraintViolation = T.evalConstraintViolation(R.x.data());
-    R.boundViolation = T.evalBoundViolation(R.x.data());
-    R.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return R;
+    return finish();
 }
 
 }  // namespace fsim::ida

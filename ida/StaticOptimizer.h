@@ -110,11 +110,22 @@ enum class FrameStatus {
 };
 const char* toString(FrameStatus s);
 
+/// How a solved frame's answer was obtained (see KktPolisher.h).
+enum class SolveMethod {
+    Ipopt,          ///< Ipopt's interior-point answer as it is (not verified by the polisher)
+    IpoptPolished,  ///< Ipopt, then an active-set Newton solve from its answer, KKT-verified
+    ActiveSet,      ///< previous frame's active set, Newton, KKT-verified; Ipopt not called
+};
+const char* toString(SolveMethod m);
+
 /// The result of one frame. Buffers are owned by the StaticOptimizer and reused.
 struct FrameResult {
     FrameStatus status = FrameStatus::Failed;
     /// Ipopt's ApplicationReturnStatus name, e.g. "Solve_Succeeded", "Infeasible_Problem_Detected".
+    /// "Not_Called" when the active-set fast path verified the frame without Ipopt.
     const char* ipoptStatus = "Not_Solved";
+    SolveMethod method = SolveMethod::Ipopt;
+    int newtonIterations = 0;      ///< active-set Newton steps (fast path and polish)
     int iterations = 0;            ///< Ipopt iterations of the main solve
     int feasibilityIterations = 0; ///< iterations of the infeasibility check (0 when not run)
     bool warmStarted = false;      ///< whether the solve started from the previous frame
@@ -125,7 +136,8 @@ struct FrameResult {
     /// The solution when Solved. When Infeasible: the point within the bounds that minimises
     /// ||A x - b||_2 (constraintViolation is then its residual). Otherwise Ipopt's last iterate.
     std::vector<double> x;
-    std::vector<double> equalityMultipliers;  ///< Ipopt's multipliers of A x = b (size m)
+    /// Multipliers of A x = b for the unscaled cost (grad f + A^T y = bound multipliers), size m.
+    std::vector<double> equalityMultipliers;
 };
 
 struct SolverOptions {
@@ -137,13 +149,24 @@ struct SolverOptions {
     double warmStartMuInit = 1e-4;
     /// Ipopt "warm_start_bound_push" / "warm_start_mult_bound_push" at a warm start.
     double warmStartBoundPush = 1e-6;
-    std::string muStrategy = "monotone";  ///< "monotone" or "adaptive"
+    std::string muStrategy = "monotone";  ///< Ipopt "mu_strategy" of a cold start
+    /// "mu_strategy" of a warm start. "adaptive" converges in 2-3 iterations from the previous
+    /// frame's iterate (monotone with mu_init 1e-4: 5-8) but stops with activations off by up
+    /// to 1e-4 where the solution is degenerate (see README), so monotone is the default.
+    std::string warmMuStrategy = "monotone";
     int printLevel = 0;                   ///< Ipopt "print_level"
     /// When the main solve does not converge, decide whether the frame is infeasible by solving
     /// the feasibility problem min ||A x - b||^2 s.t. l <= x <= u (a convex QP, always feasible).
     /// The frame is Infeasible when its optimum residual exceeds infeasibilityThreshold.
     /// When false, Ipopt's own Infeasible_Problem_Detected is trusted as it is.
     bool confirmInfeasibility = true;
+    /// After Ipopt converges, identify the active bounds and solve the resulting equality-
+    /// constrained problem by Newton's method; keep the result only if it passes the KKT test.
+    /// Removes the interior-point inaccuracy of degenerate frames (KktPolisher.h).
+    bool polish = true;
+    /// Try the previous verified frame's active set first and skip Ipopt when the result
+    /// verifies (needs warmStart). The frame's answer is the same KKT point either way.
+    bool activeSetFastPath = true;
     double infeasibilityThreshold = 1e-6;  ///< on max_j |(A x - b)_j|, units of b
 };
 

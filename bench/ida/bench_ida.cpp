@@ -1,0 +1,108 @@
+// Per-frame cost of the static optimizer (issue 6 "Speed"). One benchmark iteration = one frame
+// of a smooth motion (demanded torques vary sinusoidally at 100 Hz, residual capacities fall
+// slowly), so that a warm start sees what it sees in a real IDA: the previous frame's answer.
+// Reported: time per frame (us), and counters "iters" (Ipopt iterations per frame).
+#include "ida/StaticOptimizer.h"
+#include "tests/ida/JointProblem.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace {
+
+using fsim::ida::test::JointProblem;
+using namespace fsim::ida;
+
+JointProblem makeProblem(int muscles) {
+    JointProblem jp;
+    if (muscles == 1) {
+        jp.joints = 1;
+        jp.muscles = 1;
+        jp.momentArm = {0.03};
+        jp.maxForce = {1000};
+        jp.passiveForce = {3};
+        jp.eps = {0.1};
+    } else {
+        // Three joints, `muscles` muscles: each spans one or two neighbouring joints, with
+        // flexor (+) and extensor (-) moment arms.
+        jp.joints = 3;
+        jp.muscles = muscles;
+        jp.momentArm.assign(3 * muscles, 0.0);
+        for (int m = 0; m < muscles; ++m) {
+            const int j = m % 3;
+            const double sign = (m / 3) % 2 ? -1.0 : 1.0;
+            jp.momentArm[m * 3 + j] = sign * (0.02 + 0.003 * m);
+            if (m % 4 == 3 && j < 2) jp.momentArm[m * 3 + j + 1] = 0.015;  // biarticular
+            jp.maxForce.push_back(400.0 + 90.0 * m);
+            jp.passiveForce.push_back(m % 2 ? 2.0 : 0.0);
+        }
+        jp.eps = {0.1, 0.1, 0.1};
+    }
+    for (double F : jp.maxForce) jp.pcsa.push_back(F / 0.6e6);
+    jp.torque.assign(jp.joints, 0.0);
+    return jp;
+}
+
+void setFrame(JointProblem& jp, int k, std::vector<double>& rc, FrameProblem& f) {
+    const double t = 0.01 * (k % 1000);
+    for (int j = 0; j < jp.joints; ++j)
+        jp.torque[j] = 8.0 + 5.0 * std::sin(2 * M_PI * 0.5 * t + j);
+    for (int m = 0; m < jp.muscles; ++m) rc[m] = 1.0 - 1e-4 * (k % 1000);
+    jp.fill(rc, f);
+}
+
+void runFrames(benchmark::State& st, SolverOptions o) {
+    const int muscles = static_cast<int>(st.range(0));
+    JointProblem jp = makeProblem(muscles);
+    ProblemStructure s = jp.structure();
+    StaticOptimizer opt(s, o);
+    FrameProblem f = makeFrame(s);
+    std::vector<double> rc(muscles, 1.0);
+    int k = 0;
+    long iters = 0, frames = 0, failures = 0;
+    setFrame(jp, k, rc, f);
+    opt.solve(f);  // first (cold) frame outside the timing
+    for (auto _ : st) {
+        setFrame(jp, ++k, rc, f);
+        const FrameResult& r = opt.solve(f);
+        iters += r.iterations;
+        failures += r.status != FrameStatus::Solved;
+        ++frames;
+        benchmark::DoNotOptimize(r.x.data());
+    }
+    st.counters["iters"] = double(iters) / double(frames);
+    st.counters["failures"] = double(failures);
+    st.counters["vars"] = s.numVariables();
+}
+
+void BM_Cold(benchmark::State& st) {
+    SolverOptions o;
+    o.warmStart = false;
+    runFrames(st, o);
+}
+void BM_ColdAdaptiveMu(benchmark::State& st) {
+    SolverOptions o;
+    o.warmStart = false;
+    o.muStrategy = "adaptive";
+    runFrames(st, o);
+}
+// The defaults: warm start, adaptive mu from mu_init 1e-4.
+void BM_Warm(benchmark::State& st) { runFrames(st, SolverOptions()); }
+// Warm start with the monotone strategy, mu_init = 10^-range(1).
+void BM_WarmMonotoneMu(benchmark::State& st) {
+    SolverOptions o;
+    o.warmMuStrategy = "monotone";
+    o.warmStartMuInit = std::pow(10.0, -double(st.range(1)));
+    runFrames(st, o);
+}
+
+BENCHMARK(BM_Cold)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdAdaptiveMu)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Warm)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmMonotoneMu)->Args({1, 4})->Args({10, 4})->Args({10, 6})->Args({10, 8})
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,93 @@
+#pragma once
+/// @file KktPolisher.h
+/// Active-set Newton solve and KKT verification of one frame (internal to StaticOptimizer;
+/// exposed for tests).
+///
+/// Why: the sum-sigma^3 cost has zero gradient *and* zero curvature at a = 0. Where a muscle
+/// is not needed (a* = 0 with a zero bound multiplier: a degenerate solution) an interior-point
+/// method approaches a* only like mu^(1/3): Ipopt stops, correctly by its KKT test, with
+/// activations off by up to ~1e-5..1e-4 and answers that depend on the starting point. Given a
+/// guess of which bounds are active, the problem restricted to the free variables is an
+/// equality-constrained convex problem that Newton's method solves to round-off; the result is
+/// the optimum if it passes the KKT test:
+///   A x = b (to constraintTolerance), l <= x <= u, stationarity on free variables, and
+///   bound multipliers of the right sign on active ones (z = df/dx_i + (A^T lambda)_i >= 0 at a
+///   lower bound, <= 0 at an upper one).
+/// For a convex problem a KKT point is a global minimiser, so a verified result is exact up to
+/// the tolerances, whichever way it was found. Wrong guesses are corrected a few times (a free
+/// variable that leaves its bounds becomes active; an active one with a wrong-sign multiplier
+/// becomes free); if that does not verify, the caller keeps Ipopt's answer.
+///
+/// The same solve is StaticOptimizer's fast path: from the previous frame's active set and x,
+/// a frame usually verifies after 2-4 Newton steps, and Ipopt is not called at all.
+///
+/// Linear algebra: the (n + m) KKT matrix [H_FF + dI, A_F^T; A_F, -dI] is dense (Eigen,
+/// partial-pivot LU, preallocated), with d = 1e-12 so that redundant rows of A or free
+/// variables without cost do not make it singular; Newton is applied to the unregularised
+/// residual, so d changes the path, not the answer. Dense is right for the joint-space and
+/// small natural-coordinate models this project has (n + m up to ~150); larger models would want
+/// a sparse factorisation with the fixed pattern analysed once.
+
+#include "ida/StaticOptimizer.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace fsim::ida {
+
+class FrameTNLP;
+
+class KktPolisher {
+public:
+    /// -1: at the lower bound, +1: at the upper bound, 0: free.
+    using ActiveSet = std::vector<signed char>;
+
+    struct Settings {
+        double constraintTolerance = 1e-8;    ///< on max |A x - b| (units of b)
+        double stationarityTolerance = 1e-9;  ///< on the scaled gradient of the Lagrangian
+        int maxNewtonIterations = 30;
+        int maxActiveSetChanges = 8;
+    };
+    struct Outcome {
+        bool verified = false;
+        int newtonIterations = 0;
+        int activeSetChanges = 0;
+    };
+
+    /// `tnlp` supplies the frame, the objective scale and the (tested) derivatives.
+    KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp);
+
+    /// Guess the active set from an interior-point solution: a variable is active at a bound if
+    /// its distance to it is below its bound multiplier or below 1e-4 of the bound range (or of
+    /// 1 when the range is infinite). Fixed variables (l == u) are always active.
+    void identify(const double* x, const double* zL, const double* zU, ActiveSet& active) const;
+
+    /// Solve from x with the given active set (both updated in place); on success `lambda`
+    /// holds the equality multipliers (Ipopt's sign: grad f + A^T lambda - zL + zU = 0, scaled
+    /// by the TNLP's objective scale) and zL, zU the bound multipliers (scaled). On failure x,
+    /// lambda and active hold the last attempt and must not be used.
+    Outcome solve(std::vector<double>& x, ActiveSet& active, std::vector<double>& lambda,
+                  std::vector<double>& zL, std::vector<double>& zU, const Settings& settings);
+
+private:
+    enum class NewtonResult { Converged, PrimalInfeasible, Failed };
+    /// Newton on the free variables. PrimalInfeasible: after a step, A x = b still fails (the
+    /// constraints are linear, so one step satisfies them when the active set allows it).
+    NewtonResult newton(std::vector<double>& x, const ActiveSet& active,
+                        std::vector<double>& lambda, const Settings& st, int& iterations);
+    /// The active (non-fixed) variable whose multiplier has the most wrong sign, or -1.
+    int worstMultiplier(const ActiveSet& active, double tol) const;
+    void gradient(const std::vector<double>& x);   // g_ = scaled grad f
+    void hessian(const std::vector<double>& x);    // hv_ = scaled Hessian values (pattern)
+
+    const ProblemStructure& s_;
+    FrameTNLP& t_;
+    int n_, m_;
+    Eigen::MatrixXd K_;
+    Eigen::VectorXd rhs_, sol_;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+    std::vector<double> g_, hv_, r_, atl_;
+};
+
+}  // namespace fsim::ida
