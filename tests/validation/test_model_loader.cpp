@@ -591,6 +591,22 @@ TEST(LoaderErrors, DriverProblems) {
                 26, "drivers[0].angle.type", "unknown time function type 'ramp'");
 }
 
+TEST(LoaderErrors, LoadProblems) {
+    const std::string base = std::string(kMinimal) + "loads:\n  - name: push\n";  // lines 10, 11
+    expectError(base + "    body: ground\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n", 12,
+                "loads[0].body", "must be a body, not ground");
+    expectError(base + "    body: arm\n    point: tip\n    force: [1, 0, 0]\n", 13,
+                "loads[0].point", "body 'arm' has no point 'tip'");
+    expectError(base + "    body: arm\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n"
+                       "    expressed_in: world\n",
+                15, "loads[0].expressed_in", "unknown frame 'world'");
+    expectError(base + "    body: arm\n    point: [0, 0, 0]\n", 11, "loads[0].force",
+                "required field is missing");
+    expectError(base + "    body: arm\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n"
+                       "    scale: {type: spline, times: [0, 0.5], values: [1, 2]}\n",
+                15, "loads[0].scale.times", "must cover the analysis time span [0, 1] s");
+}
+
 TEST(LoaderErrors, ActivationOutOfRange) {
     expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
                          "    activation: {type: sinusoid, mean: 0.5, amplitude: 0.7, frequency: 1}\n"),
