@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -176,6 +177,10 @@ public:
             src_.fail(node_, field(key), "required field is missing");
         }
         return e->value;
+    }
+    /// Declares keys allowed here that are read later, so that finish() can run early.
+    void allow(std::initializer_list<const char*> keys) {
+        for (const char* k : keys) known_.insert(k);
     }
     void finish() const {
         std::vector<std::string> known(known_.begin(), known_.end());
@@ -508,6 +513,11 @@ public:
         if (!root.IsDefined() || root.IsNull())
             src_.fail(1, "", "the model file is empty (expected a mapping with 'bodies' and 'joints')");
         MapReader top(src_, root, "");
+        // Misspelt sections are reported first: a misspelt `muscels` must not surface as a
+        // confusing error about drivers that no muscle spans.
+        top.allow({"name", "description", "gravity", "analysis", "bodies", "joints", "muscles",
+                   "drivers", "loads"});
+        top.finish();
         if (top.has("name")) m_.name = name(src_, top.get("name"), "name");
         if (top.has("description")) m_.description = text(src_, top.get("description"), "description");
         if (top.has("gravity")) m_.gravity = vec3(src_, top.get("gravity"), "gravity");

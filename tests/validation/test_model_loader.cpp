@@ -419,6 +419,9 @@ TEST(LoaderErrors, UnknownKey) {
                 "did you mean 'mass'?");
     expectError(std::string(kMinimal) + "gravty: [0, -9.81, 0]\n", 10, "gravty",
                 "did you mean 'gravity'?");
+    // A misspelt section is reported before anything that depends on it.
+    expectError(replaced(kWithMuscle, "muscles:\n", "muscels:\n"), 16, "muscels",
+                "did you mean 'muscles'?");
 }
 
 TEST(LoaderErrors, DuplicateKey) {
