@@ -1,7 +1,8 @@
 // Per-frame cost of the static optimizer (issue 6 "Speed"). One benchmark iteration = one frame
 // of a smooth motion (demanded torques vary sinusoidally at 100 Hz, residual capacities fall
 // slowly), so that a warm start sees what it sees in a real IDA: the previous frame's answer.
-// Reported: time per frame (us), and counters "iters" (Ipopt iterations per frame).
+// Reported: time per frame (us) and, per frame, "ipopt_iters" (Ipopt iterations), "newton"
+// (active-set Newton steps), "fast_frac" (fraction of frames verified without calling Ipopt).
 #include "ida/StaticOptimizer.h"
 #include "tests/ida/JointProblem.h"
 
@@ -60,48 +61,64 @@ void runFrames(benchmark::State& st, SolverOptions o) {
     FrameProblem f = makeFrame(s);
     std::vector<double> rc(muscles, 1.0);
     int k = 0;
-    long iters = 0, frames = 0, failures = 0;
+    long iters = 0, newton = 0, frames = 0, failures = 0, fast = 0;
     setFrame(jp, k, rc, f);
     opt.solve(f);  // first (cold) frame outside the timing
     for (auto _ : st) {
         setFrame(jp, ++k, rc, f);
         const FrameResult& r = opt.solve(f);
         iters += r.iterations;
+        newton += r.newtonIterations;
         failures += r.status != FrameStatus::Solved;
+        fast += r.method == SolveMethod::ActiveSet;
         ++frames;
         benchmark::DoNotOptimize(r.x.data());
     }
-    st.counters["iters"] = double(iters) / double(frames);
+    st.counters["ipopt_iters"] = double(iters) / double(frames);
+    st.counters["newton"] = double(newton) / double(frames);
+    st.counters["fast_frac"] = double(fast) / double(frames);
     st.counters["failures"] = double(failures);
-    st.counters["vars"] = s.numVariables();
 }
 
-void BM_Cold(benchmark::State& st) {
+SolverOptions ipoptOnly(bool warm) {
+    SolverOptions o;
+    o.warmStart = warm;
+    o.polish = false;
+    o.activeSetFastPath = false;
+    return o;
+}
+
+// The reference baseline: a cold Ipopt solve per frame, answer as Ipopt gives it.
+void BM_ColdIpopt(benchmark::State& st) { runFrames(st, ipoptOnly(false)); }
+// Cold Ipopt, then the KKT-verified polish.
+void BM_ColdPolished(benchmark::State& st) {
     SolverOptions o;
     o.warmStart = false;
     runFrames(st, o);
 }
-void BM_ColdAdaptiveMu(benchmark::State& st) {
-    SolverOptions o;
-    o.warmStart = false;
-    o.muStrategy = "adaptive";
+// Ipopt warm-started from the previous frame (monotone, mu_init 1e-4), no polish.
+void BM_WarmIpopt(benchmark::State& st) { runFrames(st, ipoptOnly(true)); }
+// Ipopt warm with the adaptive mu strategy: fewest iterations, but see README on accuracy.
+void BM_WarmIpoptAdaptiveMu(benchmark::State& st) {
+    SolverOptions o = ipoptOnly(true);
+    o.warmMuStrategy = "adaptive";
     runFrames(st, o);
 }
-// The defaults: warm start, adaptive mu from mu_init 1e-4.
-void BM_Warm(benchmark::State& st) { runFrames(st, SolverOptions()); }
-// Warm start with the monotone strategy, mu_init = 10^-range(1).
-void BM_WarmMonotoneMu(benchmark::State& st) {
+// Warm Ipopt + polish, no fast path.
+void BM_WarmIpoptPolished(benchmark::State& st) {
     SolverOptions o;
-    o.warmMuStrategy = "monotone";
-    o.warmStartMuInit = std::pow(10.0, -double(st.range(1)));
+    o.activeSetFastPath = false;
     runFrames(st, o);
 }
+// The defaults: active-set fast path first, Ipopt (warm) + polish when it does not verify.
+void BM_Default(benchmark::State& st) { runFrames(st, SolverOptions()); }
 
-BENCHMARK(BM_Cold)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ColdAdaptiveMu)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Warm)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WarmMonotoneMu)->Args({1, 4})->Args({10, 4})->Args({10, 6})->Args({10, 8})
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdIpopt)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdPolished)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpopt)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpoptAdaptiveMu)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpoptPolished)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Default)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
