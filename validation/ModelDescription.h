@@ -95,8 +95,9 @@ struct Body {
     double mass = 0.0;            ///< [kg], > 0
     Vec3 centerOfMass{0, 0, 0};   ///< [m], body frame
     /// Inertia tensor about the centre of mass in body axes [kg m^2]; symmetric positive-definite,
-    /// principal moments satisfy the triangle inequality. Off-diagonal entries are the tensor's
-    /// entries, I_xy = -integral(x y dm) (the OpenSim/Simbody convention for inertia_xy).
+    /// principal moments satisfy the strict triangle inequality I1 + I2 > I3. Off-diagonal
+    /// entries are the tensor's entries, I_xy = -integral(x y dm) (the OpenSim/Simbody convention
+    /// for inertia_xy).
     Mat33 inertia{};
     std::vector<NamedPoint> points;
     int line = 0;                 ///< 1-based line in the model file (0: not from a file)

@@ -421,11 +421,14 @@ Mat33 inertia(const Source& src, const YAML::Node& n, const std::string& field) 
         src.fail(n, field,
                  "inertia is not positive-definite (principal moments " + moments +
                      "); every body needs positive moments about all axes");
-    if (e[0] + e[1] < e[2] * (1.0 - 1e-9))
+    // Strict, with a relative margin: I1 + I2 = I3 is an infinitely thin plate, whose second
+    // moments about the centre of mass are singular (the natural coordinates refuse it).
+    if (!(e[0] + e[1] - e[2] > 1e-9 * e[2]))
         src.fail(n, field,
                  "principal moments " + moments +
-                     " violate the triangle inequality (I1 + I2 >= I3): no rigid body has this "
-                     "inertia");
+                     " violate the triangle inequality I1 + I2 > I3: no rigid body of non-zero "
+                     "thickness has this inertia (a flat plate or a thin rod needs a small "
+                     "thickness)");
     return I;
 }
 

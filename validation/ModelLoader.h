@@ -6,8 +6,9 @@
 /// non-finite numbers and physically meaningless values are errors, and every error is a
 /// ModelError whose message starts with "FILE:LINE: FIELD: " (line 1-based, field as a path such
 /// as `muscles[0].path[1].body`). Checks made: mass > 0; inertia symmetric, positive-definite and
-/// its principal moments satisfying the triangle inequality; axes non-zero; references orthogonal
-/// to axes; every body named in a joint, driver, load or path exists; the joint graph connects
+/// its principal moments satisfying the strict triangle inequality; axes non-zero; references
+/// orthogonal to axes; spline tables covering the analysis time span; activations in [0, 1];
+/// every body named in a joint, driver, load or path exists; the joint graph connects
 /// every body to ground (a tree, or a tree plus closure joints: ModelDescription::graph says
 /// which); drivers name existing joint coordinates, at most one per coordinate; Hill and fatigue
 /// parameters, curve sets, presets and initial fatigue states are validated by the muscle

@@ -482,6 +482,11 @@ TEST(LoaderErrors, InertiaNotPositiveDefinite) {
 TEST(LoaderErrors, InertiaViolatesTriangleInequality) {
     expectError(replaced(kMinimal, "inertia: [0.01, 0.01, 0.002]", "inertia: [0.01, 0.01, 0.05]"),
                 4, "bodies[0].inertia", "triangle inequality");
+    // Equality is an infinitely thin plate: refused too (its second moments are singular).
+    expectError(replaced(kMinimal, "inertia: [0.01, 0.01, 0.002]", "inertia: [0.01, 0.01, 0.02]"),
+                4, "bodies[0].inertia", "triangle inequality");
+    EXPECT_NO_THROW(parseModel(replaced(kMinimal, "inertia: [0.01, 0.01, 0.002]",
+                                        "inertia: [0.01, 0.01, 0.0199]"), "ok.yaml"));
     // The check is on principal moments: a rotated version of the same bad tensor also fails.
     // Principal (0.01, 0.01, 0.05) rotated 45 degrees about z: Ixx = Iyy = 0.01, Ixy = 0 ->
     // rotate about x instead: Iyy = Izz = 0.03, Iyz = 0.02.
