@@ -213,3 +213,26 @@ TEST(PluginGeometry, PathOnOneBodyExertsNoNetForceOrMoment) {
     EXPECT_LT(F_B[0].norm(), 1e-13 * F * 0.3);   // net moment about the body origin
     EXPECT_NEAR(muscles.getPower(s, m), 0.0, 1e-12 * F);  // rigid body: L' = 0
 }
+
+// Path lines for the visualizer (no display needed to generate them): one red line per segment,
+// between the Ground locations of consecutive path points.
+TEST(PluginGeometry, DecorativeGeometryHasOneLinePerSegment) {
+    TwoLinkModel model;
+    MusclePath path(model.matter.Ground(), SimTK::Vec3(0, 0.1, 0), model.link2, SimTK::Vec3(0.1, 0, 0));
+    path.addViaPoint(model.link1, SimTK::Vec3(0.3, 0.05, 0));
+    model.muscles.addMuscle(makeMuscle("drawn", 100, 0.2), path);
+    SimTK::State s = model.system.realizeTopology();
+    model.link1.setOneQ(s, 0, 0.3);
+    model.system.realize(s, SimTK::Stage::Position);
+    SimTK::Array_<SimTK::DecorativeGeometry> geometry;
+    model.system.calcDecorativeGeometryAndAppend(s, SimTK::Stage::Position, geometry);
+    const auto p_GP = model.muscles.getPathPointLocations(s, 0);
+    // Bodies carry no decorations here, so everything drawn is the muscle's.
+    ASSERT_EQ(geometry.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+        const auto& line = static_cast<const SimTK::DecorativeLine&>(geometry[i]);
+        EXPECT_EQ(line.getColor(), SimTK::Red);
+        EXPECT_NEAR((line.getPoint1() - p_GP[i]).norm(), 0, 1e-15);
+        EXPECT_NEAR((line.getPoint2() - p_GP[i + 1]).norm(), 0, 1e-15);
+    }
+}
