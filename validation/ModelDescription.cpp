@@ -45,14 +45,13 @@ void TimeFunction::prepareSpline() {
     const std::size_t n = times.size();
     if (n < 2) throw std::invalid_argument("a spline needs at least 2 knots");
     if (values.size() != n)
-        throw std::invalid_argument("a spline needs as many values as times (" +
-                                    std::to_string(n) + " times, " +
-                                    std::to_string(values.size()) + " values)");
+        throw std::invalid_argument("a spline needs as many values as times (" + std::to_string(n) +
+                                    " times, " + std::to_string(values.size()) + " values)");
     for (std::size_t i = 0; i + 1 < n; ++i)
         if (!(times[i + 1] > times[i]))
             throw std::invalid_argument("spline times must be strictly increasing (times[" +
-                                        std::to_string(i + 1) + "] <= times[" +
-                                        std::to_string(i) + "])");
+                                        std::to_string(i + 1) + "] <= times[" + std::to_string(i) +
+                                        "])");
     // Natural spline: M_0 = M_{n-1} = 0; tridiagonal system for the interior second derivatives
     // solved by the Thomas algorithm (diagonally dominant, so no pivoting is needed).
     secondDerivatives.assign(n, 0.0);
@@ -79,7 +78,8 @@ void TimeFunction::prepareSpline() {
 }
 
 double TimeFunction::evaluate(double t, int order) const {
-    if (order < 0 || order > 2) throw std::invalid_argument("TimeFunction: order must be 0, 1 or 2");
+    if (order < 0 || order > 2)
+        throw std::invalid_argument("TimeFunction: order must be 0, 1 or 2");
     switch (type) {
         case Type::Constant:
             return order == 0 ? value : 0.0;
@@ -112,7 +112,8 @@ double TimeFunction::evaluate(double t, int order) const {
             }
             const std::size_t i =
                 static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) -
-                                         times.begin()) - 1;
+                                         times.begin()) -
+                1;
             const double h = times[i + 1] - times[i];
             const double A = (times[i + 1] - t) / h, B = (t - times[i]) / h;
             const double Mi = secondDerivatives[i], Mj = secondDerivatives[i + 1];
@@ -174,11 +175,16 @@ std::pair<double, double> TimeFunction::range(double t0, double t1) const {
 
 const char* toString(JointType t) {
     switch (t) {
-        case JointType::Fixed: return "fixed";
-        case JointType::Revolute: return "revolute";
-        case JointType::Spherical: return "spherical";
-        case JointType::Universal: return "universal";
-        case JointType::Weld: return "weld";
+        case JointType::Fixed:
+            return "fixed";
+        case JointType::Revolute:
+            return "revolute";
+        case JointType::Spherical:
+            return "spherical";
+        case JointType::Universal:
+            return "universal";
+        case JointType::Weld:
+            return "weld";
     }
     return "?";
 }
@@ -186,29 +192,40 @@ const char* toString(JointType t) {
 int coordinateCount(JointType t) {
     switch (t) {
         case JointType::Fixed:
-        case JointType::Weld: return 0;
-        case JointType::Revolute: return 1;
-        case JointType::Universal: return 2;
-        case JointType::Spherical: return 3;
+        case JointType::Weld:
+            return 0;
+        case JointType::Revolute:
+            return 1;
+        case JointType::Universal:
+            return 2;
+        case JointType::Spherical:
+            return 3;
     }
     return 0;
 }
 
 const char* toString(Formulation f) {
     switch (f) {
-        case Formulation::Natural: return "natural";
-        case Formulation::Simbody: return "simbody";
-        case Formulation::Both: return "both";
+        case Formulation::Natural:
+            return "natural";
+        case Formulation::Simbody:
+            return "simbody";
+        case Formulation::Both:
+            return "both";
     }
     return "?";
 }
 
 const char* toString(Cost c) {
     switch (c) {
-        case Cost::Sigma3: return "sigma3";
-        case Cost::A2: return "a2";
-        case Cost::A3: return "a3";
-        case Cost::ForceP: return "force_p";
+        case Cost::Sigma3:
+            return "sigma3";
+        case Cost::A2:
+            return "a2";
+        case Cost::A3:
+            return "a3";
+        case Cost::ForceP:
+            return "force_p";
     }
     return "?";
 }

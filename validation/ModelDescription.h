@@ -65,9 +65,9 @@ struct TimeFunction {
     /// Spline: natural cubic spline (zero second derivative at both ends) through (times[i],
     /// values[i]), times strictly increasing, at least 2 knots. Outside [times.front(),
     /// times.back()] it continues as the straight line tangent at the end knot, so f stays C2.
-    std::vector<double> times;             ///< [s]
+    std::vector<double> times;  ///< [s]
     std::vector<double> values;
-    std::vector<double> secondDerivatives; ///< f'' at the knots; filled by prepareSpline()
+    std::vector<double> secondDerivatives;  ///< f'' at the knots; filled by prepareSpline()
 
     /// f(t), f'(t) or f''(t) for order 0, 1, 2 (in units of f per s^order).
     double evaluate(double t, int derivativeOrder = 0) const;
@@ -80,7 +80,8 @@ struct TimeFunction {
     void prepareSpline();
 
     static TimeFunction constant(double v);
-    static TimeFunction sinusoid(double mean, double amplitude, double frequencyHz, double phaseRad);
+    static TimeFunction sinusoid(double mean, double amplitude, double frequencyHz,
+                                 double phaseRad);
     static TimeFunction spline(std::vector<double> times, std::vector<double> values);
 };
 
@@ -92,15 +93,15 @@ struct NamedPoint {
 
 struct Body {
     std::string name;
-    double mass = 0.0;            ///< [kg], > 0
-    Vec3 centerOfMass{0, 0, 0};   ///< [m], body frame
+    double mass = 0.0;           ///< [kg], > 0
+    Vec3 centerOfMass{0, 0, 0};  ///< [m], body frame
     /// Inertia tensor about the centre of mass in body axes [kg m^2]; symmetric positive-definite,
     /// principal moments satisfy the strict triangle inequality I1 + I2 > I3. Off-diagonal
     /// entries are the tensor's entries, I_xy = -integral(x y dm) (the OpenSim/Simbody convention
     /// for inertia_xy).
     Mat33 inertia{};
     std::vector<NamedPoint> points;
-    int line = 0;                 ///< 1-based line in the model file (0: not from a file)
+    int line = 0;  ///< 1-based line in the model file (0: not from a file)
 
     /// The named point, or nullptr.
     const NamedPoint* findPoint(const std::string& name) const;
@@ -122,8 +123,8 @@ struct JointFrame {
 struct Joint {
     std::string name;
     JointType type = JointType::Revolute;
-    std::string parent, child;          ///< body names ("ground" allowed as parent)
-    int parentIndex = kGround;          ///< index into ModelDescription::bodies, or kGround
+    std::string parent, child;  ///< body names ("ground" allowed as parent)
+    int parentIndex = kGround;  ///< index into ModelDescription::bodies, or kGround
     int childIndex = kGround;
     JointFrame inParent, inChild;
     std::vector<double> initialAngles;  ///< [rad], coordinateCount(type) entries
@@ -137,13 +138,13 @@ struct Driver {
     std::string joint;
     int jointIndex = -1;
     int coordinate = 0;
-    TimeFunction angle;             ///< [rad]
+    TimeFunction angle;  ///< [rad]
     /// Static optimization (Eq. 17): if true, |driver effort| <= eps, so muscles must produce
     /// the motion; if false the effort is free. Defaults to true exactly when a muscle spans
     /// the joint (spannedByMuscle); true on a joint no muscle spans is rejected.
     bool boundedEffort = false;
-    double eps = 1e-3;              ///< [N m] (torque of the driven coordinate), >= 0
-    bool spannedByMuscle = false;   ///< computed by the loader from the muscle paths
+    double eps = 1e-3;             ///< [N m] (torque of the driven coordinate), >= 0
+    bool spannedByMuscle = false;  ///< computed by the loader from the muscle paths
     int line = 0;
 };
 
@@ -154,15 +155,15 @@ struct PointLoad {
     std::string name;
     std::string body;
     int bodyIndex = -1;
-    Vec3 point{0, 0, 0};    ///< application point [m], body frame
-    Vec3 force{0, 0, 0};    ///< [N], in ground axes or body axes according to `frame`
+    Vec3 point{0, 0, 0};  ///< application point [m], body frame
+    Vec3 force{0, 0, 0};  ///< [N], in ground axes or body axes according to `frame`
     LoadFrame frame = LoadFrame::Ground;
     TimeFunction scale = TimeFunction::constant(1.0);  ///< dimensionless
     int line = 0;
 };
 
 struct PathPoint {
-    std::string body;        ///< body name or "ground"
+    std::string body;  ///< body name or "ground"
     int bodyIndex = kGround;
     Vec3 location{0, 0, 0};  ///< [m], body frame
     std::string pointName;   ///< the named point it came from, if any
@@ -171,10 +172,10 @@ struct PathPoint {
 struct Muscle {
     /// Name, F0, l_opt, l_s, v_max, specific tension and the Hill curve set (HillMuscle.h).
     MuscleParameters parameters;
-    std::vector<PathPoint> path;     ///< origin, via points, insertion (>= 2)
-    FatigueParameters fatigue;       ///< rates [1/s]
-    std::string fatiguePreset;       ///< preset the rates came from ("" if given explicitly)
-    FatigueState initialState;       ///< (M_A, M_R, M_F) at the start time
+    std::vector<PathPoint> path;  ///< origin, via points, insertion (>= 2)
+    FatigueParameters fatigue;    ///< rates [1/s]
+    std::string fatiguePreset;    ///< preset the rates came from ("" if given explicitly)
+    FatigueState initialState;    ///< (M_A, M_R, M_F) at the start time
     /// Activation for forward dynamics (`simulate`), dimensionless in [0, 1].
     TimeFunction activation = TimeFunction::constant(0.0);
     int line = 0;
@@ -187,9 +188,9 @@ const char* toString(Cost c);
 
 /// Options for the static optimizer (Ipopt).
 struct SolverOptions {
-    double tolerance = 1e-8;     ///< Ipopt `tol`
-    int maxIterations = 3000;    ///< Ipopt `max_iter`
-    int printLevel = 0;          ///< Ipopt `print_level`, 0..12
+    double tolerance = 1e-8;   ///< Ipopt `tol`
+    int maxIterations = 3000;  ///< Ipopt `max_iter`
+    int printLevel = 0;        ///< Ipopt `print_level`, 0..12
     std::string linearSolver = "mumps";
     /// Further Ipopt options passed through verbatim (name, value as written).
     std::vector<std::pair<std::string, std::string>> extra;
@@ -202,7 +203,7 @@ struct Analysis {
     Formulation formulation = Formulation::Natural;
     /// Static-optimization cost: sum sigma^3 (paper Eq. 20), sum a^2, sum a^3, or sum F^p.
     Cost cost = Cost::Sigma3;
-    double costPower = 2.0;    ///< p of force_p, >= 1
+    double costPower = 2.0;  ///< p of force_p, >= 1
     SolverOptions solver;
 };
 
@@ -231,15 +232,15 @@ struct JointGraph {
 struct ModelDescription {
     std::string name;
     std::string description;
-    std::string sourceName;              ///< file the model was read from
-    Vec3 gravity{0.0, -9.80665, 0.0};    ///< [m/s^2], ground axes
+    std::string sourceName;            ///< file the model was read from
+    Vec3 gravity{0.0, -9.80665, 0.0};  ///< [m/s^2], ground axes
     std::vector<Body> bodies;
     std::vector<Joint> joints;
     std::vector<Driver> drivers;
     std::vector<PointLoad> loads;
     std::vector<Muscle> muscles;
     Analysis analysis;
-    JointGraph graph;                    ///< computed by the loader
+    JointGraph graph;  ///< computed by the loader
 
     /// Index of the body (kGround for "ground"); -2 if there is none of that name.
     int findBody(const std::string& name) const;

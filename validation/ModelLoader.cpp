@@ -80,8 +80,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     for (std::size_t i = 1; i <= a.size(); ++i) {
         cur[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j)
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
-                               prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            cur[j] = std::min(
+                {prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
         std::swap(prev, cur);
     }
     return prev[b.size()];
@@ -144,8 +144,8 @@ public:
             for (const Entry& e : entries_)
                 if (e.key == key)
                     src.fail(k, child(path_, key),
-                             "duplicate key (first given on line " + std::to_string(lineOf(e.keyNode)) +
-                                 ")");
+                             "duplicate key (first given on line " +
+                                 std::to_string(lineOf(e.keyNode)) + ")");
             entries_.push_back({key, k, it->second});
         }
     }
@@ -263,7 +263,8 @@ bool boolean(const Source& src, const YAML::Node& n, const std::string& field) {
 }
 
 std::string text(const Source& src, const YAML::Node& n, const std::string& field) {
-    if (!n.IsScalar() || n.IsNull()) src.fail(n, field, "expected a text value, got " + describe(n));
+    if (!n.IsScalar() || n.IsNull())
+        src.fail(n, field, "expected a text value, got " + describe(n));
     return n.Scalar();
 }
 
@@ -319,8 +320,9 @@ Vec3 direction(const Source& src, const YAML::Node& n, const std::string& field)
     const Vec3 v = vec3(src, n, field);
     const double len = norm(v);
     if (!(len > 1e-12))
-        src.fail(n, field, "must be a non-zero direction, got [" + fmt(v[0]) + ", " + fmt(v[1]) +
-                               ", " + fmt(v[2]) + "]");
+        src.fail(n, field,
+                 "must be a non-zero direction, got [" + fmt(v[0]) + ", " + fmt(v[1]) + ", " +
+                     fmt(v[2]) + "]");
     return scaled(v, 1.0 / len);
 }
 
@@ -398,8 +400,8 @@ Mat33 inertia(const Source& src, const YAML::Node& n, const std::string& field) 
                     src.fail(n, field,
                              "inertia matrix is not symmetric: entry (" + std::to_string(r) + "," +
                                  std::to_string(c) + ") = " + fmt(I[r][c]) + " but (" +
-                                 std::to_string(c) + "," + std::to_string(r) + ") = " +
-                                 fmt(I[c][r]));
+                                 std::to_string(c) + "," + std::to_string(r) +
+                                 ") = " + fmt(I[c][r]));
         for (int r = 0; r < 3; ++r)
             for (int c = r + 1; c < 3; ++c) I[r][c] = I[c][r] = 0.5 * (I[r][c] + I[c][r]);
     } else if (n.size() == 3 || n.size() == 6) {
@@ -503,8 +505,8 @@ Enum choice(const Source& src, const YAML::Node& n, const std::string& field,
         names.push_back(o.first);
     }
     src.fail(n, field,
-             "unknown " + std::string(what) + " '" + s + "'" + suggestion(s, names) + " (known: " +
-                 listNames(names) + ")");
+             "unknown " + std::string(what) + " '" + s + "'" + suggestion(s, names) +
+                 " (known: " + listNames(names) + ")");
 }
 
 class Loader {
@@ -514,7 +516,8 @@ public:
     ModelDescription load(const YAML::Node& root) {
         m_.sourceName = src_.file;
         if (!root.IsDefined() || root.IsNull())
-            src_.fail(1, "", "the model file is empty (expected a mapping with 'bodies' and 'joints')");
+            src_.fail(1, "",
+                      "the model file is empty (expected a mapping with 'bodies' and 'joints')");
         MapReader top(src_, root, "");
         // Misspelt sections are reported first: a misspelt `muscels` must not surface as a
         // confusing error about drivers that no muscle spans.
@@ -522,7 +525,8 @@ public:
                    "drivers", "loads"});
         top.finish();
         if (top.has("name")) m_.name = name(src_, top.get("name"), "name");
-        if (top.has("description")) m_.description = text(src_, top.get("description"), "description");
+        if (top.has("description"))
+            m_.description = text(src_, top.get("description"), "description");
         if (top.has("gravity")) m_.gravity = vec3(src_, top.get("gravity"), "gravity");
         if (top.has("analysis")) readAnalysis(top.get("analysis"));
         readBodies(top.need("bodies"));
@@ -551,14 +555,13 @@ private:
     int bodyRef(const YAML::Node& n, const std::string& field, bool allowGround) {
         const std::string b = text(src_, n, field);
         const int i = m_.findBody(b);
-        if (i == kGround && !allowGround)
-            src_.fail(n, field, "must be a body, not ground");
+        if (i == kGround && !allowGround) src_.fail(n, field, "must be a body, not ground");
         if (i == -2) {
             std::vector<std::string> names{"ground"};
             for (const Body& x : m_.bodies) names.push_back(x.name);
             src_.fail(n, field,
-                      "unknown body '" + b + "'" + suggestion(b, names) + " (known: " +
-                          listNames(names) + ")");
+                      "unknown body '" + b + "'" + suggestion(b, names) +
+                          " (known: " + listNames(names) + ")");
         }
         return i;
     }
@@ -566,7 +569,8 @@ private:
     void readAnalysis(const YAML::Node& n) {
         MapReader m(src_, n, "analysis");
         Analysis& a = m_.analysis;
-        if (m.has("start_time")) a.startTime = number(src_, m.get("start_time"), m.field("start_time"));
+        if (m.has("start_time"))
+            a.startTime = number(src_, m.get("start_time"), m.field("start_time"));
         if (m.has("end_time")) {
             a.endTime = number(src_, m.get("end_time"), m.field("end_time"));
             if (!(a.endTime > a.startTime))
@@ -648,8 +652,9 @@ private:
             b.line = m.line();
             b.name = name(src_, m.need("name"), m.field("name"));
             if (b.name == "ground")
-                src_.fail(m.get("name"), m.field("name"),
-                          "'ground' is reserved for the inertial frame; it is not declared as a body");
+                src_.fail(
+                    m.get("name"), m.field("name"),
+                    "'ground' is reserved for the inertial frame; it is not declared as a body");
             if (m_.findBody(b.name) != -2)
                 src_.fail(m.get("name"), m.field("name"), "duplicate body name '" + b.name + "'");
             b.mass = positive(src_, m.need("mass"), m.field("mass"), " kg");
@@ -676,7 +681,8 @@ private:
         JointFrame f;
         if (!parentMap.has(key)) return f;
         MapReader m(src_, parentMap.get(key), parentMap.field(key));
-        if (m.has("location")) f.location = location(src_, m.get("location"), m.field("location"), body);
+        if (m.has("location"))
+            f.location = location(src_, m.get("location"), m.field("location"), body);
         if (m.has("axis")) f.axis = direction(src_, m.get("axis"), m.field("axis"));
         if (m.has("reference")) {
             f.reference = direction(src_, m.get("reference"), m.field("reference"));
@@ -708,8 +714,8 @@ private:
         if (static_cast<int>(v.size()) != count)
             src_.fail(n, field,
                       "this joint has " + std::to_string(count) + " coordinate" +
-                          (count == 1 ? "" : "s") + ", so it needs " + std::to_string(count) +
-                          " " + what + (count == 1 ? "" : " (a list)") + ", got " +
+                          (count == 1 ? "" : "s") + ", so it needs " + std::to_string(count) + " " +
+                          what + (count == 1 ? "" : " (a list)") + ", got " +
                           std::to_string(v.size()));
         for (double& x : v) x *= kDeg;
         return v;
@@ -942,7 +948,8 @@ private:
                 if (r.first < -1e-12 || r.second > 1.0 + 1e-12)
                     src_.fail(an, m.field("activation"),
                               "activation must stay within [0, 1] over the analysis time span, but "
-                              "it ranges over [" + fmt(r.first) + ", " + fmt(r.second) + "]");
+                              "it ranges over [" +
+                                  fmt(r.first) + ", " + fmt(r.second) + "]");
             }
             m.finish();
             m_.muscles.push_back(std::move(mu));
@@ -988,8 +995,7 @@ private:
                 if (d.coordinate < 0 || d.coordinate >= nq)
                     src_.fail(m.get("coordinate"), m.field("coordinate"),
                               "joint '" + j.name + "' has coordinates 0.." +
-                                  std::to_string(nq - 1) + ", got " +
-                                  std::to_string(d.coordinate));
+                                  std::to_string(nq - 1) + ", got " + std::to_string(d.coordinate));
             }
             for (const Driver& other : m_.drivers)
                 if (other.jointIndex == d.jointIndex && other.coordinate == d.coordinate)
@@ -1036,16 +1042,18 @@ private:
             if (m.has("name")) l.name = name(src_, m.get("name"), m.field("name"));
             for (const PointLoad& other : m_.loads)
                 if (other.name == l.name)
-                    src_.fail(m.get("name"), m.field("name"), "duplicate load name '" + l.name + "'");
+                    src_.fail(m.get("name"), m.field("name"),
+                              "duplicate load name '" + l.name + "'");
             l.bodyIndex = bodyRef(m.need("body"), m.field("body"), false);
             l.body = m_.bodies[static_cast<std::size_t>(l.bodyIndex)].name;
             l.point = location(src_, m.need("point"), m.field("point"), bodyPtr(l.bodyIndex));
             l.force = vec3(src_, m.need("force"), m.field("force"));
             if (m.has("expressed_in"))
-                l.frame = choice<LoadFrame>(src_, m.get("expressed_in"), m.field("expressed_in"),
-                                            {{"ground", LoadFrame::Ground}, {"body", LoadFrame::Body}},
-                                            "frame");
-            if (m.has("scale")) l.scale = timeFunction(src_, m.get("scale"), m.field("scale"), kPlain, m_.analysis);
+                l.frame = choice<LoadFrame>(
+                    src_, m.get("expressed_in"), m.field("expressed_in"),
+                    {{"ground", LoadFrame::Ground}, {"body", LoadFrame::Body}}, "frame");
+            if (m.has("scale"))
+                l.scale = timeFunction(src_, m.get("scale"), m.field("scale"), kPlain, m_.analysis);
             m.finish();
             m_.loads.push_back(std::move(l));
         }

@@ -27,7 +27,7 @@ class ModelError : public std::runtime_error {
 public:
     ModelError(std::string file, int line, std::string field, std::string message);
     const std::string& file() const { return file_; }
-    int line() const { return line_; }          ///< 1-based; 0 if unknown
+    int line() const { return line_; }  ///< 1-based; 0 if unknown
     const std::string& field() const { return field_; }
     const std::string& message() const { return message_; }  ///< without the location prefix
 

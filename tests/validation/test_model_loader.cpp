@@ -31,7 +31,8 @@ void expectError(const std::string& text, int line, const std::string& field,
         const std::string what = e.what();
         const std::string prefix =
             "bad.yaml:" + std::to_string(line) + ": " + (field.empty() ? "" : field + ": ");
-        EXPECT_EQ(what.rfind(prefix, 0), 0u) << "message: " << what << "\nexpected prefix: " << prefix;
+        EXPECT_EQ(what.rfind(prefix, 0), 0u)
+            << "message: " << what << "\nexpected prefix: " << prefix;
         EXPECT_EQ(e.file(), "bad.yaml");
         EXPECT_EQ(e.line(), line) << what;
         EXPECT_EQ(e.field(), field) << what;
@@ -42,15 +43,15 @@ void expectError(const std::string& text, int line, const std::string& field,
 
 // A minimal valid model; the bad inputs below are variations of it (line numbers matter).
 const char* kMinimal =
-    "bodies:\n"                                 // 1
-    "  - name: arm\n"                           // 2
-    "    mass: 1.5\n"                           // 3
-    "    inertia: [0.01, 0.01, 0.002]\n"        // 4
-    "joints:\n"                                 // 5
-    "  - name: hinge\n"                         // 6
-    "    type: revolute\n"                      // 7
-    "    parent: ground\n"                      // 8
-    "    child: arm\n";                         // 9
+    "bodies:\n"                           // 1
+    "  - name: arm\n"                     // 2
+    "    mass: 1.5\n"                     // 3
+    "    inertia: [0.01, 0.01, 0.002]\n"  // 4
+    "joints:\n"                           // 5
+    "  - name: hinge\n"                   // 6
+    "    type: revolute\n"                // 7
+    "    parent: ground\n"                // 8
+    "    child: arm\n";                   // 9
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
     const std::size_t at = text.find(from);
@@ -60,32 +61,32 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 // Two bodies, one muscle: lines as numbered.
 const char* kWithMuscle =
-    "bodies:\n"                                          // 1
-    "  - name: arm\n"                                    // 2
-    "    mass: 1.5\n"                                    // 3
-    "    inertia: [0.01, 0.002, 0.01]\n"                 // 4
-    "  - name: forearm\n"                                // 5
-    "    mass: 1.2\n"                                    // 6
-    "    inertia: [0.008, 0.001, 0.008]\n"               // 7
-    "    points: {insertion: [0, -0.02, 0]}\n"           // 8
-    "joints:\n"                                          // 9
-    "  - {name: shoulder, type: revolute, parent: ground, child: arm}\n"   // 10
-    "  - name: elbow\n"                                  // 11
-    "    type: revolute\n"                               // 12
-    "    parent: arm\n"                                  // 13
-    "    child: forearm\n"                               // 14
-    "    parent_frame: {location: [0, -0.3, 0], axis: [0, 0, 1]}\n"        // 15
-    "muscles:\n"                                         // 16
-    "  - name: flexor\n"                                 // 17
-    "    max_isometric_force: 1000\n"                    // 18
-    "    optimal_fiber_length: 0.1\n"                    // 19
-    "    path:\n"                                        // 20
-    "      - {body: arm, location: [0, -0.15, 0]}\n"     // 21
-    "      - {body: forearm, location: insertion}\n"     // 22
-    "    fatigue: {preset: paper}\n"                     // 23
-    "drivers:\n"                                         // 24
-    "  - joint: elbow\n"                                 // 25
-    "    angle: {type: constant, value_deg: 90}\n";      // 26
+    "bodies:\n"                                                           // 1
+    "  - name: arm\n"                                                     // 2
+    "    mass: 1.5\n"                                                     // 3
+    "    inertia: [0.01, 0.002, 0.01]\n"                                  // 4
+    "  - name: forearm\n"                                                 // 5
+    "    mass: 1.2\n"                                                     // 6
+    "    inertia: [0.008, 0.001, 0.008]\n"                                // 7
+    "    points: {insertion: [0, -0.02, 0]}\n"                            // 8
+    "joints:\n"                                                           // 9
+    "  - {name: shoulder, type: revolute, parent: ground, child: arm}\n"  // 10
+    "  - name: elbow\n"                                                   // 11
+    "    type: revolute\n"                                                // 12
+    "    parent: arm\n"                                                   // 13
+    "    child: forearm\n"                                                // 14
+    "    parent_frame: {location: [0, -0.3, 0], axis: [0, 0, 1]}\n"       // 15
+    "muscles:\n"                                                          // 16
+    "  - name: flexor\n"                                                  // 17
+    "    max_isometric_force: 1000\n"                                     // 18
+    "    optimal_fiber_length: 0.1\n"                                     // 19
+    "    path:\n"                                                         // 20
+    "      - {body: arm, location: [0, -0.15, 0]}\n"                      // 21
+    "      - {body: forearm, location: insertion}\n"                      // 22
+    "    fatigue: {preset: paper}\n"                                      // 23
+    "drivers:\n"                                                          // 24
+    "  - joint: elbow\n"                                                  // 25
+    "    angle: {type: constant, value_deg: 90}\n";                       // 26
 
 }  // namespace
 
@@ -93,9 +94,9 @@ const char* kWithMuscle =
 // Bundled models
 
 TEST(BundledModels, EveryModelLoads) {
-    const std::set<std::string> expected{"example.yaml",       "simple_pendulum.yaml",
-                                         "double_pendulum_3d.yaml", "elbow.yaml",
-                                         "shoulder_elbow.yaml", "four_bar.yaml"};
+    const std::set<std::string> expected{
+        "example.yaml", "simple_pendulum.yaml", "double_pendulum_3d.yaml",
+        "elbow.yaml",   "shoulder_elbow.yaml",  "four_bar.yaml"};
     std::set<std::string> found;
     for (const auto& entry : std::filesystem::directory_iterator(FSIM_MODELS_DIR)) {
         if (entry.path().extension() != ".yaml") continue;
@@ -104,7 +105,11 @@ TEST(BundledModels, EveryModelLoads) {
         SCOPED_TRACE(file);
         ModelDescription m;
         ASSERT_NO_THROW(m = loadModelFile(entry.path().string())) << [&] {
-            try { loadModelFile(entry.path().string()); } catch (const std::exception& e) { return std::string(e.what()); }
+            try {
+                loadModelFile(entry.path().string());
+            } catch (const std::exception& e) {
+                return std::string(e.what());
+            }
             return std::string();
         }();
         EXPECT_FALSE(m.name.empty());
@@ -119,7 +124,8 @@ TEST(BundledModels, EveryModelLoads) {
 TEST(BundledModels, TopologyIsReported) {
     const ModelDescription fb = loadModelFile(modelPath("four_bar.yaml"));
     ASSERT_EQ(fb.graph.closureJoints.size(), 1u);
-    EXPECT_EQ(fb.joints[static_cast<std::size_t>(fb.graph.closureJoints[0])].name, "coupler_rocker");
+    EXPECT_EQ(fb.joints[static_cast<std::size_t>(fb.graph.closureJoints[0])].name,
+              "coupler_rocker");
     EXPECT_FALSE(fb.graph.isTree());
     EXPECT_EQ(fb.graph.describe(fb.joints),
               "tree of 3 joints rooted at ground plus 1 closure joint (coupler_rocker)");
@@ -265,7 +271,7 @@ TEST(ExampleModel, ValuesEqualTheFile) {
     EXPECT_EQ(sh.initialRates[0], 0.0);
     const Joint& el = m.joints[2];
     EXPECT_NEAR(el.initialAngles[0], kPi / 2, 1e-15);
-    {   // Default reference: body x made orthogonal to the axis.
+    {  // Default reference: body x made orthogonal to the axis.
         const Vec3& a = el.inChild.axis;
         Vec3 r{1 - a[0] * a[0], -a[0] * a[1], -a[0] * a[2]};
         const double len = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
@@ -329,8 +335,8 @@ TEST(ExampleModel, ValuesEqualTheFile) {
     EXPECT_EQ(a.path[0].location, (Vec3{0.0068, -0.1739, -0.0036}));
     EXPECT_EQ(a.path[1].bodyIndex, 2);
     EXPECT_EQ(a.fatiguePreset, "paper");
-    EXPECT_DOUBLE_EQ(a.fatigue.F, 0.016);   // from the preset
-    EXPECT_DOUBLE_EQ(a.fatigue.LR, 8.0);    // overridden
+    EXPECT_DOUBLE_EQ(a.fatigue.F, 0.016);  // from the preset
+    EXPECT_DOUBLE_EQ(a.fatigue.LR, 8.0);   // overridden
     EXPECT_DOUBLE_EQ(a.activation.value, 0.1);
     const Muscle& b = m.muscles[1];
     EXPECT_EQ(b.parameters.curves.name, "thelen2003");
@@ -485,8 +491,9 @@ TEST(LoaderErrors, InertiaViolatesTriangleInequality) {
     // Equality is an infinitely thin plate: refused too (its second moments are singular).
     expectError(replaced(kMinimal, "inertia: [0.01, 0.01, 0.002]", "inertia: [0.01, 0.01, 0.02]"),
                 4, "bodies[0].inertia", "triangle inequality");
-    EXPECT_NO_THROW(parseModel(replaced(kMinimal, "inertia: [0.01, 0.01, 0.002]",
-                                        "inertia: [0.01, 0.01, 0.0199]"), "ok.yaml"));
+    EXPECT_NO_THROW(parseModel(
+        replaced(kMinimal, "inertia: [0.01, 0.01, 0.002]", "inertia: [0.01, 0.01, 0.0199]"),
+        "ok.yaml"));
     // The check is on principal moments: a rotated version of the same bad tensor also fails.
     // Principal (0.01, 0.01, 0.05) rotated 45 degrees about z: Ixx = Iyy = 0.01, Ixy = 0 ->
     // rotate about x instead: Iyy = Izz = 0.03, Iyz = 0.02.
@@ -560,13 +567,16 @@ TEST(LoaderErrors, PathProblems) {
 }
 
 TEST(LoaderErrors, JointProblems) {
-    expectError(replaced(kWithMuscle, "type: revolute\n    parent: arm", "type: fixed\n    parent: arm"),
-                13, "joints[1].parent", "use type 'weld'");
+    expectError(
+        replaced(kWithMuscle, "type: revolute\n    parent: arm", "type: fixed\n    parent: arm"),
+        13, "joints[1].parent", "use type 'weld'");
     expectError(replaced(kWithMuscle, "    child: forearm\n", "    child: arm\n"), 14,
                 "joints[1].child", "same body");
-    expectError(replaced(kWithMuscle, "type: revolute\n    parent: arm", "type: hinge\n    parent: arm"),
-                12, "joints[1].type", "unknown joint type 'hinge'");
-    expectError(replaced(kWithMuscle, "    child: forearm\n", "    child: forearm\n    initial_angle_deg: [1, 2]\n"),
+    expectError(
+        replaced(kWithMuscle, "type: revolute\n    parent: arm", "type: hinge\n    parent: arm"),
+        12, "joints[1].type", "unknown joint type 'hinge'");
+    expectError(replaced(kWithMuscle, "    child: forearm\n",
+                         "    child: forearm\n    initial_angle_deg: [1, 2]\n"),
                 15, "joints[1].initial_angle_deg", "needs 1 angles");
     expectError(replaced(kWithMuscle, "axis: [0, 0, 1]}", "axis: [0, 0, 1], reference: [0, 1, 1]}"),
                 15, "joints[1].parent_frame.reference", "perpendicular");
@@ -579,24 +589,29 @@ TEST(LoaderErrors, DriverProblems) {
                 "drivers[0].joint", "unknown joint 'elbo'");
     expectError(std::string(kWithMuscle) + "    coordinate: 1\n", 27, "drivers[0].coordinate",
                 "coordinates 0..0");
-    expectError(std::string(kWithMuscle) + "  - joint: shoulder\n"
-                "    angle: {type: constant, value_deg: 0}\n    bounded_effort: true\n",
+    expectError(std::string(kWithMuscle) +
+                    "  - joint: shoulder\n"
+                    "    angle: {type: constant, value_deg: 0}\n    bounded_effort: true\n",
                 29, "drivers[1].bounded_effort", "no muscle spans joint 'shoulder'");
-    expectError(std::string(kWithMuscle) + "  - joint: shoulder\n"
-                "    angle: {type: constant, value_deg: 0}\n    eps: 0.1\n",
+    expectError(std::string(kWithMuscle) +
+                    "  - joint: shoulder\n"
+                    "    angle: {type: constant, value_deg: 0}\n    eps: 0.1\n",
                 29, "drivers[1].eps", "only to a driver with bounded_effort: true");
-    expectError(std::string(kWithMuscle) + "  - joint: elbow\n    angle: {type: constant, value_deg: 0}\n",
-                27, "drivers[1]", "already driven");
-    expectError(replaced(kWithMuscle, "{type: constant, value_deg: 90}", "{type: constant, value: 90}"),
-                26, "drivers[0].angle.value", "did you mean 'value_deg'?");
+    expectError(
+        std::string(kWithMuscle) + "  - joint: elbow\n    angle: {type: constant, value_deg: 0}\n",
+        27, "drivers[1]", "already driven");
+    expectError(
+        replaced(kWithMuscle, "{type: constant, value_deg: 90}", "{type: constant, value: 90}"), 26,
+        "drivers[0].angle.value", "did you mean 'value_deg'?");
     expectError(replaced(kWithMuscle, "{type: constant, value_deg: 90}",
                          "{type: spline, times: [0, 0.5], values_deg: [0, 1]}"),
                 26, "drivers[0].angle.times", "must cover the analysis time span");
     expectError(replaced(kWithMuscle, "{type: constant, value_deg: 90}",
                          "{type: spline, times: [0, 2, 1], values_deg: [0, 1, 2]}"),
                 26, "drivers[0].angle.times", "strictly increasing");
-    expectError(replaced(kWithMuscle, "{type: constant, value_deg: 90}", "{type: ramp, value_deg: 90}"),
-                26, "drivers[0].angle.type", "unknown time function type 'ramp'");
+    expectError(
+        replaced(kWithMuscle, "{type: constant, value_deg: 90}", "{type: ramp, value_deg: 90}"), 26,
+        "drivers[0].angle.type", "unknown time function type 'ramp'");
 }
 
 TEST(LoaderErrors, LoadProblems) {
@@ -605,20 +620,23 @@ TEST(LoaderErrors, LoadProblems) {
                 "loads[0].body", "must be a body, not ground");
     expectError(base + "    body: arm\n    point: tip\n    force: [1, 0, 0]\n", 13,
                 "loads[0].point", "body 'arm' has no point 'tip'");
-    expectError(base + "    body: arm\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n"
-                       "    expressed_in: world\n",
+    expectError(base +
+                    "    body: arm\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n"
+                    "    expressed_in: world\n",
                 15, "loads[0].expressed_in", "unknown frame 'world'");
     expectError(base + "    body: arm\n    point: [0, 0, 0]\n", 11, "loads[0].force",
                 "required field is missing");
-    expectError(base + "    body: arm\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n"
-                       "    scale: {type: spline, times: [0, 0.5], values: [1, 2]}\n",
+    expectError(base +
+                    "    body: arm\n    point: [0, 0, 0]\n    force: [1, 0, 0]\n"
+                    "    scale: {type: spline, times: [0, 0.5], values: [1, 2]}\n",
                 15, "loads[0].scale.times", "must cover the analysis time span [0, 1] s");
 }
 
 TEST(LoaderErrors, ActivationOutOfRange) {
-    expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
-                         "    activation: {type: sinusoid, mean: 0.5, amplitude: 0.7, frequency: 1}\n"),
-                23, "muscles[0].activation", "within [0, 1]");
+    expectError(
+        replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                 "    activation: {type: sinusoid, mean: 0.5, amplitude: 0.7, frequency: 1}\n"),
+        23, "muscles[0].activation", "within [0, 1]");
 }
 
 TEST(LoaderErrors, AnalysisProblems) {
