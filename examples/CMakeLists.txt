@@ -17,4 +17,5 @@ if(FSIM_BUILD_TESTS)
   target_compile_definitions(test_examples PRIVATE
     FSIM_FATIGUING_ARM="$<TARGET_FILE:fatiguing_arm>"
     FSIM_SNIPPET="$<TARGET_FILE:snippet_add_fatiguing_muscles>")
+  fsim_add_test(NAME test_readme_snippet LABEL examples SOURCES test_readme_snippet.cpp)
 endif()
