@@ -9,8 +9,8 @@
 # Links are solid aluminium-like rods of radius 1 cm: I_xx = m r^2 / 2,
 # I_yy = I_zz = m (3 r^2 + L^2) / 12 about the centre of mass (L / 2 along x).
 # Initial configuration (assembled, from the loop-closure equations): crank 90 deg; coupler at
-# 31.4066 deg absolute, i.e. -58.5934 deg relative to the crank; rocker at 109.7303 deg absolute;
-# rocker relative to coupler 78.3238 deg.
+# 31.406561 deg absolute, i.e. -58.593439 deg relative to the crank; rocker at 109.730336 deg
+# absolute; rocker relative to coupler 78.323775 deg (closes the loop to ~1e-8 m, tested).
 name: four_bar
 description: Driven planar crank-rocker four-bar (closed loop).
 gravity: [0, -9.80665, 0]
@@ -46,21 +46,21 @@ joints:
     child: coupler
     parent_frame: {location: tip}
     child_frame: {location: [0, 0, 0]}
-    initial_angle_deg: -58.5934
+    initial_angle_deg: -58.593439
   - name: ground_rocker
     type: revolute
     parent: ground
     child: rocker
     parent_frame: {location: [0.40, 0, 0]}
     child_frame: {location: [0, 0, 0]}
-    initial_angle_deg: 109.7303
+    initial_angle_deg: 109.730336
   - name: coupler_rocker
     type: revolute
     parent: coupler
     child: rocker
     parent_frame: {location: tip}
     child_frame: {location: tip}
-    initial_angle_deg: 78.3238
+    initial_angle_deg: 78.323775
 
 drivers:
   - joint: ground_crank
