@@ -1,4 +1,5 @@
-// Per-frame cost of the static optimizer (issue 6 "Speed"). One benchmark iteration = one frame
+// Per-frame cost of the static optimizer (issue 6 "Speed"). Arguments: muscles, torque offset.
+// One benchmark iteration = one frame
 // of a smooth motion (demanded torques vary sinusoidally at 100 Hz, residual capacities fall
 // slowly), so that a warm start sees what it sees in a real IDA: the previous frame's answer.
 // Reported: time per frame (us) and, per frame, "ipopt_iters" (Ipopt iterations), "newton"
@@ -45,16 +46,20 @@ JointProblem makeProblem(int muscles) {
     return jp;
 }
 
-void setFrame(JointProblem& jp, int k, std::vector<double>& rc, FrameProblem& f) {
+// offset 8: the torques keep their sign (flexors on, extensors off: a constant active set);
+// offset 0: they change sign once a second, so muscles switch on and off (active-set changes).
+void setFrame(JointProblem& jp, int k, std::vector<double>& rc, FrameProblem& f,
+              double offset) {
     const double t = 0.01 * (k % 1000);
     for (int j = 0; j < jp.joints; ++j)
-        jp.torque[j] = 8.0 + 5.0 * std::sin(2 * M_PI * 0.5 * t + j);
+        jp.torque[j] = offset + 5.0 * std::sin(2 * M_PI * 0.5 * t + j);
     for (int m = 0; m < jp.muscles; ++m) rc[m] = 1.0 - 1e-4 * (k % 1000);
     jp.fill(rc, f);
 }
 
 void runFrames(benchmark::State& st, SolverOptions o) {
     const int muscles = static_cast<int>(st.range(0));
+    const double offset = static_cast<double>(st.range(1));
     JointProblem jp = makeProblem(muscles);
     ProblemStructure s = jp.structure();
     StaticOptimizer opt(s, o);
@@ -62,10 +67,10 @@ void runFrames(benchmark::State& st, SolverOptions o) {
     std::vector<double> rc(muscles, 1.0);
     int k = 0;
     long iters = 0, newton = 0, frames = 0, failures = 0, fast = 0;
-    setFrame(jp, k, rc, f);
+    setFrame(jp, k, rc, f, offset);
     opt.solve(f);  // first (cold) frame outside the timing
     for (auto _ : st) {
-        setFrame(jp, ++k, rc, f);
+        setFrame(jp, ++k, rc, f, offset);
         const FrameResult& r = opt.solve(f);
         iters += r.iterations;
         newton += r.newtonIterations;
@@ -113,12 +118,15 @@ void BM_WarmIpoptPolished(benchmark::State& st) {
 // The defaults: active-set fast path first, Ipopt (warm) + polish when it does not verify.
 void BM_Default(benchmark::State& st) { runFrames(st, SolverOptions()); }
 
-BENCHMARK(BM_ColdIpopt)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ColdPolished)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WarmIpopt)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WarmIpoptAdaptiveMu)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WarmIpoptPolished)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Default)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdIpopt)->Args({1, 8})->Args({10, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdPolished)->Args({1, 8})->Args({10, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpopt)->Args({1, 8})->Args({10, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpoptAdaptiveMu)->Args({1, 8})->Args({10, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpoptPolished)->Args({1, 8})->Args({10, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Default)->Args({1, 8})->Args({10, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdIpopt)->Args({10, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WarmIpopt)->Args({10, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Default)->Args({10, 0})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
