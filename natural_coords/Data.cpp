@@ -36,6 +36,8 @@ Data::Data(const Model& model) {
     activation = VecX::Zero(nm);
     residualCapacity = VecX::Ones(nm);
     tension = VecX::Zero(nm);
+    tensionRate = VecX::Zero(nm);
+    tensionStiffness = VecX::Zero(nm);
     muscleState.resize(nm);
     Mqdd = VecX::Zero(n);
     jointReactions.resize(model.joints().size());
@@ -46,6 +48,7 @@ Data::Data(const Model& model) {
         rkK[k] = VecX::Zero(n);
         rkKd[k] = VecX::Zero(n);
     }
+    minNormQ = VecX::Zero(n);
     wm1 = VecX::Zero(m);
     wm2 = VecX::Zero(m);
     std::size_t maxPath = 0;

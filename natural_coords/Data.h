@@ -63,6 +63,8 @@ public:
     VecX activation;              ///< per muscle, as used by the last computeForces
     VecX residualCapacity;        ///< RC per muscle (Eq. 21-22), 1 unless the caller sets it
     VecX tension;                 ///< F per muscle [N]
+    VecX tensionRate;             ///< dF/dL' per muscle [N s/m] (>= 0; the muscle's damping)
+    VecX tensionStiffness;        ///< dF/dL per muscle [N/m]
     std::vector<MuscleForceState> muscleState;
 
     // ---- inverse dynamics (InverseDynamics.h) ----
@@ -76,6 +78,10 @@ public:
 
     // ---- workspace (no allocation in loops) ----
     SystemMatrix A;  ///< D + c Phi_q^T Phi_q, sparse LDL^T
+    /// A holds eps I + Phi_q^T Phi_q factorised at (minNormT, minNormQ) (see prepareMinimumNorm).
+    bool minNormValid = false;
+    double minNormT = 0;
+    VecX minNormQ;
     VecX wn1, wn2, wn3, wn4, wn5;     ///< n-sized scratch
     VecX wm1, wm2;                    ///< m-sized scratch
     VecX rkQ, rkQd, rkK[4], rkKd[4];  ///< RK4 stages

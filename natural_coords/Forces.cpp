@@ -91,6 +91,17 @@ void computeForces(const Model& model, Data& D) {
         D.activation[mi] = mu.activation.value(D.t);
         D.tension[mi] = HillMuscle::calcTension(s, D.activation[mi], D.residualCapacity[mi]);
         D.g += D.tension[mi] * row.transpose();
+        // Derivatives for implicit integrators: F = F0 [fPE(l~) + a RC fL(l~) fV(v~)].
+        const fsim::MuscleParameters& P = mu.physics.getParameters();
+        const fsim::HillCurves& C = mu.physics.getCurves();
+        const double aRC = D.activation[mi] * D.residualCapacity[mi];
+        D.tensionRate[mi] = aRC * P.maxIsometricForce * s.activeForceLength *
+                            C.forceVelocityDerivative(s.normFiberVelocity) /
+                            (P.maxContractionVelocity * P.optimalFiberLength);
+        D.tensionStiffness[mi] = P.maxIsometricForce *
+                                 (C.passiveForceLengthDerivative(s.normFiberLength) +
+                                  aRC * C.activeForceLengthDerivative(s.normFiberLength) * s.forceVelocity) /
+                                 P.optimalFiberLength;
     }
 }
 

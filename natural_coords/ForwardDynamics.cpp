@@ -16,8 +16,7 @@ namespace {
 /// A x_{k+1} = Mx* - Phi_q^T (mu_k - ca sign rhs), mu_{k+1} = mu_k + ca (Phi_q x_{k+1} - sign rhs).
 void projectOnto(Data& D, const VecX& Mxstar, const VecX& rhs, double sign, double ca, VecX& x) {
     D.wm2.setZero();  // mu
-    const double scale = 1.0 + rhs.lpNorm<Eigen::Infinity>() + Mxstar.lpNorm<Eigen::Infinity>();
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 8; ++k) {
         D.wm1 = D.wm2 - (ca * sign) * rhs;
         applyJacobianTranspose(D, D.wm1, D.wn1);
         D.wn1 = Mxstar - D.wn1;
@@ -25,7 +24,20 @@ void projectOnto(Data& D, const VecX& Mxstar, const VecX& rhs, double sign, doub
         applyJacobian(D, x, D.wm1);
         D.wm1 -= sign * rhs;
         D.wm2 += ca * D.wm1;
-        if (D.wm1.lpNorm<Eigen::Infinity>() <= 1e-15 * scale) break;
+        if (D.wm1.lpNorm<Eigen::Infinity>() <= 1e-14 * (1.0 + x.lpNorm<Eigen::Infinity>())) break;
+    }
+}
+
+/// Muscle part of the Newton tangent of f = c [M q'' + ... - g]: g_m = F(L, L') G with
+/// L' = -G . q', q' = 2/h q - qhat', so -c dg_m/dq ~ (h/2 dF/dL' + h^2/4 dF/dL) G G^T (the
+/// change of G with q is left out). Only the positive (stabilising) part of dF/dL is used so
+/// that A stays positive definite.
+void addMuscleTangent(Data& D, double h) {
+    for (int mi = 0; mi < D.nm; ++mi) {
+        const double w = 0.5 * h * std::max(0.0, D.tensionRate[mi]) + 0.25 * h * h * std::max(0.0, D.tensionStiffness[mi]);
+        if (w <= 0) continue;
+        D.wn4 = D.unitTension.row(mi).transpose();  // preallocated: no temporary
+        D.A.addRankOne(mi, D.wn4, w);
     }
 }
 
@@ -44,6 +56,7 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
     applyJacobian(D, D.qd, D.wm1);
     D.wm2 = D.gamma - 2.0 * opt.alpha * (D.wm1 + D.phit) - opt.beta * opt.beta * D.phi;
     const double a = opt.penalty > 0 ? opt.penalty : 1e6 * maxMassDiagonal(model);
+    D.minNormValid = false;
     D.A.assemble(D.jac, a, true, 0.0);
     D.A.factorize();
     const double scale = 1.0 + D.wm2.lpNorm<Eigen::Infinity>();
@@ -91,7 +104,7 @@ int stepAugmentedLagrangian(const Model& model, Data& D, double h, const Augment
     D.q += h * D.qd + (0.5 * h * h) * D.qdd;  // predictor
     D.t += h;
     int it = 0;
-    double dq = INFINITY;
+    double dq = INFINITY, dqPrev = INFINITY;
     for (; it < opt.maxIterations; ++it) {
         D.qd = (2.0 / h) * D.q - D.qhatd;
         D.qdd = (4.0 / (h * h)) * D.q - D.qhatdd;
@@ -103,11 +116,23 @@ int stepAugmentedLagrangian(const Model& model, Data& D, double h, const Augment
         D.wm1 = alpha * D.phi + D.lambda;
         applyJacobianTranspose(D, D.wm1, D.wn2);
         D.wn1 = c * (D.wn1 + D.wn2 - D.g);
-        D.A.assemble(D.jac, c * alpha, true, 0.0);
-        D.A.factorize();
+        // Modified Newton: one factorisation per step, refreshed only if convergence is slow.
+        if (it == 0 || dq > 0.25 * dqPrev) {
+            D.minNormValid = false;
+            D.A.assemble(D.jac, c * alpha, true, 0.0);
+            addMuscleTangent(D, h);
+            D.A.factorize();
+        }
         D.A.solve(D.wn1, D.wn2);
         D.q -= D.wn2;
+        dqPrev = it == 0 ? INFINITY : dq;
         dq = D.wn2.lpNorm<Eigen::Infinity>();
+        if (!std::isfinite(dq) || (it >= 3 && dq > 10.0 * dqPrev)) {
+            std::ostringstream s;
+            s << "natural_coords: augmented-Lagrangian Newton iteration diverged at t = " << D.t << " s (|dq|_inf = " << dq
+              << "); reduce the step h = " << h << " s";
+            throw std::runtime_error(s.str());
+        }
         if (dq <= opt.tolerance * (1.0 + D.q.lpNorm<Eigen::Infinity>())) break;
     }
     if (it == opt.maxIterations) {

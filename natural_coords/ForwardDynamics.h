@@ -16,7 +16,12 @@
 ///   q'_{n+1} = 2/h q_{n+1} - qhat',   qhat'  = 2/h q_n + q'_n,
 ///   q''_{n+1} = 4/h^2 q_{n+1} - qhat'', qhat'' = 4/h^2 q_n + 4/h q'_n + q''_n,
 /// Newton iterations on f(q) = h^2/4 [M q'' + Phi_q^T (alpha Phi + lambda) - g] = 0 with the
-/// approximate tangent A = M + h^2/4 alpha Phi_q^T Phi_q and lambda_{i+1} = lambda_i + alpha Phi,
+/// approximate tangent A = M + h^2/4 alpha Phi_q^T Phi_q + sum over muscles of
+/// (h/2 dF/dL' + h^2/4 max(0, dF/dL)) G G^T (G: unit-tension generalised force; the muscles'
+/// damping dF/dL' ~ 5 F0 / (v_max l_opt) makes the iteration diverge for h > ~2 ms without it),
+/// factorised once per step at the
+/// predictor and refreshed only when an iteration contracts by less than 4 (modified Newton),
+/// and lambda_{i+1} = lambda_i + alpha Phi,
 /// then projections of the velocities and accelerations, minimising the kinetic metric:
 ///   A q' = M q'* - h^2/4 alpha Phi_q^T Phi_t,   A q'' = M q''* + h^2/4 alpha Phi_q^T gamma.
 /// alpha = 4e4 * max diag(M) / h^2 by default (h^2/4 alpha = 1e4 max diag M).

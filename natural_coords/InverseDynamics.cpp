@@ -2,6 +2,7 @@
 
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Forces.h"
+#include "natural_coords/Kinematics.h"
 
 #include <Eigen/Geometry>
 
@@ -56,10 +57,7 @@ void inverseDynamics(const Model& model, Data& D) {
     multiplyMass(model, D.qdd, D.Mqdd);
     D.wn4 = D.g - D.Mqdd;  // r
     // y: (eps I + G) iterated to G y = r; lambda = Phi_q y.
-    D.A.assemble(D.jac, 1.0, false, 0.0);
-    const double eps = 1e-8 * (1.0 + D.A.maxConstraintDiagonal());
-    D.A.assemble(D.jac, 1.0, false, eps);
-    D.A.factorize();
+    prepareMinimumNorm(D);
     D.wn5.setZero();  // y
     D.lambda.setZero();
     const double scale = 1.0 + D.wn4.lpNorm<Eigen::Infinity>();

@@ -7,12 +7,25 @@
 
 namespace fsim::nc {
 
-int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x) {
-    // Factorise eps I + G, G = Phi_q^T Phi_q.
-    D.A.assemble(D.jac, 1.0, false, 0.0);
-    const double eps = 1e-8 * (1.0 + D.A.maxConstraintDiagonal());
+void prepareMinimumNorm(Data& D) {
+    if (D.minNormValid && D.minNormT == D.t && D.minNormQ == D.q) return;
+    // eps = 1e-8 (1 + max diag G), diag G_cc = sum_r (dPhi_r/dq_c)^2.
+    D.wn1.setZero();
+    for (int r = 0; r < D.m; ++r)
+        for (int k = 0; k < 2; ++k) {
+            const int b = D.rowBody[r][k];
+            if (b >= 0) D.wn1.segment<12>(12 * b) += D.jac.row(r).segment<12>(12 * k).transpose().cwiseAbs2();
+        }
+    const double eps = 1e-8 * (1.0 + D.wn1.maxCoeff());
     D.A.assemble(D.jac, 1.0, false, eps);
     D.A.factorize();
+    D.minNormValid = true;
+    D.minNormT = D.t;
+    D.minNormQ = D.q;
+}
+
+int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x) {
+    prepareMinimumNorm(D);
     // r = rhs - Phi_q x; x += (eps I + G)^{-1} Phi_q^T r, repeated until r stops shrinking.
     double prev = INFINITY;
     int k = 0;

@@ -44,8 +44,12 @@ void solveAccelerations(const Model& model, Data& data);
 /// The three in sequence at time t. Returns the position iterations.
 int solveKinematics(const Model& model, Data& data, double t, const KinematicsOptions& opt = {});
 
-/// x <- x + pinv(Phi_q) (rhs - Phi_q x) using data.A (assembled and factorised here from the
-/// current Jacobian). Internal building block, exposed for tests. Returns refinement steps.
+/// Assembles and factorises data.A = eps I + Phi_q^T Phi_q from the current Jacobian, unless it
+/// already holds that factorisation for the same (t, q): velocities, accelerations and inverse
+/// dynamics at one configuration share one factorisation. The Jacobian must be current
+/// (evaluateConstraints at data.t, data.q).
+void prepareMinimumNorm(Data& data);
+/// x <- x + pinv(Phi_q) (rhs - Phi_q x) (calls prepareMinimumNorm). Returns refinement steps.
 int minimumNormCorrection(Data& data, const VecX& rhs, VecX& x);
 
 /// |Phi|_inf and |Phi_q q' + Phi_t|_inf at the state in data (evaluates the constraints).

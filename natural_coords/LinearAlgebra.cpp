@@ -17,6 +17,16 @@ void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>
     std::vector<std::set<int>> lowerSet(nb_);
     for (const auto& rb : rowBody)
         if (rb[1] >= 0) lowerSet[rb[1]].insert(rb[0]);  // rb[0] < rb[1]
+    muscleBodies_.clear();
+    for (const Muscle& mu : model.muscles()) {
+        std::set<int> bodies;
+        for (const PathPoint& p : mu.path)
+            if (p.body >= 0) bodies.insert(p.body);
+        muscleBodies_.emplace_back(bodies.begin(), bodies.end());
+        for (int b1 : bodies)
+            for (int b2 : bodies)
+                if (b1 < b2) lowerSet[b2].insert(b1);
+    }
     lower_.assign(nb_, {});
     for (int b = 0; b < nb_; ++b) lower_[b].assign(lowerSet[b].begin(), lowerSet[b].end());
     offDiagOffset_.assign(rowBody.size(), -1);
@@ -97,6 +107,24 @@ void SystemMatrix::assemble(const JacobianRows& jac, double c, bool useMass, dou
                              (useMass ? mbar_[b][4 * (col / 3) + col / 3] : 0.0);
             maxConstraintDiag_ = std::max(maxConstraintDiag_, d);
         }
+}
+
+void SystemMatrix::addRankOne(int muscle, const Eigen::VectorXd& vec, double w) {
+    double* v = A_.valuePtr();
+    const int* outer = A_.outerIndexPtr();
+    const auto& bodies = muscleBodies_[muscle];
+    for (int b2 : bodies)
+        for (int b1 : bodies) {
+            if (b1 > b2) continue;
+            for (int col = 0; col < 12; ++col) {
+                const double gc = w * vec[12 * b2 + col];
+                if (gc == 0.0) continue;
+                double* colv = v + pos(b1, b2, 0, col);
+                const int rmax = b1 == b2 ? col : 11;
+                for (int r = 0; r <= rmax; ++r) colv[r] += vec[12 * b1 + r] * gc;
+            }
+        }
+    (void)outer;
 }
 
 void SystemMatrix::factorize() {

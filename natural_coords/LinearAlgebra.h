@@ -34,12 +34,16 @@ public:
 class SystemMatrix {
 public:
     SystemMatrix() = default;
-    /// Builds the pattern (upper triangle, column-major) for the model's constraint rows.
+        /// Builds the pattern (upper triangle, column-major) for the model's constraint rows and
+    /// for every pair of bodies that one muscle path touches (for addRankOne).
     void init(const Model& model, const std::vector<std::array<int, 2>>& rowBody);
 
     /// A = D + c sum_r g_r g_r^T with g_r the Jacobian rows `jac` (layout of Data.h);
     /// D = mass matrix if useMass, else diagShift * I. Also adds diagShift * I when useMass.
     void assemble(const JacobianRows& jac, double c, bool useMass, double diagShift);
+    /// A += w v v^T restricted to the blocks of muscle `muscle`'s bodies (v: an n-vector that is
+    /// zero outside them, e.g. a muscle's unitTension). Call after assemble, before factorize.
+    void addRankOne(int muscle, const Eigen::VectorXd& v, double w);
     /// Numeric factorisation; throws std::runtime_error if a pivot is not positive.
     void factorize();
     /// x = A^{-1} b (x must not alias b).
@@ -57,6 +61,7 @@ private:
     std::vector<int> offDiagOffset_;       // per row: 12 * rank of the smaller body among the larger's neighbours
     std::vector<std::array<double, 16>> mbar_;  // per body: Mbar (row-major 4x4)
     std::vector<std::array<int, 2>> rowBody_;
+    std::vector<std::vector<int>> muscleBodies_;  // per muscle: sorted distinct bodies
     double maxConstraintDiag_ = 0;
     int nb_ = 0;
 };
