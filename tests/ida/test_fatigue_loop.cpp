@@ -124,5 +124,37 @@ TEST(FatigueLoop, FatiguedMuscleSharesLessLoad) {
     EXPECT_GT(loop.states()[0].MA, 0.0);
 }
 
+TEST(FatigueLoop, SolverFailureStopsTheLoopAndIsReported) {
+    JointProblem jp;
+    jp.momentArm = {0.03};
+    jp.maxForce = {1000.0};
+    jp.passiveForce = {0.0};
+    jp.pcsa = {1000.0 / 0.6e6};
+    jp.eps = {0.5};
+    jp.torque = {12.0};
+    ProblemStructure s = jp.structure();
+    SolverOptions o;
+    o.maxIterations = 1;  // Ipopt cannot converge: every frame that needs it fails
+    StaticOptimizer opt(s, o);
+    FatigueLoop loop(opt, {jp.activation(0)}, {FatigueModel()});
+    int observed = 0;
+    const auto summary = loop.run(
+        0.0, 0.1, 50,
+        [&](int, double, const std::vector<double>& rc, FrameProblem& f) { jp.fill(rc, f); },
+        [&](int, double, const FrameResult& r, const std::vector<FatigueState>& st) {
+            ++observed;
+            EXPECT_EQ(r.status, FrameStatus::Failed);
+            EXPECT_EQ(st[0].MF, 0.0);  // a failed frame does not advance the fatigue state
+            return true;
+        });
+    EXPECT_EQ(observed, 1);
+    EXPECT_EQ(summary.framesRun, 1);
+    EXPECT_EQ(summary.failedFrames, 1);
+    EXPECT_EQ(summary.lastStatus, FrameStatus::Failed);
+    EXPECT_STREQ(summary.lastIpoptStatus, "Maximum_Iterations_Exceeded");
+    EXPECT_TRUE(std::isnan(summary.enduranceTime));
+    EXPECT_EQ(loop.states()[0].MR, 1.0);
+}
+
 }  // namespace
 }  // namespace fsim::ida
