@@ -9,3 +9,5 @@ fsim_add_test(NAME test_nc_four_bar LABEL natural_coords
   SOURCES test_four_bar.cpp LIBS fsim_natural_coords)
 fsim_add_test(NAME test_nc_double_pendulum LABEL natural_coords
   SOURCES test_double_pendulum.cpp LIBS fsim_natural_coords)
+fsim_add_test(NAME test_nc_kinematics LABEL natural_coords
+  SOURCES test_kinematics.cpp LIBS fsim_natural_coords)
