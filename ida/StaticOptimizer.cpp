@@ -259,6 +259,20 @@ struct StaticOptimizer::Impl {
         modeSet = true;
     }
 
+    /// Ipopt removes fixed variables (l == u) by default. If that leaves no more free variables
+    /// than equalities, Ipopt treats the problem as square: it solves A x = b for *a* feasible
+    /// point and ignores the cost ("Optimal Solution Found" after ~1 iteration). With redundant
+    /// rows (closed loops) that point is not the optimum. Keeping the fixed variables as
+    /// variables with relaxed bounds avoids the square mode; it is only used when needed.
+    void setFixedTreatment(bool keepAsVariables) {
+        if (fixedSet && keepFixed == keepAsVariables) return;
+        app->Options()->SetStringValue("fixed_variable_treatment",
+                                       keepAsVariables ? "relax_bounds" : "make_parameter");
+        keepFixed = keepAsVariables;
+        fixedSet = true;
+    }
+    bool keepFixed = false, fixedSet = false;
+
     Ipopt::SmartPtr<FrameTNLP> tnlp;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     ProblemStructure feasStructure;
@@ -404,6 +418,9 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
         T.setColdStart(I.haveX0 ? I.x0.data() : nullptr);
     }
     I.setMode(warm, options_);
+    int nFree = 0;
+    for (int i = 0; i < n; ++i) nFree += frame.lower[i] < frame.upper[i];
+    I.setFixedTreatment(nFree <= m && nFree < n);
     T.resetSolveRecord();
     R.warmStarted = warm;
     R.method = SolveMethod::Ipopt;
@@ -433,6 +450,14 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
                 std::copy(I.wx.begin(), I.wx.end(), R.x.begin());
                 std::copy(I.wLambda.begin(), I.wLambda.end(), R.equalityMultipliers.begin());
             }
+        }
+        // n <= m: Ipopt solved it as a square system, ignoring the cost (see setFixedTreatment).
+        // That is the optimum only if the feasible point is unique, which only the KKT test can
+        // tell here; an unverified answer is not reported as solved.
+        if (n <= m && R.method == SolveMethod::Ipopt) {
+            R.status = FrameStatus::Failed;
+            R.ipoptStatus = "Square_Problem_Unverified";
+            T.clearWarmIterate();
         }
         return finish();
     }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace fsim::ida {
 namespace {
@@ -95,6 +96,78 @@ TEST(Lever, ReactionPenaltyShiftsLoadToTheMuscleThatLoadsThePinLess) {
         pinPrev = pin;
         std::printf("[ info ] W %.0e: a1 %.6f a2 %.6f |R| %.3f N (%s)\n", W, r.x[3], r.x[4], pin,
                     toString(r.method));
+    }
+}
+
+}  // namespace
+}  // namespace fsim::ida
+
+namespace fsim::ida {
+namespace {
+
+TEST(Lever, RedundantEquationIsHandled) {
+    // The moment row listed twice (a redundant constraint, as closed loops produce in natural
+    // coordinates): A is rank deficient, the answer must not change.
+    Lever L;
+    QuadraticGroup pin{"pin reaction", {0, 1}, {}, 0};
+    ProblemStructure s(5, 4, {0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3},
+                       {0, 3, 4, 1, 3, 4, 2, 3, 4, 2, 3, 4}, {2, 2, 2, 3, 3}, {pin});
+    FrameProblem f = makeFrame(s);
+    FrameProblem g = makeFrame(L.structure());
+    for (double W : {0.0, 1e10}) {
+        L.fill(g, W);
+        for (int e = 0; e < 9; ++e) f.jacobianValues[e] = g.jacobianValues[e];
+        for (int e = 0; e < 3; ++e) f.jacobianValues[9 + e] = g.jacobianValues[6 + e];
+        f.rhs = {g.rhs[0], g.rhs[1], g.rhs[2], g.rhs[2]};
+        f.lower = g.lower;
+        f.upper = g.upper;
+        f.weights = g.weights;
+        f.groupWeights = g.groupWeights;
+        for (bool polish : {true, false}) {
+            SolverOptions o;
+            o.polish = polish;
+            o.activeSetFastPath = polish;
+            if (std::getenv("FSIM_IDA_PRINT")) o.printLevel = 5;
+            StaticOptimizer opt(s, o);
+            const FrameResult& r = opt.solve(f);
+            ASSERT_EQ(r.status, FrameStatus::Solved) << r.ipoptStatus << " W " << W;
+            const double a1 = L.referenceA1(W);
+            EXPECT_NEAR(r.x[3], a1, polish ? 1e-6 : 1e-4) << "W " << W << " polish " << polish;
+            // The fixed driver: exactly 0 when polished; Ipopt keeps it as a variable with
+            // relaxed bounds here (to avoid its square-problem mode), within 1e-7.
+            EXPECT_NEAR(r.x[2], 0.0, polish ? 0.0 : 1e-7);
+            std::printf("[ info ] redundant row, W %.0e, polish %d: a1 %.8f (ref %.8f), %s, %d it\n",
+                        W, int(polish), r.x[3], a1, toString(r.method), r.iterations);
+        }
+    }
+}
+
+TEST(Lever, SquareRedundantSystemNeedsTheKktTest) {
+    // n = m = 2 with the same row twice: Ipopt sees a square system and returns a feasible
+    // point without minimising. Polished, the answer is the optimum (equal sigma^3 split of
+    // two identical muscles); without the polish it cannot be trusted and is reported Failed.
+    ProblemStructure s(2, 2, {0, 0, 1, 1}, {0, 1, 0, 1}, {3, 3});
+    FrameProblem f = makeFrame(s);
+    f.jacobianValues = {30, 30, 30, 30};
+    f.rhs = {12, 12};
+    f.lower = {0, 0};
+    f.upper = {1, 1};
+    f.weights = {1, 1};
+    for (bool polish : {true, false}) {
+        SolverOptions o;
+        o.polish = polish;
+        o.activeSetFastPath = polish;
+        StaticOptimizer opt(s, o);
+        const FrameResult& r = opt.solve(f);
+        if (polish) {
+            ASSERT_EQ(r.status, FrameStatus::Solved) << r.ipoptStatus;
+            EXPECT_EQ(r.method, SolveMethod::IpoptPolished);
+            EXPECT_NEAR(r.x[0], 0.2, 1e-9);
+            EXPECT_NEAR(r.x[1], 0.2, 1e-9);
+        } else {
+            EXPECT_EQ(r.status, FrameStatus::Failed);
+            EXPECT_STREQ(r.ipoptStatus, "Square_Problem_Unverified");
+        }
     }
 }
 
