@@ -5,6 +5,7 @@
 #include "TestModels.h"
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Data.h"
+#include "natural_coords/Forces.h"
 #include "natural_coords/InverseDynamics.h"
 #include "natural_coords/Kinematics.h"
 
@@ -79,4 +80,33 @@ TEST(NcKinematics, RedundantMultipliersAreMinimumNorm) {
     const VecX lambda = cod.solve(rhs);
     EXPECT_LT((lambda - d.lambda).norm(), 1e-9 * (1 + lambda.norm())) << (lambda - d.lambda).norm();
     EXPECT_LT((JT * d.lambda - rhs).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+// Power balance on the driven spatial chain (universal theta1, theta2 and revolute): the
+// drivers are the only non-conservative actions, so sum_d tau_d theta_d' = d(T + V)/dt. This
+// checks the sign and axis conventions of every driver kind (tau = -lambda). dE/dt by central
+// differences of E(t) at assembled states, step 1e-4 s: error ~1e-8 * E''' + 1e-12/1e-4;
+// tolerance 1e-6 W on powers of O(1) W. Times avoid the spline knots, where E'' jumps and the
+// central difference loses an order (error ~h * jump = 3e-5 W measured at a knot).
+TEST(NcKinematics, DriverPowerEqualsEnergyRate) {
+    const Model model = drivenChain();
+    Data d(model), e(model);
+    auto energy = [&](double t) {
+        e.q = d.q;
+        e.qd = d.qd;
+        solveKinematics(model, e, t);
+        return kineticEnergy(model, e) + potentialEnergy(model, e);
+    };
+    double maxPower = 0;
+    for (double t : {0.1, 0.55, 0.9, 1.4}) {  // not at a spline knot (0.5, 1.0): E'' jumps there
+        solveKinematics(model, d, t);
+        inverseDynamics(model, d);
+        const double power = d.driverEfforts[0].torque * th1.derivative(t) +
+                             d.driverEfforts[1].torque * th2.derivative(t) + d.driverEfforts[2].torque * th3.derivative(t);
+        const double h = 1e-4;
+        const double dEdt = (energy(t + h) - energy(t - h)) / (2 * h);
+        EXPECT_NEAR(power, dEdt, 1e-6) << t;
+        maxPower = std::max(maxPower, std::abs(power));
+    }
+    EXPECT_GT(maxPower, 0.1);
 }

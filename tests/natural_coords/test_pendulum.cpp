@@ -179,3 +179,37 @@ TEST(NcInverseDynamics, MuscleChangesDriverTorqueByTensionTimesMomentArm) {
         EXPECT_GT(std::abs(d1.tension[0] * dLdth), 0.5);
     }
 }
+
+// Point forces in ground axes and in body axes (a follower force): the driver must cancel their
+// moment about the pivot, tau_with - tau_without = -(r_P x F)_z, with F rotated by the body for
+// body axes. Exact to round-off (tolerance 1e-10 N*m).
+TEST(NcInverseDynamics, PointForcesInGroundAndBodyAxes) {
+    auto build = [](int which) {
+        Model model = test::pendulum(1.0, 0.5, test::boxInertia(1.0, 0.1, 0.1, 0.1), 0.0);
+        model.addDriver("pivot", 0, TimeFunction::sinusoid(0.3, 0.6, 0.4, 0.0));
+        if (which > 0)
+            model.addPointForce("F", "bob", {0.4, 0.05, 0},
+                                {TimeFunction::constant(3.0), TimeFunction::sinusoid(1.0, 2.0, 1.0, 0.0), TimeFunction::constant(0.5)},
+                                which == 2);
+        return model;
+    };
+    const Model m0 = build(0), mg = build(1), mb = build(2);
+    Data d0(m0), dg(mg), db(mb);
+    for (double t : {0.2, 0.7, 1.1}) {
+        for (auto* p : {&d0, &dg, &db}) {
+            const Model& m = p == &d0 ? m0 : p == &dg ? mg : mb;
+            solveKinematics(m, *p, t);
+            inverseDynamics(m, *p);
+        }
+        const Eigen::Vector3d Fl(3.0, 1.0 + 2.0 * std::sin(2 * M_PI * t), 0.5);
+        Eigen::Matrix3d R;
+        R.col(0) = d0.q.segment<3>(3);
+        R.col(1) = d0.q.segment<3>(6);
+        R.col(2) = d0.q.segment<3>(9);
+        const Eigen::Vector3d rP = R * Eigen::Vector3d(0.4, 0.05, 0);
+        EXPECT_NEAR(dg.driverEfforts[0].torque - d0.driverEfforts[0].torque, -rP.cross(Fl).z(), 1e-10) << t;
+        EXPECT_NEAR(db.driverEfforts[0].torque - d0.driverEfforts[0].torque, -rP.cross(R * Fl).z(), 1e-10) << t;
+        // The reaction force takes the rest: F_reaction changes by -F.
+        EXPECT_LT((dg.jointReactions[0].force - d0.jointReactions[0].force + Fl).norm(), 1e-10);
+    }
+}
