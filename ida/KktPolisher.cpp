@@ -9,7 +9,12 @@ namespace fsim::ida {
 
 namespace {
 constexpr double kRegularization = 1e-12;
+// max(m, |v|) that propagates NaN (std::max would drop it).
+inline double maxAbs(double m, double v) {
+    const double a = std::fabs(v);
+    return (a <= m) ? m : a;
 }
+}  // namespace
 
 KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp)
     : s_(s),
@@ -92,10 +97,10 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         double gmax = 0, smax = 0, pmax = 0;
         for (int i = 0; i < n_; ++i) {
             if (active[i] != 0) continue;
-            gmax = std::max(gmax, std::fabs(g_[i]));
-            smax = std::max(smax, std::fabs(g_[i] + atl_[i]));
+            gmax = maxAbs(gmax, g_[i]);
+            smax = maxAbs(smax, g_[i] + atl_[i]);
         }
-        for (int j = 0; j < m_; ++j) pmax = std::max(pmax, std::fabs(r_[j]));
+        for (int j = 0; j < m_; ++j) pmax = maxAbs(pmax, r_[j]);
         if (!std::isfinite(smax) || !std::isfinite(pmax)) return NewtonResult::Failed;
         if (it > 0 && pmax > 0.01 * st.constraintTolerance) return NewtonResult::PrimalInfeasible;
         if (smax <= st.stationarityTolerance * std::max(1.0, gmax) &&
@@ -200,8 +205,8 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
             continue;
         }
         double pmax = 0;
-        for (int j = 0; j < m_; ++j) pmax = std::max(pmax, std::fabs(r_[j]));
-        if (pmax > st.constraintTolerance) return out;
+        for (int j = 0; j < m_; ++j) pmax = maxAbs(pmax, r_[j]);
+        if (!(pmax <= st.constraintTolerance)) return out;
         for (int i = 0; i < n_; ++i) {
             const double z = g_[i] + atl_[i];
             zL[i] = active[i] < 0 ? std::max(z, 0.0) : 0.0;

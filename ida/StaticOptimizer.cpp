@@ -345,6 +345,19 @@ void checkSizes(const ProblemStructure& s, const FrameProblem& f) {
         bad("weights", f.weights.size(), s.numVariables());
     if (f.groupWeights.size() != static_cast<std::size_t>(s.numGroups()))
         bad("groupWeights", f.groupWeights.size(), s.numGroups());
+    // A negative weight would make the cost non-convex: a contract violation, not a frame
+    // outcome.
+    auto badWeight = [](const char* what, std::size_t i, double w) {
+        std::ostringstream os;
+        os << "fsim::ida::StaticOptimizer::solve: FrameProblem::" << what << "[" << i
+           << "] = " << w << " must be a finite number >= 0";
+        throw std::invalid_argument(os.str());
+    };
+    for (std::size_t i = 0; i < f.weights.size(); ++i)
+        if (!(f.weights[i] >= 0) || !std::isfinite(f.weights[i])) badWeight("weights", i, f.weights[i]);
+    for (std::size_t g = 0; g < f.groupWeights.size(); ++g)
+        if (!(f.groupWeights[g] >= 0) || !std::isfinite(f.groupWeights[g]))
+            badWeight("groupWeights", g, f.groupWeights[g]);
 }
 
 Ipopt::ApplicationReturnStatus runIpopt(Ipopt::IpoptApplication& app,
@@ -368,6 +381,13 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     FrameResult& R = result_;
     const int n = structure_.numVariables(), m = structure_.numEqualities();
 
+    // Non-finite data (a NaN from the formulation) is a failed frame, reported, not solved.
+    bool finite = true;
+    for (double v : frame.jacobianValues) finite = finite && std::isfinite(v);
+    for (double v : frame.rhs) finite = finite && std::isfinite(v);
+    for (int i = 0; i < n; ++i)
+        finite = finite && !std::isnan(frame.lower[i]) && !std::isnan(frame.upper[i]) &&
+                 frame.lower[i] != kInf && frame.upper[i] != -kInf;
     // Bounds must be ordered; a crossed bound is an infeasible frame, not an Ipopt error.
     bool crossed = false;
     for (int i = 0; i < n; ++i)
@@ -389,6 +409,19 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
         return R;
     };
     const KktPolisher::Settings ps{options_.constraintTolerance, options_.tolerance, 30, 8};
+
+    if (!finite) {
+        T.clearWarmIterate();
+        I.haveActive = false;
+        R.status = FrameStatus::Failed;
+        R.method = SolveMethod::Ipopt;
+        R.ipoptStatus = "Invalid_Number_In_Frame";
+        R.warmStarted = false;
+        std::fill(R.x.begin(), R.x.end(), std::numeric_limits<double>::quiet_NaN());
+        std::fill(R.equalityMultipliers.begin(), R.equalityMultipliers.end(),
+                  std::numeric_limits<double>::quiet_NaN());
+        return finish();
+    }
 
     // 1. Fast path: the previous frame's active set, Newton, KKT test. No Ipopt call.
     if (!crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive) {

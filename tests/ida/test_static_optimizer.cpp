@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace fsim::ida {
 namespace {
@@ -205,6 +206,26 @@ TEST(StaticOptimizer, CrossedBoundsAreInfeasibleNotAnError) {
     EXPECT_STREQ(r.ipoptStatus, "Crossed_Bounds");
 }
 
+TEST(StaticOptimizer, NonFiniteDataIsAFailedFrameNotAnException) {
+    OneMuscle M;
+    JointProblem jp = M.problem(12.0, 0.5);
+    ProblemStructure s = jp.structure();
+    StaticOptimizer opt(s);
+    FrameProblem f = makeFrame(s);
+    jp.fill(f);
+    ASSERT_EQ(opt.solve(f).status, FrameStatus::Solved);
+    f.rhs[0] = std::nan("");
+    FrameResult r;
+    EXPECT_NO_THROW(r = opt.solve(f));
+    EXPECT_EQ(r.status, FrameStatus::Failed) << r.ipoptStatus;
+    EXPECT_STREQ(r.ipoptStatus, "Invalid_Number_In_Frame");
+    jp.fill(f);
+    f.jacobianValues[1] = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(opt.solve(f).status, FrameStatus::Failed);
+    jp.fill(f);  // and the optimizer recovers on the next good frame
+    EXPECT_EQ(opt.solve(f).status, FrameStatus::Solved);
+}
+
 TEST(StaticOptimizer, OtherFailuresAreReportedWithIpoptStatus) {
     OneMuscle M;
     JointProblem jp = M.problem(12.0, 0.5);
@@ -265,6 +286,9 @@ TEST(ProblemStructure, RejectsInvalidInput) {
     FrameProblem f = makeFrame(s);
     f.rhs.clear();
     EXPECT_THROW(opt.solve(f), std::invalid_argument);  // programming error: wrong sizes
+    f = makeFrame(s);
+    f.weights[1] = -1.0;
+    EXPECT_THROW(opt.solve(f), std::invalid_argument);  // non-convex cost
 }
 
 }  // namespace
