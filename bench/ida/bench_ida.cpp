@@ -128,6 +128,91 @@ BENCHMARK(BM_ColdIpopt)->Args({10, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WarmIpopt)->Args({10, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Default)->Args({10, 0})->Unit(benchmark::kMicrosecond);
 
+// A problem shaped like a natural-coordinate IDA of three bodies: 36 EoM rows, 33 free
+// reaction multipliers (no cost), 3 driver multipliers |lambda*| <= 1e-3, 10 muscles with
+// sum sigma^3. Phi_q^T is a random banded matrix with a dominant diagonal (full rank); the
+// muscles' columns are random sparse; b = A x* for a feasible x* that drifts slowly.
+struct NaturalLike {
+    int nc = 36, nm = 10, m = 36;
+    std::vector<int> rows, cols;
+    std::vector<double> vals, xStar;
+    NaturalLike() {
+        unsigned seed = 12345;
+        auto rnd = [&seed]() {  // LCG in [-1, 1): deterministic, no <random> state to carry
+            seed = seed * 1664525u + 1013904223u;
+            return (seed >> 8) * (2.0 / 16777216.0) - 1.0;
+        };
+        for (int c = 0; c < nc; ++c)
+            for (int r = std::max(0, c - 2); r <= std::min(m - 1, c + 2); ++r) {
+                rows.push_back(r);
+                cols.push_back(c);
+                vals.push_back(r == c ? 4.0 + rnd() : rnd());
+            }
+        for (int k = 0; k < nm; ++k)
+            for (int r = (5 * k) % m, e = 0; e < 4; ++e, r = (r + 7) % m) {
+                rows.push_back(r);
+                cols.push_back(nc + k);
+                vals.push_back(30.0 * rnd());
+            }
+        xStar.assign(nc + nm, 0.0);
+        for (int c = 0; c < nc; ++c) xStar[c] = (c < 3) ? 0.0 : 50.0 * rnd();
+        for (int k = 0; k < nm; ++k) xStar[nc + k] = 0.3 + 0.1 * rnd();
+    }
+    ProblemStructure structure() const {
+        return ProblemStructure(nc + nm, m, rows, cols, std::vector<double>(nc + nm, 3.0));
+    }
+    void fill(int k, FrameProblem& f) const {
+        for (std::size_t e = 0; e < vals.size(); ++e) f.jacobianValues[e] = vals[e];
+        std::fill(f.rhs.begin(), f.rhs.end(), 0.0);
+        const double drift = 1.0 + 0.2 * std::sin(0.02 * k);
+        for (std::size_t e = 0; e < vals.size(); ++e) {
+            const double xe = cols[e] >= nc ? xStar[cols[e]] * drift : xStar[cols[e]];
+            f.rhs[rows[e]] += vals[e] * xe;
+        }
+        for (int c = 0; c < nc; ++c) {
+            f.lower[c] = c < 3 ? -1e-3 : -kInf;
+            f.upper[c] = c < 3 ? 1e-3 : kInf;
+            f.weights[c] = 0.0;
+        }
+        for (int j = 0; j < nm; ++j) {
+            f.lower[nc + j] = 0.0;
+            f.upper[nc + j] = 1.0;
+            f.weights[nc + j] = std::pow(1e5 * (1.0 + 0.1 * j), 3);
+        }
+    }
+};
+
+void runNaturalLike(benchmark::State& st, SolverOptions o) {
+    NaturalLike P;
+    ProblemStructure s = P.structure();
+    StaticOptimizer opt(s, o);
+    FrameProblem f = makeFrame(s);
+    int k = 0;
+    long iters = 0, newton = 0, frames = 0, failures = 0, fast = 0;
+    P.fill(k, f);
+    opt.solve(f);
+    for (auto _ : st) {
+        P.fill(++k, f);
+        const FrameResult& r = opt.solve(f);
+        iters += r.iterations;
+        newton += r.newtonIterations;
+        failures += r.status != FrameStatus::Solved;
+        fast += r.method == SolveMethod::ActiveSet;
+        ++frames;
+        benchmark::DoNotOptimize(r.x.data());
+    }
+    st.counters["ipopt_iters"] = double(iters) / double(frames);
+    st.counters["newton"] = double(newton) / double(frames);
+    st.counters["fast_frac"] = double(fast) / double(frames);
+    st.counters["failures"] = double(failures);
+}
+void BM_NaturalLikeColdIpopt(benchmark::State& st) { runNaturalLike(st, ipoptOnly(false)); }
+void BM_NaturalLikeWarmIpopt(benchmark::State& st) { runNaturalLike(st, ipoptOnly(true)); }
+void BM_NaturalLikeDefault(benchmark::State& st) { runNaturalLike(st, SolverOptions()); }
+BENCHMARK(BM_NaturalLikeColdIpopt)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NaturalLikeWarmIpopt)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NaturalLikeDefault)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
