@@ -12,19 +12,28 @@
 namespace fsim::nc {
 
 namespace {
-/// x <- argmin 1/2 x^T M x - x^T Mx* s.t. Phi_q x = sign * rhs (A = M + ca Phi_q^T Phi_q factorised):
-/// A x_{k+1} = Mx* - Phi_q^T (mu_k - ca sign rhs), mu_{k+1} = mu_k + ca (Phi_q x_{k+1} - sign rhs).
-void projectOnto(Data& D, const VecX& Mxstar, const VecX& rhs, double sign, double ca, VecX& x) {
+/// x <- argmin 1/2 (x - x*)^T M (x - x*) s.t. Phi_q x = sign * rhs, starting from x = x*, with
+/// A = M + ca Phi_q^T Phi_q factorised. Augmented-Lagrangian iterations in residual form (so
+/// round-off of the solve is corrected too):
+///   A dx = M (x* - x) - Phi_q^T (mu + ca (Phi_q x - sign rhs)),  x += dx,
+///   mu += ca (Phi_q x - sign rhs).
+/// The first iteration is the classic single penalty projection.
+void projectOnto(const Model& model, Data& D, const VecX& Mxstar, const VecX& rhs, double sign, double ca, VecX& x) {
     D.wm2.setZero();  // mu
     for (int k = 0; k < 8; ++k) {
-        D.wm1 = D.wm2 - (ca * sign) * rhs;
+        applyJacobian(D, x, D.wm1);
+        D.wm1 -= sign * rhs;
+        D.wm1 = D.wm2 + ca * D.wm1;
         applyJacobianTranspose(D, D.wm1, D.wn1);
-        D.wn1 = Mxstar - D.wn1;
-        D.A.solve(D.wn1, x);
+        multiplyMass(model, x, D.wn2);
+        D.wn1 = Mxstar - D.wn2 - D.wn1;
+        D.A.solve(D.wn1, D.wn2);
+        x += D.wn2;
         applyJacobian(D, x, D.wm1);
         D.wm1 -= sign * rhs;
         D.wm2 += ca * D.wm1;
-        if (D.wm1.lpNorm<Eigen::Infinity>() <= 1e-14 * (1.0 + x.lpNorm<Eigen::Infinity>())) break;
+        const double xs = 1.0 + x.lpNorm<Eigen::Infinity>();
+        if (D.wm1.lpNorm<Eigen::Infinity>() <= 1e-14 * xs && D.wn2.lpNorm<Eigen::Infinity>() <= 1e-12 * xs) break;
     }
 }
 
@@ -60,17 +69,25 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
     D.A.assemble(D.jac, a, true, 0.0);
     D.A.factorize();
     const double scale = 1.0 + D.wm2.lpNorm<Eigen::Infinity>();
-    // Warm start from data.lambda: rhs = g - Phi_q^T lambda + a Phi_q^T gamma_B.
+    // Residual form, warm-started from data.qdd and data.lambda:
+    //   A dq'' = g - M q'' - Phi_q^T (lambda + a r_c),  r_c = Phi_q q'' - gamma_B,
+    //   q'' += dq'',  lambda += a r_c(new).
     int it = 0;
     for (; it < opt.maxIterations; ++it) {
-        D.wm1 = a * D.wm2 - D.lambda;
+        applyJacobian(D, D.qdd, D.wm1);
+        D.wm1 -= D.wm2;
+        D.wm1 = D.lambda + a * D.wm1;
         applyJacobianTranspose(D, D.wm1, D.wn1);
-        D.wn1 += D.g;
-        D.A.solve(D.wn1, D.qdd);
+        multiplyMass(model, D.qdd, D.wn2);
+        D.wn1 = D.g - D.wn2 - D.wn1;
+        D.A.solve(D.wn1, D.wn2);
+        D.qdd += D.wn2;
         applyJacobian(D, D.qdd, D.wm1);
         D.wm1 -= D.wm2;  // constraint residual
         D.lambda += a * D.wm1;
-        if (D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale) break;
+        if (D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale &&
+            D.wn2.lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + D.qdd.lpNorm<Eigen::Infinity>()))
+            break;
     }
     D.iterations = it + 1;
 }
@@ -152,10 +169,10 @@ int stepAugmentedLagrangian(const Model& model, Data& D, double h, const Augment
     // augmented-Lagrangian iterations on the factorised A (the first one is the classic
     // single penalty projection; the rest remove its O(M / (c alpha)) residual).
     multiplyMass(model, D.qd, D.wn3);  // M v*
-    projectOnto(D, D.wn3, D.phit, -1.0, c * alpha, D.qd);
+    projectOnto(model, D, D.wn3, D.phit, -1.0, c * alpha, D.qd);
     evaluateConstraints(model, D);  // gamma with the projected velocities
     multiplyMass(model, D.qdd, D.wn3);  // M a*
-    projectOnto(D, D.wn3, D.gamma, 1.0, c * alpha, D.qdd);
+    projectOnto(model, D, D.wn3, D.gamma, 1.0, c * alpha, D.qdd);
     D.iterations = it + 1;
     return it + 1;
 }

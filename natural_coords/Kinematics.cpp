@@ -79,6 +79,12 @@ void solveAccelerations(const Model& model, Data& D) {
     minimumNormCorrection(D, D.wm2, D.qdd);
 }
 
+void predictState(Data& D, double tNew) {
+    const double dt = tNew - D.t;
+    D.q += dt * D.qd + (0.5 * dt * dt) * D.qdd;
+    D.qd += dt * D.qdd;
+}
+
 int solveKinematics(const Model& model, Data& D, double t, const KinematicsOptions& opt) {
     const int it = assemblePositions(model, D, t, opt);
     solveVelocities(model, D);

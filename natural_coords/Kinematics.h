@@ -41,6 +41,10 @@ int assemblePositions(const Model& model, Data& data, double t, const Kinematics
 void solveVelocities(const Model& model, Data& data);
 /// data.qdd <- the minimum-norm correction of data.qdd satisfying Phi_q q'' = gamma.
 void solveAccelerations(const Model& model, Data& data);
+/// Second-order Taylor prediction of the state at tNew from the state in data (data.t, q, q',
+/// q''): q += dt q' + dt^2/2 q'', q' += dt q''. A good Newton-Raphson guess for the next frame
+/// of a frame loop (typically one iteration fewer). Does not change data.t.
+void predictState(Data& data, double tNew);
 /// The three in sequence at time t. Returns the position iterations.
 int solveKinematics(const Model& model, Data& data, double t, const KinematicsOptions& opt = {});
 

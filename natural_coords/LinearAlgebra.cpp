@@ -9,14 +9,23 @@
 
 namespace fsim::nc {
 
+int SystemMatrix::blockIndex(int bi, int bj) const {
+    if (bi == bj) return diag_[bj];
+    const auto& rows = colRows_[bj];
+    const auto it = std::lower_bound(rows.begin(), rows.end(), bi);
+    if (it == rows.end() || *it != bi) return -1;
+    return colBlocks_[bj][static_cast<std::size_t>(it - rows.begin())];
+}
+
 void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>>& rowBody) {
     nb_ = model.numBodies();
     rowBody_ = rowBody;
     mbar_.clear();
     for (const Body& b : model.bodies()) mbar_.push_back(b.mbar);
-    std::vector<std::set<int>> lowerSet(nb_);
+    // Lower pattern of A by block columns: rows i > j coupled to j.
+    std::vector<std::set<int>> pattern(nb_);
     for (const auto& rb : rowBody)
-        if (rb[1] >= 0) lowerSet[rb[1]].insert(rb[0]);  // rb[0] < rb[1]
+        if (rb[1] >= 0) pattern[rb[0]].insert(rb[1]);  // rb[0] < rb[1]
     muscleBodies_.clear();
     for (const Muscle& mu : model.muscles()) {
         std::set<int> bodies;
@@ -25,114 +34,111 @@ void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>
         muscleBodies_.emplace_back(bodies.begin(), bodies.end());
         for (int b1 : bodies)
             for (int b2 : bodies)
-                if (b1 < b2) lowerSet[b2].insert(b1);
+                if (b1 < b2) pattern[b1].insert(b2);
     }
-    lower_.assign(nb_, {});
-    for (int b = 0; b < nb_; ++b) lower_[b].assign(lowerSet[b].begin(), lowerSet[b].end());
-    offDiagOffset_.assign(rowBody.size(), -1);
-    for (std::size_t r = 0; r < rowBody.size(); ++r)
-        if (rowBody[r][1] >= 0) {
-            const auto& l = lower_[rowBody[r][1]];
-            offDiagOffset_[r] = 12 * static_cast<int>(std::lower_bound(l.begin(), l.end(), rowBody[r][0]) - l.begin());
+    // Symbolic block Cholesky: eliminating column j couples every pair of its rows.
+    for (int j = 0; j < nb_; ++j) {
+        const std::vector<int> rows(pattern[j].begin(), pattern[j].end());
+        for (std::size_t a = 0; a < rows.size(); ++a)
+            for (std::size_t b = a + 1; b < rows.size(); ++b) pattern[rows[a]].insert(rows[b]);
+    }
+    blocks_.clear();
+    diag_.assign(nb_, -1);
+    colRows_.assign(nb_, {});
+    colBlocks_.assign(nb_, {});
+    for (int j = 0; j < nb_; ++j) {
+        diag_[j] = static_cast<int>(blocks_.size());
+        blocks_.push_back(Block::Zero());
+        for (int i : pattern[j]) {
+            colRows_[j].push_back(i);
+            colBlocks_[j].push_back(static_cast<int>(blocks_.size()));
+            blocks_.push_back(Block::Zero());
         }
-    // Upper triangle, column-major: column 12 b + c holds the 12 rows of each lower neighbour,
-    // then rows 12 b .. 12 b + c of the diagonal block.
-    const int n = 12 * nb_;
-    std::vector<Eigen::Triplet<double>> trip;
-    for (int b = 0; b < nb_; ++b)
-        for (int c = 0; c < 12; ++c) {
-            for (int nbh : lower_[b])
-                for (int r = 0; r < 12; ++r) trip.emplace_back(12 * nbh + r, 12 * b + c, 1.0);
-            for (int r = 0; r <= c; ++r) trip.emplace_back(12 * b + r, 12 * b + c, 1.0);
+    }
+    // Right-looking updates after column j: A(i, k) -= L(i, j) L(k, j)^T for rows i >= k > j.
+    updates_.assign(nb_, {});
+    for (int j = 0; j < nb_; ++j) {
+        const auto& rows = colRows_[j];
+        for (std::size_t a = 0; a < rows.size(); ++a)
+            for (std::size_t b = 0; b <= a; ++b)
+                updates_[j].push_back({blockIndex(rows[a], rows[b]), colBlocks_[j][a], colBlocks_[j][b]});
+    }
+    rowBlocks_.assign(rowBody.size(), {-1, -1, -1});
+    for (std::size_t r = 0; r < rowBody.size(); ++r) {
+        const int b0 = rowBody[r][0], b1 = rowBody[r][1];
+        if (b0 >= 0) rowBlocks_[r][0] = diag_[b0];
+        if (b1 >= 0) {
+            rowBlocks_[r][1] = diag_[b1];
+            rowBlocks_[r][2] = blockIndex(b1, b0);
         }
-    A_.resize(n, n);
-    A_.setFromTriplets(trip.begin(), trip.end());
-    A_.makeCompressed();
-    ldlt_.analyzePattern(A_);
-}
-
-int SystemMatrix::pos(int b1, int b2, int r, int c) const {
-    const int* outer = A_.outerIndexPtr();
-    return outer[12 * b2 + c] + r +
-           (b1 == b2 ? 12 * static_cast<int>(lower_[b2].size())
-                     : 12 * static_cast<int>(std::lower_bound(lower_[b2].begin(), lower_[b2].end(), b1) -
-                                             lower_[b2].begin()));
+    }
+    llt_.assign(nb_, Eigen::LLT<Block>());
 }
 
 void SystemMatrix::assemble(const JacobianRows& jac, double c, bool useMass, double diagShift) {
-    double* v = A_.valuePtr();
-    std::fill(v, v + A_.nonZeros(), 0.0);
-    const int* outer = A_.outerIndexPtr();
-    // Diagonal blocks: Mbar (x) I3 (entry (3i+a, 3j+b) = Mbar(i, j) delta_ab) and the shift.
+    for (Block& B : blocks_) B.setZero();
     for (int b = 0; b < nb_; ++b) {
-        const int base = 12 * static_cast<int>(lower_[b].size());
-        for (int col = 0; col < 12; ++col) {
-            double* colv = v + outer[12 * b + col] + base;
-            if (useMass)
-                for (int r = col % 3; r <= col; r += 3) colv[r] += mbar_[b][4 * (r / 3) + col / 3];
-            colv[col] += diagShift;
-        }
+        Block& B = blocks_[diag_[b]];
+        if (useMass)
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) B.block<3, 3>(3 * i, 3 * j).diagonal().setConstant(mbar_[b][4 * i + j]);
+        B.diagonal().array() += diagShift;
     }
-    maxConstraintDiag_ = 0;
+    using V12 = Eigen::Matrix<double, 12, 1>;
     const int nrows = static_cast<int>(jac.rows());
-    for (int row = 0; row < nrows; ++row) {
-        const double* g = jac.row(row).data();
-        const int b0 = rowBody_[row][0], b1 = rowBody_[row][1];
-        if (b0 < 0) continue;
-        // diagonal block of b0 (and b1)
-        for (int k = 0; k < (b1 >= 0 ? 2 : 1); ++k) {
-            const int b = k == 0 ? b0 : b1;
-            const double* gb = g + 12 * k;
-            const int base = 12 * static_cast<int>(lower_[b].size());
-            for (int col = 0; col < 12; ++col) {
-                const double gc = c * gb[col];
-                if (gc == 0.0) continue;
-                double* colv = v + outer[12 * b + col] + base;
-                for (int r = 0; r <= col; ++r) colv[r] += gb[r] * gc;
-            }
-        }
-        if (b1 >= 0) {  // off-diagonal block: rows of b0, columns of b1
-            const int off = offDiagOffset_[row];
-            for (int col = 0; col < 12; ++col) {
-                const double gc = c * g[12 + col];
-                if (gc == 0.0) continue;
-                double* colv = v + outer[12 * b1 + col] + off;
-                for (int r = 0; r < 12; ++r) colv[r] += g[r] * gc;
-            }
+    for (int r = 0; r < nrows; ++r) {
+        const auto& rb = rowBlocks_[r];
+        if (rb[0] < 0) continue;
+        const Eigen::Map<const V12> g0(jac.row(r).data()), g1(jac.row(r).data() + 12);
+        blocks_[rb[0]].noalias() += (c * g0) * g0.transpose();
+        if (rb[1] >= 0) {
+            blocks_[rb[1]].noalias() += (c * g1) * g1.transpose();
+            blocks_[rb[2]].noalias() += (c * g1) * g0.transpose();
         }
     }
-    for (int b = 0; b < nb_; ++b)
-        for (int col = 0; col < 12; ++col) {
-            const double d = v[pos(b, b, col, col)] - diagShift -
-                             (useMass ? mbar_[b][4 * (col / 3) + col / 3] : 0.0);
-            maxConstraintDiag_ = std::max(maxConstraintDiag_, d);
-        }
 }
 
-void SystemMatrix::addRankOne(int muscle, const Eigen::VectorXd& vec, double w) {
-    double* v = A_.valuePtr();
-    const int* outer = A_.outerIndexPtr();
+void SystemMatrix::addRankOne(int muscle, const Eigen::VectorXd& v, double w) {
     const auto& bodies = muscleBodies_[muscle];
-    for (int b2 : bodies)
-        for (int b1 : bodies) {
-            if (b1 > b2) continue;
-            for (int col = 0; col < 12; ++col) {
-                const double gc = w * vec[12 * b2 + col];
-                if (gc == 0.0) continue;
-                double* colv = v + pos(b1, b2, 0, col);
-                const int rmax = b1 == b2 ? col : 11;
-                for (int r = 0; r <= rmax; ++r) colv[r] += vec[12 * b1 + r] * gc;
-            }
+    for (int bj : bodies)
+        for (int bi : bodies) {
+            if (bi < bj) continue;
+            blocks_[blockIndex(bi, bj)].noalias() += (w * v.segment<12>(12 * bi)) * v.segment<12>(12 * bj).transpose();
         }
-    (void)outer;
 }
 
 void SystemMatrix::factorize() {
-    ldlt_.refactor(A_);
-    if (ldlt_.info() != Eigen::Success || !(ldlt_.vectorD().minCoeff() > 0.0))
-        throw std::runtime_error("natural_coords: the system matrix D + c Phi_q^T Phi_q is not positive definite");
+    for (int j = 0; j < nb_; ++j) {
+        Eigen::LLT<Block>& llt = llt_[j];
+        llt.compute(blocks_[diag_[j]]);
+        if (llt.info() != Eigen::Success)
+            throw std::runtime_error("natural_coords: the system matrix D + c Phi_q^T Phi_q is not positive definite "
+                                     "(block of body " + std::to_string(j) + ")");
+        for (int idx : colBlocks_[j]) {  // L(i, j) = A(i, j) L(j, j)^{-T}
+            Block T = blocks_[idx].transpose();
+            llt.matrixL().solveInPlace(T);
+            blocks_[idx] = T.transpose();
+        }
+        for (const Update& u : updates_[j]) blocks_[u.target].noalias() -= blocks_[u.left] * blocks_[u.right].transpose();
+    }
 }
 
-void SystemMatrix::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const { x = ldlt_.solve(b); }
+void SystemMatrix::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    x = b;
+    for (int j = 0; j < nb_; ++j) {  // L y = b
+        auto xj = x.segment<12>(12 * j);
+        llt_[j].matrixL().solveInPlace(xj);
+        const auto& rows = colRows_[j];
+        for (std::size_t a = 0; a < rows.size(); ++a)
+            x.segment<12>(12 * rows[a]).noalias() -= blocks_[colBlocks_[j][a]] * xj;
+    }
+    for (int j = nb_ - 1; j >= 0; --j) {  // L^T x = y
+        auto xj = x.segment<12>(12 * j);
+        const auto& rows = colRows_[j];
+        for (std::size_t a = 0; a < rows.size(); ++a)
+            xj.noalias() -= blocks_[colBlocks_[j][a]].transpose() * x.segment<12>(12 * rows[a]);
+        llt_[j].matrixU().solveInPlace(xj);
+    }
+}
 
 }  // namespace fsim::nc

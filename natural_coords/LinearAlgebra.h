@@ -1,17 +1,17 @@
 #pragma once
 /// @file LinearAlgebra.h
-/// The one sparse matrix the analyses factorise: A = D + c Phi_q^T Phi_q (n x n, symmetric
-/// positive definite), with D = M (forward dynamics, the augmented-Lagrangian leading matrix)
-/// or D = eps I (minimum-norm solves for kinematics and inverse dynamics). It has 12x12 blocks
-/// for each pair of bodies that share a constraint row, so for a chain it is block-tridiagonal
-/// and the LDL^T factor (natural ordering, bodies in model order) has no fill-in: cost linear in
-/// the number of bodies. The sparsity pattern and the symbolic factorisation are computed once;
-/// assemble() writes values in place and factorize() reuses the symbolic analysis, so neither
-/// allocates.
+/// The one matrix the analyses factorise: A = D + c Phi_q^T Phi_q (n x n, symmetric positive
+/// definite), with D = M (forward dynamics, the augmented-Lagrangian leading matrix) or
+/// D = eps I (minimum-norm solves for kinematics and inverse dynamics), plus optional rank-one
+/// muscle terms. A is block-sparse: a dense 12x12 block for each pair of bodies that share a
+/// constraint row or a muscle path. It is factorised as A = L L^T by a block Cholesky with
+/// fixed-size 12x12 dense kernels, in body order (natural ordering). For a chain A is block-
+/// tridiagonal and L has no fill-in, so assembly, factorisation and solves cost O(number of
+/// bodies). The block pattern (with fill-in) is found once in init(); assemble(), addRankOne(),
+/// factorize() and solve() work in place and never allocate.
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 
 #include <array>
 #include <vector>
@@ -23,47 +23,40 @@ class Model;
 /// Per constraint row: dPhi_r/dq of its first body (columns 0..11) and second body (12..23).
 using JacobianRows = Eigen::Matrix<double, Eigen::Dynamic, 24, Eigen::RowMajor>;
 
-/// Exposes Eigen's numeric LDL^T on a pre-ordered matrix, skipping the copy that
-/// SimplicialLDLT::factorize makes (an allocation per call).
-class PreorderedLDLT
-    : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> {
-public:
-    void refactor(const Eigen::SparseMatrix<double>& upper) { this->template factorize_preordered<true>(upper); }
-};
-
 class SystemMatrix {
 public:
+    using Block = Eigen::Matrix<double, 12, 12>;
+
     SystemMatrix() = default;
-        /// Builds the pattern (upper triangle, column-major) for the model's constraint rows and
-    /// for every pair of bodies that one muscle path touches (for addRankOne).
+    /// Builds the block pattern for the model's constraint rows (rowBody as in Data.h: first
+    /// body < second body, -1 when absent) and for every pair of bodies on one muscle path.
     void init(const Model& model, const std::vector<std::array<int, 2>>& rowBody);
 
     /// A = D + c sum_r g_r g_r^T with g_r the Jacobian rows `jac` (layout of Data.h);
-    /// D = mass matrix if useMass, else diagShift * I. Also adds diagShift * I when useMass.
+    /// D = mass matrix if useMass, else 0; plus diagShift * I in both cases.
     void assemble(const JacobianRows& jac, double c, bool useMass, double diagShift);
     /// A += w v v^T restricted to the blocks of muscle `muscle`'s bodies (v: an n-vector that is
     /// zero outside them, e.g. a muscle's unitTension). Call after assemble, before factorize.
     void addRankOne(int muscle, const Eigen::VectorXd& v, double w);
-    /// Numeric factorisation; throws std::runtime_error if a pivot is not positive.
+    /// A = L L^T in place; throws std::runtime_error if A is not positive definite.
     void factorize();
     /// x = A^{-1} b (x must not alias b).
     void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 
-    const Eigen::SparseMatrix<double>& matrix() const { return A_; }
-    /// Largest diagonal entry of c Phi_q^T Phi_q from the last assemble (for scaling).
-    double maxConstraintDiagonal() const { return maxConstraintDiag_; }
-
 private:
-    int pos(int b1, int b2, int r, int c) const;  // b1 <= b2; r <= c when b1 == b2
-    Eigen::SparseMatrix<double> A_;
-    PreorderedLDLT ldlt_;
-    std::vector<std::vector<int>> lower_;  // per body: sorted lower neighbours
-    std::vector<int> offDiagOffset_;       // per row: 12 * rank of the smaller body among the larger's neighbours
-    std::vector<std::array<double, 16>> mbar_;  // per body: Mbar (row-major 4x4)
-    std::vector<std::array<int, 2>> rowBody_;
-    std::vector<std::vector<int>> muscleBodies_;  // per muscle: sorted distinct bodies
-    double maxConstraintDiag_ = 0;
+    int blockIndex(int bi, int bj) const;  // bi >= bj; -1 if not in the pattern
     int nb_ = 0;
+    std::vector<Block, Eigen::aligned_allocator<Block>> blocks_;  // lower blocks (bi >= bj)
+    std::vector<int> diag_;                        // block index of (b, b)
+    std::vector<std::vector<int>> colRows_;        // per block column j: rows i > j (sorted)
+    std::vector<std::vector<int>> colBlocks_;      // matching block indices of (i, j)
+    struct Update { int target, left, right; };    // target -= blocks[left] * blocks[right]^T
+    std::vector<std::vector<Update>> updates_;     // per column j, after its panel is ready
+    std::vector<std::array<int, 3>> rowBlocks_;    // per constraint row: (b0,b0), (b1,b1), (b1,b0)
+    std::vector<std::vector<int>> muscleBodies_;   // per muscle: sorted distinct bodies
+    std::vector<std::array<double, 16>> mbar_;     // per body
+    std::vector<std::array<int, 2>> rowBody_;
+    std::vector<Eigen::LLT<Block>, Eigen::aligned_allocator<Eigen::LLT<Block>>> llt_;  // per body
 };
 
 }  // namespace fsim::nc

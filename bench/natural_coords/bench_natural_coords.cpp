@@ -2,7 +2,9 @@
 // one inverse-dynamics frame (position/velocity/acceleration kinematics + minimum-norm
 // multipliers + reactions) for planar chains of N bodies, and the paper's three-body arm
 // (torso, arm, forearm-hand; brachialis; P = 100 N at 30 cm from the elbow) simulated against
-// real time. Counters: us per body (linear growth = constant), and x real time for the arm.
+// real time. Counters: us per body (linear growth = constant; Google Benchmark prints it with
+// an "s" suffix because it is an inverted rate: read "8.9s" as 8.9 us per body), and x real
+// time for the arm. IDA frames use the previous frame's Taylor prediction as the guess.
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Data.h"
 #include "natural_coords/ForwardDynamics.h"
@@ -49,7 +51,10 @@ void BM_FdaStep(benchmark::State& state) {
     Data d(model);
     assemblePositions(model, d, 0.0);
     computeAccelerations(model, d, BaumgarteOptions{0, 0});
+    const Data start = d;  // restart every 200 steps (0.2 s): long chains would whip into
+    int k = 0;             // motions that need a smaller step, which is not what is measured
     for (auto _ : state) {
+        if (++k % 200 == 0) d = start;
         stepAugmentedLagrangian(model, d, 1e-3);
         benchmark::DoNotOptimize(d.q.data());
     }
@@ -66,7 +71,10 @@ void BM_FdaStepBaumgarteRK4(benchmark::State& state) {
     Data d(model);
     assemblePositions(model, d, 0.0);
     computeAccelerations(model, d);
+    const Data start = d;
+    int k = 0;
     for (auto _ : state) {
+        if (++k % 200 == 0) d = start;
         stepBaumgarteRK4(model, d, 1e-3);
         benchmark::DoNotOptimize(d.q.data());
     }
@@ -81,11 +89,13 @@ void BM_IdaFrame(benchmark::State& state) {
     const Model model = chain(N, true);
     Data d(model);
     double t = 0;
+    solveKinematics(model, d, t);
     for (auto _ : state) {
+        t += 1e-3;
+        predictState(d, t);
         solveKinematics(model, d, t);
         inverseDynamics(model, d);
         benchmark::DoNotOptimize(d.lambda.data());
-        t += 1e-3;
     }
     state.SetComplexityN(N);
     state.counters["us_per_body"] =
@@ -156,6 +166,7 @@ void BM_ArmInverseDynamicsRealTime(benchmark::State& state) {
         Data d(model);
         const auto t0 = std::chrono::steady_clock::now();
         for (int k = 0; k < static_cast<int>(duration / h); ++k) {
+            if (k > 0) predictState(d, k * h);
             solveKinematics(model, d, k * h);
             inverseDynamics(model, d);
         }

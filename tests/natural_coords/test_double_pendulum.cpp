@@ -82,9 +82,9 @@ Drift simulate(bool alf, double h, double duration) {
 }  // namespace
 
 // Index-3 ALF, trapezoidal rule, h = 1 ms, 10 s. The trapezoidal rule is second order, so the
-// energy error is O(h^2): measured 9.8e-4 J at 1 ms and 1.3e-4 J at 0.5 ms (of |E0| = 3.6 J).
-// Bound 2e-3 J (2x); halving the step must reduce the error by at least 2.5 (O(h^2) predicts 4,
-// measured 7.7), which shows the error is the integrator's and not a modelling error. Constraints: Newton tolerance and
+// energy error is O(h^2): measured 7.4e-4 J at 1 ms and 1.3e-4 J at 0.5 ms (of |E0| = 3.6 J).
+// Bound 2e-3 J (~3x); halving the step must reduce the error by at least 2.5 (O(h^2) predicts
+// 4, measured 5.6), which shows the error is the integrator's and not a modelling error. Constraints: Newton tolerance and
 // iterated projections give |Phi| and |Phi'| at 1e-10 or below.
 TEST(NcDoublePendulum, AugmentedLagrangianEnergyAndConstraintDrift) {
     const Drift d1 = simulate(true, 1e-3, 10.0);
@@ -98,17 +98,17 @@ TEST(NcDoublePendulum, AugmentedLagrangianEnergyAndConstraintDrift) {
 // Baumgarte RK4, h = 1 ms, 10 s. RK4's local error is O(h^5); the Baumgarte feedback
 // (alpha = beta = 10 1/s) balances it into a constraint violation O(h^4), and the violation
 // feeds the energy error through the constraint forces. Measured at h = 1 ms / 0.5 ms:
-// |dE| 7.3e-6 / 9.8e-7 J, |Phi| 4.9e-7 / 2.0e-8, |Phi'| 2.3e-6 / 9.0e-8 (the lower body's small
-// axial inertia makes it spin fast, so w h is not tiny). Bounds ~3x the h = 1 ms values:
-// 3e-5 J, 2e-6, 1e-5; halving the step must cut the energy error by more than 5 (measured 7.5;
+// |dE| 2.5e-6 / 7.0e-8 J, |Phi| 4.1e-7 / 2.9e-8, |Phi'| 2.1e-6 / 1.2e-7 (the lower body's small
+// axial inertia makes it spin fast, so w h is not tiny). Bounds ~5x the h = 1 ms values:
+// 1.5e-5 J, 2e-6, 1e-5; halving the step must cut the energy error by more than 5 (measured 35;
 // an O(h^2) error, e.g. a wrong acceleration term, would give ~4 or less) and the position
-// violation by more than 10 (measured 25).
+// violation by more than 8 (measured 14; O(h^4) predicts 16).
 TEST(NcDoublePendulum, BaumgarteRK4EnergyAndConstraintDrift) {
     const Drift d1 = simulate(false, 1e-3, 10.0);
-    EXPECT_LT(d1.energy, 3e-5);
+    EXPECT_LT(d1.energy, 1.5e-5);
     EXPECT_LT(d1.position, 2e-6);
     EXPECT_LT(d1.velocity, 1e-5);
     const Drift d2 = simulate(false, 5e-4, 10.0);
     EXPECT_GT(d1.energy / d2.energy, 5.0);
-    EXPECT_GT(d1.position / d2.position, 10.0);
+    EXPECT_GT(d1.position / d2.position, 8.0);
 }

@@ -86,7 +86,7 @@ TEST(NcFourBar, RedundantInverseDynamicsDriverTorqueMatchesVirtualWork) {
 // - Baumgarte RK4 on the same redundant system: RK4's local error ~ (w h)^5 |q'| ~ 1e-9 per
 //   step (w ~ 10 rad/s) is balanced by the feedback at about local error / (2 alpha h) ~ 5e-8:
 //   bounds 1e-7 on the velocity and 1e-8 on the position violation (measured 1.2e-8, 8.9e-10);
-//   energy error O(h^4), measured 1.7e-8 J, bound 2e-3 J as for ALF.
+//   energy error O(h^4), measured 3.3e-8 J, bound 2e-3 J as for ALF.
 TEST(NcFourBar, ForwardDynamicsStaysOnManifold) {
     const test::FourBarGeometry g;
     for (int method = 0; method < 2; ++method) {

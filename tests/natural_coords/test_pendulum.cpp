@@ -213,3 +213,28 @@ TEST(NcInverseDynamics, PointForcesInGroundAndBodyAxes) {
         EXPECT_LT((dg.jointReactions[0].force - d0.jointReactions[0].force + Fl).norm(), 1e-10);
     }
 }
+
+// The per-frame pieces for the static optimizer satisfy Eq. 12 with the IDA multipliers and the
+// muscle activation used by the IDA: [Phi_q^T  -chi^T] [lambda; a] = gExt + gPE - M q''
+// (RC = 1). Round-off level (1e-9 on forces of O(100) N).
+TEST(NcInverseDynamics, FramePiecesSatisfyEquation12) {
+    Model model = test::pendulum(1.0, 0.5, test::boxInertia(1.0, 0.1, 0.1, 0.1), 0.0);
+    model.addDriver("pivot", 0, TimeFunction::sinusoid(0.4, 0.5, 0.8, 0.0));
+    fsim::MuscleParameters mp;
+    mp.name = "flexor";
+    mp.maxIsometricForce = 200;
+    mp.optimalFiberLength = 0.25;
+    model.addMuscle(mp, {{"ground", {0.1, -0.05, 0}}, {"bob", {0.3, 0.03, 0}}}, TimeFunction::constant(0.35));
+    Data d(model);
+    solveKinematics(model, d, 0.3);
+    inverseDynamics(model, d);
+    const FramePieces p = framePieces(model, d);
+    ASSERT_EQ(p.PhiqT.rows(), d.n);
+    ASSERT_EQ(p.PhiqT.cols(), d.m);
+    ASSERT_EQ(p.driverRows.size(), 1u);
+    EXPECT_EQ(p.driverRows[0], model.numConstraints() - 1);
+    const Eigen::VectorXd lhs = p.PhiqT * d.lambda - p.chi.transpose() * Eigen::VectorXd::Constant(1, 0.35);
+    const Eigen::VectorXd rhs = p.gExt + p.gPE - p.Mqdd;
+    EXPECT_LT((lhs - rhs).lpNorm<Eigen::Infinity>(), 1e-9);
+    EXPECT_GT(p.chi.norm(), 10.0);
+}
