@@ -18,3 +18,21 @@ foreach(side simbody natural)
     add_subdirectory(${side})
   endif()
 endforeach()
+
+# Formulation by name, over whichever builders exist (FormulationFactory.h).
+add_library(fsim_formulations STATIC FormulationFactory.cpp)
+target_link_libraries(fsim_formulations PUBLIC fsim_model)
+fsim_warnings(fsim_formulations)
+if(TARGET fsim_validation_natural)
+  target_link_libraries(fsim_formulations PUBLIC fsim_validation_natural)
+  target_compile_definitions(fsim_formulations PRIVATE FSIM_HAVE_NATURAL_FORMULATION=1)
+endif()
+if(TARGET fsim_validation_simbody)
+  target_link_libraries(fsim_formulations PUBLIC fsim_validation_simbody)
+  target_compile_definitions(fsim_formulations PRIVATE FSIM_HAVE_SIMBODY_FORMULATION=1)
+endif()
+
+# fatiguesim validate: the cross-formulation suite and its report (validation/suite/).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/suite/CMakeLists.txt)
+  add_subdirectory(suite)
+endif()
