@@ -13,5 +13,7 @@ namespace fsim::cli {
 using CommandAction = std::function<int()>;
 
 void addXiaCommand(CLI::App& app, CommandAction& run);
+void addIdaCommand(CLI::App& app, CommandAction& run);
+void addSimulateCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace fsim::cli

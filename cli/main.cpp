@@ -1,6 +1,9 @@
 // fatiguesim: the command-line tool. Subcommands live in their own files (see Commands.h).
 #include "cli/Commands.h"
 #include "cli/UsageError.h"
+#ifdef FSIM_HAVE_VALIDATE
+#include "validation/suite/ValidateCommand.h"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +15,11 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     CommandAction run;
     addXiaCommand(app, run);
+    addSimulateCommand(app, run);
+    addIdaCommand(app, run);
+#ifdef FSIM_HAVE_VALIDATE
+    addValidateCommand(app, run);
+#endif
     try {
         app.parse(argc, argv);
         return run ? run() : kExitOk;

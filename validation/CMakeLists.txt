@@ -5,7 +5,8 @@ find_package(yaml-cpp REQUIRED)
 add_library(fsim_model STATIC
   ModelDescription.cpp
   ModelLoader.cpp
-  Formulation.cpp)
+  Formulation.cpp
+  ResultTable.cpp)
 target_include_directories(fsim_model PUBLIC ${PROJECT_SOURCE_DIR})
 # yaml-cpp is an implementation detail: no public header includes it.
 target_link_libraries(fsim_model PUBLIC fsim_muscle PRIVATE yaml-cpp)
@@ -14,7 +15,7 @@ add_library(fsim::model ALIAS fsim_model)
 
 # The two builders behind validation/Formulation.h, one folder each, independent of each other.
 foreach(side simbody natural)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${side}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${side}/CMakeLists.txt AND NOT "validation_${side}" IN_LIST FSIM_SKIP_LAYERS)
     add_subdirectory(${side})
   endif()
 endforeach()
@@ -33,6 +34,6 @@ if(TARGET fsim_validation_simbody)
 endif()
 
 # fatiguesim validate: the cross-formulation suite and its report (validation/suite/).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/suite/CMakeLists.txt)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/suite/CMakeLists.txt AND NOT "validation_suite" IN_LIST FSIM_SKIP_LAYERS)
   add_subdirectory(suite)
 endif()

@@ -1,0 +1,120 @@
+// `fatiguesim ida`: static-optimization inverse dynamics with fatigue on a model file (issue 6).
+#include "cli/Commands.h"
+#include "cli/IdaRun.h"
+#include "cli/ModelSupport.h"
+#include "cli/UsageError.h"
+#include "validation/FormulationFactory.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace fsim::cli {
+
+namespace {
+
+struct IdaCommandOptions {
+    std::string model;
+    std::string formulation;
+    bool untilFailure = false;
+    std::optional<double> duration;
+    std::optional<double> rate;
+    std::string out;
+    bool json = false;
+};
+
+nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
+
+int runIdaCommand(const IdaCommandOptions& o) {
+    const model::ModelDescription desc = loadModelForCommand(o.model);
+    const std::string formulation = o.formulation.empty() ? defaultFormulation(desc) : o.formulation;
+    validation::IdaOptions options = validation::IdaOptions::fromAnalysis(desc.analysis);
+    if (o.rate) {
+        if (!(*o.rate > 0) || !std::isfinite(*o.rate)) throw UsageError(fmt::format("--rate must be positive [Hz], got {}", *o.rate));
+        options.frameRate = *o.rate;
+    }
+    if (o.duration) {
+        if (!(*o.duration > 0) || !std::isfinite(*o.duration))
+            throw UsageError(fmt::format("--duration must be positive [s], got {}", *o.duration));
+        options.endTime = options.startTime + *o.duration;
+    }
+    options.untilFailure = o.untilFailure;
+    const std::string dir = prepareOutputFolder(o.out.empty() ? "results/ida/" + desc.name : o.out);
+
+    std::unique_ptr<validation::Formulation> f;
+    try {
+        f = validation::makeFormulation(desc, formulation);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    installInterruptHandlers();
+    if (!o.json)
+        std::fprintf(stderr, "ida[%s]: %s, %s at %g Hz\n", formulation.c_str(), o.model.c_str(),
+                     options.untilFailure ? "until the motion fails" : fmt::format("{} s to {} s", options.startTime, options.endTime).c_str(),
+                     options.frameRate);
+    const IdaRunResult r = runIdaToFiles(*f, options, dir, "ida_" + formulation, !o.json);
+
+    const std::string summaryPath = dir + "/summary.json";
+    nlohmann::json s;
+    s["model"] = o.model;
+    s["formulation"] = formulation;
+    s["frames"] = r.summary.frames;
+    s["status"] = r.summary.status;
+    s["interrupted"] = r.interrupted;
+    if (r.interrupted) s["signal"] = interruptSignal();
+    s["endurance_time_s"] = r.summary.enduranceTime ? nlohmann::json(*r.summary.enduranceTime) : nlohmann::json(nullptr);
+    s["last_feasible_time_s"] = std::isfinite(r.summary.lastFeasibleTime) ? nlohmann::json(r.summary.lastFeasibleTime)
+                                                                          : nlohmann::json(nullptr);
+    s["reason"] = r.summary.reason;
+    s["peak_activation"] = r.peakActivation;
+    s["frames_per_second"] = r.framesPerSecond;
+    nlohmann::json finals = nlohmann::json::object();
+    for (std::size_t m = 0; m < r.summary.finalStates.size() && m < desc.muscles.size(); ++m)
+        finals[desc.muscles[m].parameters.name] = stateJson(r.summary.finalStates[m]);
+    s["final_state"] = finals;
+    s["outputs"] = {{"csv", r.csvPath}, {"sto", r.stoPath}, {"summary", summaryPath}};
+    {
+        std::ofstream js(summaryPath);
+        js << s.dump(2) << "\n";
+    }
+    if (o.json) {
+        nlohmann::json j;
+        j["formulation"] = formulation;
+        j["frames"] = r.summary.frames;
+        j["status"] = r.summary.status;
+        j["endurance_time_s"] = s["endurance_time_s"];
+        j["outputs"] = s["outputs"];
+        std::cout << j.dump() << std::endl;
+    } else {
+        fmt::print("ida[{}]: {} after {} frames ({:.0f} frames/s){}\n", formulation, r.summary.status, r.summary.frames,
+                   r.framesPerSecond, r.interrupted ? ", interrupted" : "");
+        if (r.summary.enduranceTime) fmt::print("endurance time: {:.3f} s ({})\n", *r.summary.enduranceTime, r.summary.reason);
+        else if (!r.summary.reason.empty()) fmt::print("{}\n", r.summary.reason);
+        fmt::print("wrote {}, {}, {}\n", r.csvPath, r.stoPath, summaryPath);
+    }
+    return r.summary.status == "failed" ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+void addIdaCommand(CLI::App& app, CommandAction& run) {
+    auto o = std::make_shared<IdaCommandOptions>();
+    CLI::App* cmd = app.add_subcommand("ida", "Static-optimization inverse dynamics with muscle fatigue, frame by frame");
+    cmd->add_option("model", o->model, "Model file (YAML)")->required();
+    cmd->add_option("--formulation", o->formulation, "natural (the paper's method) or simbody")
+        ->check(CLI::IsMember({"natural", "simbody"}));
+    auto* until = cmd->add_flag("--until-failure", o->untilFailure, "Run until the motion can no longer be performed");
+    auto* duration = cmd->add_option("--duration", o->duration, "Analysed time [s] (default: the model's analysis span)");
+    until->excludes(duration);
+    cmd->add_option("--rate", o->rate, "Frames per second [Hz] (default: the model's frame_rate)");
+    cmd->add_option("--out", o->out, "Output folder (default results/ida/<model name>)");
+    cmd->add_flag("--json", o->json, "Print one JSON object");
+    cmd->callback([o, &run] { run = [o] { return runIdaCommand(*o); }; });
+}
+
+}  // namespace fsim::cli

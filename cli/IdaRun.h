@@ -1,0 +1,26 @@
+#pragma once
+/// @file IdaRun.h
+/// One static-optimization IDA run of one formulation, streamed to CSV and .sto as it goes, with a
+/// progress line and clean stopping on SIGINT/SIGTERM. Used by `fatiguesim ida` and `elbow`.
+
+#include "validation/Formulation.h"
+
+#include <string>
+
+namespace fsim::cli {
+
+struct IdaRunResult {
+    validation::IdaSummary summary;
+    std::string csvPath, stoPath;
+    double wallSeconds = 0.0;
+    double framesPerSecond = 0.0;
+    double peakActivation = 0.0;  ///< over solved frames, all muscles
+    bool interrupted = false;     ///< stopped by SIGINT/SIGTERM at the end of a frame
+};
+
+/// Runs `f.runStaticOptimization(options)` writing `<dir>/<stem>.csv` and `.sto` row by row.
+/// Prints a progress line on stderr about every two seconds when `progress` is set.
+IdaRunResult runIdaToFiles(validation::Formulation& f, const validation::IdaOptions& options,
+                           const std::string& dir, const std::string& stem, bool progress);
+
+}  // namespace fsim::cli

@@ -1,0 +1,109 @@
+#include "cli/ModelSupport.h"
+
+#include "cli/UsageError.h"
+#include "validation/ModelLoader.h"
+
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+namespace fsim::cli {
+
+namespace fs = std::filesystem;
+
+model::ModelDescription loadModelForCommand(const std::string& path) {
+    try {
+        return model::loadModelFile(path);
+    } catch (const model::ModelError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+std::string prepareOutputFolder(const std::string& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw UsageError("cannot create output folder '" + dir + "': " + ec.message());
+    const fs::path probe = fs::path(dir) / ".fatiguesim-write-test";
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    if (!f) throw UsageError("cannot write in output folder '" + dir + "': " + std::strerror(errno));
+    std::fclose(f);
+    fs::remove(probe, ec);
+    return dir;
+}
+
+namespace {
+std::atomic<int> gSignal{0};
+extern "C" void onSignal(int sig) { gSignal.store(sig); }
+}  // namespace
+
+void installInterruptHandlers() {
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+}
+bool interruptRequested() { return gSignal.load() != 0; }
+int interruptSignal() { return gSignal.load(); }
+
+std::vector<validation::ResultColumn> idaColumns(const model::ModelDescription& desc) {
+    std::vector<validation::ResultColumn> c{{"time", "s"}};
+    for (const auto& q : validation::coordinateLayout(desc)) c.push_back({q.label + ".q", "rad"});
+    for (const auto& m : desc.muscles) {
+        const std::string& n = m.parameters.name;
+        c.insert(c.end(), {{n + ".activation", "-"}, {n + ".F_CE", "N"}, {n + ".F_PE", "N"},
+                           {n + ".stress", "Pa"}, {n + ".TL", "-"}, {n + ".MA", "-"}, {n + ".MR", "-"},
+                           {n + ".MF", "-"}, {n + ".RC", "-"}});
+    }
+    for (std::size_t d = 0; d < desc.drivers.size(); ++d) {
+        const auto& drv = desc.drivers[d];
+        c.push_back({(drv.name.empty() ? drv.joint : drv.name) + ".effort", "N*m"});
+    }
+    for (const auto& j : desc.joints)
+        for (const char* k : {"Fx", "Fy", "Fz"}) c.push_back({j.name + ".reaction_" + k, "N"});
+    for (const auto& j : desc.joints)
+        for (const char* k : {"Mx", "My", "Mz"}) c.push_back({j.name + ".reaction_" + k, "N*m"});
+    c.push_back({"status", "-"});
+    c.push_back({"iterations", "-"});
+    return c;
+}
+
+double statusCode(const std::string& status) {
+    if (status == "solved") return 0;
+    if (status == "infeasible") return 1;
+    return 2;
+}
+
+namespace {
+/// Appends exactly n values: v's, or NaN where v is short (e.g. a failed frame without reactions).
+template <class V>
+void appendN(std::vector<double>& row, const V& v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) row.push_back(i < v.size() ? static_cast<double>(v[i]) : validation::kNaN);
+}
+}  // namespace
+
+void idaRow(const model::ModelDescription& desc, const validation::IdaFrame& f, std::vector<double>& row) {
+    row.clear();
+    row.push_back(f.time);
+    appendN(row, f.q, static_cast<std::size_t>(desc.coordinateCount()));
+    for (std::size_t m = 0; m < desc.muscles.size(); ++m) {
+        if (m < f.muscles.size()) {
+            const auto& x = f.muscles[m];
+            row.insert(row.end(), {x.activation, x.contractileForce, x.passiveForce, x.stress, x.targetLoad,
+                                   x.fatigue.MA, x.fatigue.MR, x.fatigue.MF, x.residualCapacity()});
+        } else {
+            row.insert(row.end(), 9, validation::kNaN);
+        }
+    }
+    appendN(row, f.driverEfforts, desc.drivers.size());
+    for (std::size_t j = 0; j < desc.joints.size(); ++j) appendN(row, j < f.reactions.size() ? f.reactions[j].force : model::Vec3{validation::kNaN, validation::kNaN, validation::kNaN}, 3);
+    for (std::size_t j = 0; j < desc.joints.size(); ++j) appendN(row, j < f.reactions.size() ? f.reactions[j].moment : model::Vec3{validation::kNaN, validation::kNaN, validation::kNaN}, 3);
+    row.push_back(statusCode(f.status));
+    row.push_back(f.iterations);
+}
+
+std::string defaultFormulation(const model::ModelDescription& desc) {
+    return desc.analysis.formulation == model::Formulation::Simbody ? "simbody" : "natural";
+}
+
+}  // namespace fsim::cli

@@ -1,0 +1,39 @@
+#pragma once
+/// @file ModelSupport.h
+/// What the model-based subcommands (simulate, ida, elbow) share: loading a model file with
+/// user-facing errors, preparing an output folder before any work starts, stopping cleanly on
+/// SIGINT/SIGTERM, and the columns of the result tables.
+
+#include "validation/Formulation.h"
+#include "validation/ResultTable.h"
+
+#include <string>
+#include <vector>
+
+namespace fsim::cli {
+
+/// Loads and checks a model file; a ModelError becomes a UsageError with its "FILE:LINE: field:"
+/// message.
+model::ModelDescription loadModelForCommand(const std::string& path);
+
+/// Creates `dir` (and parents) and checks that a file can be written in it; throws UsageError
+/// naming the folder otherwise. Returns the folder path.
+std::string prepareOutputFolder(const std::string& dir);
+
+/// Installs SIGINT/SIGTERM handlers that only set a flag, so a long run can stop at the end of
+/// the current frame and close its files. interruptRequested() reads the flag.
+void installInterruptHandlers();
+bool interruptRequested();
+/// The signal that set the flag (0 if none).
+int interruptSignal();
+
+/// Result-table columns and rows for a static-optimization IDA frame (see IdaCommand.cpp).
+std::vector<validation::ResultColumn> idaColumns(const model::ModelDescription& desc);
+void idaRow(const model::ModelDescription& desc, const validation::IdaFrame& f, std::vector<double>& row);
+/// Numeric frame status used in tables: 0 solved, 1 infeasible, 2 failed.
+double statusCode(const std::string& status);
+
+/// "natural" unless the model's analysis names one formulation.
+std::string defaultFormulation(const model::ModelDescription& desc);
+
+}  // namespace fsim::cli

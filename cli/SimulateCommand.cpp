@@ -1,0 +1,130 @@
+// `fatiguesim simulate`: forward dynamics of a model file with fatiguing muscles (issue 5).
+#include "cli/Commands.h"
+#include "cli/ModelSupport.h"
+#include "cli/UsageError.h"
+#include "validation/FormulationFactory.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace fsim::cli {
+
+namespace {
+
+struct SimulateOptions {
+    std::string model;
+    std::string formulation;
+    std::optional<double> duration;
+    std::optional<double> rate;
+    std::string out;
+    bool json = false;
+};
+
+std::vector<validation::ResultColumn> simulationColumns(const model::ModelDescription& desc) {
+    std::vector<validation::ResultColumn> c{{"time", "s"}};
+    const auto layout = validation::coordinateLayout(desc);
+    for (const auto& q : layout) c.push_back({q.label + ".q", "rad"});
+    for (const auto& q : layout) c.push_back({q.label + ".u", "rad/s"});
+    for (const auto& m : desc.muscles) {
+        const std::string& n = m.parameters.name;
+        c.insert(c.end(), {{n + ".activation", "-"}, {n + ".length", "m"}, {n + ".F_CE", "N"}, {n + ".F_PE", "N"},
+                           {n + ".TL", "-"}, {n + ".MA", "-"}, {n + ".MR", "-"}, {n + ".MF", "-"}, {n + ".RC", "-"}});
+    }
+    c.push_back({"energy", "J"});
+    c.push_back({"constraint_error", "-"});
+    return c;
+}
+
+int runSimulateCommand(const SimulateOptions& o) {
+    const model::ModelDescription desc = loadModelForCommand(o.model);
+    const std::string formulation = o.formulation.empty() ? defaultFormulation(desc) : o.formulation;
+    validation::SimulationOptions options;
+    options.duration = o.duration ? *o.duration : desc.analysis.endTime - desc.analysis.startTime;
+    const double rate = o.rate ? *o.rate : desc.analysis.frameRate;
+    if (!(options.duration > 0) || !std::isfinite(options.duration))
+        throw UsageError(fmt::format("--duration must be positive [s], got {}", options.duration));
+    if (!(rate > 0) || !std::isfinite(rate)) throw UsageError(fmt::format("--rate must be positive [Hz], got {}", rate));
+    options.outputInterval = 1.0 / rate;
+    const std::string dir = prepareOutputFolder(o.out.empty() ? "results/simulate/" + desc.name : o.out);
+    std::unique_ptr<validation::Formulation> f;
+    try {
+        f = validation::makeFormulation(desc, formulation);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    installInterruptHandlers();
+
+    const std::string stem = dir + "/simulate_" + formulation;
+    validation::ResultTable table(stem + ".csv", stem + ".sto", desc.name + " forward dynamics (" + formulation + ")",
+                                  simulationColumns(desc));
+    const std::size_t nq = static_cast<std::size_t>(desc.coordinateCount());
+    std::vector<double> row;
+    double energy0 = validation::kNaN, maxDrift = 0.0, maxConstraint = 0.0, tEnd = 0.0;
+    bool interrupted = false;
+    const auto start = std::chrono::steady_clock::now();
+    f->simulate(options, [&](const validation::Sample& s) {
+        row.assign(1, s.time);
+        for (std::size_t k = 0; k < nq; ++k) row.push_back(k < s.q.size() ? s.q[k] : validation::kNaN);
+        for (std::size_t k = 0; k < nq; ++k) row.push_back(k < s.u.size() ? s.u[k] : validation::kNaN);
+        for (std::size_t m = 0; m < desc.muscles.size(); ++m) {
+            const validation::MuscleSample x = m < s.muscles.size() ? s.muscles[m] : validation::MuscleSample();
+            row.insert(row.end(), {x.activation, x.pathLength, x.contractileForce, x.passiveForce, x.targetLoad,
+                                   x.fatigue.MA, x.fatigue.MR, x.fatigue.MF, x.residualCapacity()});
+        }
+        row.push_back(s.energy);
+        row.push_back(s.constraintError);
+        table.append(row);
+        if (std::isnan(energy0)) energy0 = s.energy;
+        if (std::isfinite(s.energy)) maxDrift = std::max(maxDrift, std::fabs(s.energy - energy0));
+        if (std::isfinite(s.constraintError)) maxConstraint = std::max(maxConstraint, s.constraintError);
+        tEnd = s.time;
+        if (interruptRequested()) {
+            interrupted = true;
+            return false;
+        }
+        return true;
+    });
+    table.close();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (o.json) {
+        nlohmann::json j{{"formulation", formulation},
+                         {"samples", table.rows()},
+                         {"end_time_s", tEnd},
+                         {"interrupted", interrupted},
+                         {"max_constraint_error", maxConstraint},
+                         {"max_energy_change_J", maxDrift},
+                         {"wall_time_s", wall},
+                         {"outputs", {{"csv", stem + ".csv"}, {"sto", stem + ".sto"}}}};
+        std::cout << j.dump() << std::endl;
+    } else {
+        fmt::print("simulate[{}]: {} samples to t = {:.3f} s in {:.2f} s wall{}; largest constraint error {:.2e}, "
+                   "energy change {:.3e} J (muscles do work when active)\n",
+                   formulation, table.rows(), tEnd, wall, interrupted ? " (interrupted)" : "", maxConstraint, maxDrift);
+        fmt::print("wrote {}.csv, {}.sto\n", stem, stem);
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& app, CommandAction& run) {
+    auto o = std::make_shared<SimulateOptions>();
+    CLI::App* cmd = app.add_subcommand("simulate", "Forward dynamics of a model file with fatiguing muscles");
+    cmd->add_option("model", o->model, "Model file (YAML)")->required();
+    cmd->add_option("--formulation", o->formulation, "simbody or natural (default: the model's, else natural)")
+        ->check(CLI::IsMember({"natural", "simbody"}));
+    cmd->add_option("--duration", o->duration, "Simulated time [s] (default: the model's analysis span)");
+    cmd->add_option("--rate", o->rate, "Output samples per second [Hz] (default: the model's frame_rate)");
+    cmd->add_option("--out", o->out, "Output folder (default results/simulate/<model name>)");
+    cmd->add_flag("--json", o->json, "Print one JSON object");
+    cmd->callback([o, &run] { run = [o] { return runSimulateCommand(*o); }; });
+}
+
+}  // namespace fsim::cli
