@@ -38,10 +38,17 @@ void plotCsv(const std::string& csv, const std::string& image, const PlotSpec& s
           << "set label " << quoted(spec.markerLabel) << " at " << *spec.markerX
           << ", graph 0.95 offset 0.5,0 left\n";
     }
+    bool anyY2 = false;
+    for (const auto& s : spec.series) anyY2 = anyY2 || s.y2;
+    if (anyY2) g << "set y2label " << quoted(spec.y2Label) << "\nset y2tics\nset ytics nomirror\n";
     g << "plot ";
     for (std::size_t i = 0; i < spec.series.size(); ++i) {
-        g << (i ? ", " : "") << quoted(csv) << " using 1:" << spec.series[i].column
-          << " every ::1 with lines linewidth 2" << (spec.series[i].dashed ? " dashtype 2" : "")
+        const PlotSeries& s = spec.series[i];
+        g << (i ? ", " : "") << quoted(s.file.empty() ? csv : s.file) << " using 1:";
+        if (s.scale == 1.0) g << s.column;
+        else g << "($" << s.column << "*" << s.scale << ")";
+        g << " every ::1" << (s.y2 ? " axes x1y2" : "") << " with lines linewidth 2"
+          << (s.dashed ? " dashtype 2" : "")
           << " title " << quoted(spec.series[i].title);
     }
     g << "\n";

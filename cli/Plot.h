@@ -10,13 +10,18 @@
 namespace fsim::cli {
 
 struct PlotSeries {
+    PlotSeries(int c, std::string t, bool d = false) : column(c), title(std::move(t)), dashed(d) {}
     int column;         ///< 1-based CSV column plotted against column 1
     std::string title;  ///< legend entry
     bool dashed = false;
+    double scale = 1.0;  ///< plotted value = scale * column (e.g. 180/pi for degrees)
+    bool y2 = false;     ///< against the right-hand axis (yLabel2)
+    std::string file;    ///< CSV to read this series from (default: plotCsv's `csv`)
 };
 
 struct PlotSpec {
     std::string title, xLabel, yLabel;
+    std::string y2Label;  ///< right-hand axis label, when a series uses it
     std::vector<PlotSeries> series;
     std::optional<double> markerX;  ///< a dashed vertical line (e.g. the endurance time)
     std::string markerLabel;
