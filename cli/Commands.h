@@ -15,5 +15,6 @@ using CommandAction = std::function<int()>;
 void addXiaCommand(CLI::App& app, CommandAction& run);
 void addIdaCommand(CLI::App& app, CommandAction& run);
 void addSimulateCommand(CLI::App& app, CommandAction& run);
+void addElbowCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace fsim::cli

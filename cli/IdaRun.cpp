@@ -11,7 +11,8 @@
 namespace fsim::cli {
 
 IdaRunResult runIdaToFiles(validation::Formulation& f, const validation::IdaOptions& options,
-                           const std::string& dir, const std::string& stem, bool progress) {
+                           const std::string& dir, const std::string& stem, bool progress,
+                           const std::function<void(const validation::IdaFrame&)>& onFrame) {
     const model::ModelDescription& desc = f.description();
     IdaRunResult out;
     out.csvPath = dir + "/" + stem + ".csv";
@@ -27,6 +28,7 @@ IdaRunResult runIdaToFiles(validation::Formulation& f, const validation::IdaOpti
         idaRow(desc, frame, row);
         table.append(row);
         ++frames;
+        if (onFrame) onFrame(frame);
         if (frame.status == "solved")
             for (const auto& m : frame.muscles) out.peakActivation = std::max(out.peakActivation, m.activation);
         const auto now = Clock::now();

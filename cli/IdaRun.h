@@ -5,6 +5,7 @@
 
 #include "validation/Formulation.h"
 
+#include <functional>
 #include <string>
 
 namespace fsim::cli {
@@ -20,7 +21,9 @@ struct IdaRunResult {
 
 /// Runs `f.runStaticOptimization(options)` writing `<dir>/<stem>.csv` and `.sto` row by row.
 /// Prints a progress line on stderr about every two seconds when `progress` is set.
+/// `onFrame`, if given, also sees every frame (after it is written).
 IdaRunResult runIdaToFiles(validation::Formulation& f, const validation::IdaOptions& options,
-                           const std::string& dir, const std::string& stem, bool progress);
+                           const std::string& dir, const std::string& stem, bool progress,
+                           const std::function<void(const validation::IdaFrame&)>& onFrame = {});
 
 }  // namespace fsim::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     addXiaCommand(app, run);
     addSimulateCommand(app, run);
     addIdaCommand(app, run);
+    addElbowCommand(app, run);
 #ifdef FSIM_HAVE_VALIDATE
     addValidateCommand(app, run);
 #endif
