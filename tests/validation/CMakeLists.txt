@@ -6,3 +6,5 @@ if(TARGET fsim_model)
   target_compile_definitions(test_model_loader PRIVATE
     FSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/validation/models")
 endif()
+
+fsim_add_test(NAME test_result_table LABEL validation SOURCES test_result_table.cpp LIBS fsim::model)
