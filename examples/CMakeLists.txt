@@ -19,3 +19,11 @@ if(FSIM_BUILD_TESTS)
     FSIM_SNIPPET="$<TARGET_FILE:snippet_add_fatiguing_muscles>")
   fsim_add_test(NAME test_readme_snippet LABEL examples SOURCES test_readme_snippet.cpp)
 endif()
+
+# The main job (issue 7): `fatiguesim elbow` end to end, when both formulations are built.
+if(FSIM_BUILD_TESTS AND TARGET fsim_validation_natural AND TARGET fsim_validation_simbody)
+  fsim_add_test(NAME test_elbow LABEL examples TIMEOUT 900 SOURCES test_elbow.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_elbow fatiguesim)
+  target_compile_definitions(test_elbow PRIVATE FSIM_TOOL="${CMAKE_BINARY_DIR}/bin/fatiguesim")
+endif()
