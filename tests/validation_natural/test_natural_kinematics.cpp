@@ -1,0 +1,185 @@
+// Natural-coordinate Formulation: building, assembly, joint-coordinate conventions, points,
+// muscle lengths and moment arms, against hand-computed geometry.
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+using namespace vn_test;
+using fsim::validation::makeNaturalFormulation;
+using fsim::validation::natural::NaturalFormulation;
+
+// Every bundled model builds, assembles at its initial state and on its driven motion.
+// Tolerance 1e-10 on |Phi|_inf: the assembly tolerance of natural_coords is 1e-11.
+TEST(NaturalKinematics, EveryBundledModelBuildsAndAssembles) {
+    for (const std::string& name : bundledModels()) {
+        SCOPED_TRACE(name);
+        const ModelDescription desc = load(name);
+        std::unique_ptr<fsim::validation::Formulation> f;
+        ASSERT_NO_THROW(f = makeNaturalFormulation(desc));
+        EXPECT_EQ(f->name(), "natural");
+        const fsim::validation::Sample s = f->setDrivenState(desc.analysis.startTime);
+        EXPECT_LT(s.constraintError, 1e-10);
+        EXPECT_EQ(s.q.size(), static_cast<std::size_t>(desc.coordinateCount()));
+        EXPECT_TRUE(std::isfinite(s.energy));
+        const fsim::validation::Sample s2 = f->setDrivenState(desc.analysis.startTime + 0.37);
+        EXPECT_LT(s2.constraintError, 1e-10);
+        // Driven coordinates follow their drivers.
+        const auto layout = fsim::validation::coordinateLayout(desc);
+        for (const auto& dr : desc.drivers) {
+            const int k = fsim::validation::findCoordinate(layout, dr.jointIndex, dr.coordinate);
+            EXPECT_NEAR(s2.q[k], dr.angle.evaluate(s2.time, 0), 1e-9) << layout[k].label;
+            EXPECT_NEAR(s2.u[k], dr.angle.evaluate(s2.time, 1), 1e-8) << layout[k].label;
+        }
+    }
+}
+
+// Simple pendulum: the tip (0, -1, 0) in the bob frame is at (sin q, -cos q, 0) and moves with
+// u (cos q, sin q, 0). Exact up to round-off (1e-12).
+TEST(NaturalKinematics, PendulumTipFromHandGeometry) {
+    auto f = makeNaturalFormulation(load("simple_pendulum"));
+    for (double q : {-2.0, -0.5, 0.0, 0.523598775598, 1.3, 3.0}) {
+        const double u = 0.7 - q;
+        f->setState(0.0, {q}, {u});
+        const Vec3 p = f->calcPointLocation(0, {0, -1, 0});
+        const Vec3 v = f->calcPointVelocity(0, {0, -1, 0});
+        EXPECT_NEAR(p[0], std::sin(q), 1e-12);
+        EXPECT_NEAR(p[1], -std::cos(q), 1e-12);
+        EXPECT_NEAR(p[2], 0.0, 1e-12);
+        EXPECT_NEAR(v[0], u * std::cos(q), 1e-12);
+        EXPECT_NEAR(v[1], u * std::sin(q), 1e-12);
+        EXPECT_NEAR(v[2], 0.0, 1e-12);
+    }
+}
+
+// Elbow model, shoulder at 0 (arm frame = torso frame = ground, the torso fixed at identity and
+// the shoulder's two joint frames built from the same axis): the elbow centre is at shoulder
+// location + elbow_center, and the hand point is the forearm's (0, -0.3, 0) rotated by the
+// elbow angle about the elbow axis (Rodrigues), i.e. 30 cm from the elbow. 1e-12: round-off.
+TEST(NaturalKinematics, ElbowHandPointThirtyCentimetresFromTheElbow) {
+    const ModelDescription desc = load("elbow");
+    auto f = makeNaturalFormulation(desc);
+    const int arm = desc.findBody("arm"), forearm = desc.findBody("forearm");
+    const Vec3 shoulder{-0.017545, -0.007, 0.17}, elbowInArm{0.0061, -0.2904, -0.0123};
+    const Vec3 elbowAxis{0.0494, 0.0366, 0.99810825};
+    for (double deg : {0.0, 60.0, 90.0, 120.0, 150.0}) {
+        const double q = deg * kPi / 180;
+        f->setState(0.0, {0.0, q}, {0.0, 0.0});
+        const Vec3 e = f->calcPointLocation(arm, elbowInArm);
+        const Vec3 h = f->calcPointLocation(forearm, {0, -0.30, 0});
+        const Vec3 rot = rodrigues(elbowAxis, q, {0, -0.30, 0});
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(e[i], shoulder[i] + elbowInArm[i], 1e-12);
+            EXPECT_NEAR(h[i], e[i] + rot[i], 1e-12);
+        }
+        EXPECT_NEAR(norm(sub(h, e)), 0.30, 1e-12);
+    }
+}
+
+// q -> natural coordinates -> q (and u) for every joint type: revolute and fixed (elbow),
+// weld (example), spherical and universal (double pendulum), a reversed or closed tree (four-bar
+// at its consistent initial angles). Random angles within (-pi/2.2, pi/2.2) for the middle
+// angle of the spherical joint (away from gimbal lock) and (-3, 3) otherwise. 1e-11: round-off of
+// atan2 on the assembled frames (assembly tolerance 1e-11).
+TEST(NaturalKinematics, JointCoordinatesRoundTripEveryJointType) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> wide(-3.0, 3.0), mid(-1.4, 1.4), rate(-2.0, 2.0);
+    for (const char* name : {"elbow", "example", "double_pendulum_3d", "shoulder_elbow"}) {
+        SCOPED_TRACE(name);
+        const ModelDescription desc = load(name);
+        NaturalFormulation f(desc);
+        const auto layout = fsim::validation::coordinateLayout(desc);
+        for (int trial = 0; trial < 20; ++trial) {
+            std::vector<double> q, u;
+            for (const auto& c : layout) {
+                const bool sphericalMiddle =
+                    desc.joints[c.joint].type == fsim::model::JointType::Spherical && c.coordinate == 1;
+                const bool universalSecond =
+                    desc.joints[c.joint].type == fsim::model::JointType::Universal && c.coordinate == 1;
+                q.push_back(sphericalMiddle || universalSecond ? mid(rng) : wide(rng));
+                u.push_back(rate(rng));
+            }
+            f.setState(0.0, q, u);
+            std::vector<double> q2, u2;
+            currentCoordinates(f, q2, u2);
+            ASSERT_EQ(q2.size(), q.size());
+            for (std::size_t k = 0; k < q.size(); ++k) {
+                EXPECT_NEAR(q2[k], q[k], 1e-11) << layout[k].label;
+                EXPECT_NEAR(u2[k], u[k], 1e-11) << layout[k].label;
+            }
+        }
+    }
+    // The four-bar at the file's initial angles (consistent to 1e-6 deg): all four angles,
+    // including the closure joint's, come back to 1e-7 rad (the file's rounding).
+    const ModelDescription fb = load("four_bar");
+    NaturalFormulation f(fb);
+    std::vector<double> q0;
+    for (const auto& j : fb.joints) q0.push_back(j.initialAngles[0]);
+    f.setState(0.0, q0, std::vector<double>(q0.size(), 0.0));
+    std::vector<double> q2, u2;
+    currentCoordinates(f, q2, u2);
+    for (std::size_t k = 0; k < q0.size(); ++k) EXPECT_NEAR(q2[k], q0[k], 1e-7) << k;
+}
+
+// Double pendulum: the upper bar's bottom (0, -0.5, 0) is at Rx(q0) Ry(q1) Rz(q2) (0, -0.5, 0)
+// (the shoulder's joint frames are the body frames, at the origin): the body-fixed x-y-z
+// convention computed by hand. 1e-12: round-off.
+TEST(NaturalKinematics, SphericalJointIsBodyFixedXYZ) {
+    auto f = makeNaturalFormulation(load("double_pendulum_3d"));
+    const double a = 0.4, b = -0.3, c = 1.1;
+    f->setState(0.0, {a, b, c, 0.2, -0.1}, {0, 0, 0, 0, 0});
+    Vec3 p = rodrigues({0, 0, 1}, c, {0, -0.5, 0});
+    p = rodrigues({0, 1, 0}, b, p);
+    p = rodrigues({1, 0, 0}, a, p);
+    const Vec3 got = f->calcPointLocation(0, {0, -0.5, 0});
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], p[i], 1e-12);
+}
+
+// Moment arm r = -dL/dq_k against a central difference of the path length (h = 1e-6 rad:
+// truncation ~ h^2 L''' ~ 1e-13 m, round-off ~ 1e-16 / 1e-6 = 1e-10 m; tolerance 1e-9 m).
+// Also L' equals sum_k (dL/dq_k) u_k. Elbow (one flexor) and shoulder_elbow (biarticular
+// BIClong with via points over the spherical shoulder and the elbow; BRA).
+TEST(NaturalKinematics, MomentArmsMatchFiniteDifferencesOfLength) {
+    for (const char* name : {"elbow", "shoulder_elbow"}) {
+        SCOPED_TRACE(name);
+        const ModelDescription desc = load(name);
+        auto f = makeNaturalFormulation(desc);
+        const auto layout = fsim::validation::coordinateLayout(desc);
+        std::vector<double> q0, u0;
+        for (std::size_t k = 0; k < layout.size(); ++k) {
+            q0.push_back(0.3 + 0.25 * k);
+            u0.push_back(0.5 - 0.3 * k);
+        }
+        for (int m = 0; m < static_cast<int>(desc.muscles.size()); ++m) {
+            double predictedSpeed = 0;
+            for (int k = 0; k < static_cast<int>(layout.size()); ++k) {
+                const double h = 1e-6;
+                std::vector<double> q = q0;
+                q[k] += h;
+                f->setState(0, q, u0);
+                const double Lp = f->calcMuscleLength(m);
+                q[k] -= 2 * h;
+                f->setState(0, q, u0);
+                const double Lm = f->calcMuscleLength(m);
+                f->setState(0, q0, u0);
+                const double r = f->calcMomentArm(m, k);
+                EXPECT_NEAR(r, -(Lp - Lm) / (2 * h), 1e-9) << desc.muscles[m].parameters.name << " " << layout[k].label;
+                predictedSpeed += -r * u0[k];
+            }
+            f->setState(0, q0, u0);
+            EXPECT_NEAR(f->calcMuscleLengtheningSpeed(m), predictedSpeed, 1e-12);
+        }
+    }
+    // Sign: the elbow flexor shortens with flexion, so its elbow moment arm is positive, in the
+    // documented 1.7-2.4 cm over 60-120 degrees.
+    const ModelDescription desc = load("elbow");
+    auto f = makeNaturalFormulation(desc);
+    for (double deg : {60.0, 90.0, 120.0}) {
+        f->setState(0, {0.0, deg * kPi / 180}, {0, 0});
+        const double r = f->calcMomentArm(0, 1);
+        EXPECT_GT(r, 0.016);
+        EXPECT_LT(r, 0.025);
+    }
+}
