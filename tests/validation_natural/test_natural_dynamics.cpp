@@ -1,1 +1,171 @@
-// placeholder
+// Natural-coordinate Formulation: inverse dynamics of a driven pendulum against Newton's laws,
+// the errors for what it cannot do, and a passive forward simulation against energy
+// conservation and the closed-form period.
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using namespace vn_test;
+using fsim::validation::makeNaturalFormulation;
+
+namespace {
+ModelDescription drivenPendulum() {
+    ModelDescription d = load("simple_pendulum");
+    fsim::model::Driver dr;
+    dr.name = "swing";
+    dr.joint = "hinge";
+    dr.jointIndex = 0;
+    dr.coordinate = 0;
+    dr.angle = fsim::model::TimeFunction::sinusoid(0.3, 0.8, 0.7, 0.4);
+    d.drivers.push_back(dr);
+    return d;
+}
+}  // namespace
+
+// Driven compound pendulum (m = 1 kg, COM at l = 1 m, I_G = 0.001 kg m^2 about z):
+// effort tau = I_O theta'' + m g l sin(theta), I_O = I_G + m l^2, and the hinge reaction on the
+// bob is F = m a_G - m g with a_G = l theta'' (cos, sin) + l theta'^2 (-sin, cos); no reaction
+// moment (planar motion of a body with principal axes along the hinge). Tolerance 1e-9
+// (N, N m): the minimum-norm multiplier solve is refined to round-off; theta'' of the driven
+// motion is the driver's own.
+TEST(NaturalDynamics, DrivenPendulumEffortAndReactionFromNewton) {
+    const ModelDescription desc = drivenPendulum();
+    auto f = makeNaturalFormulation(desc);
+    const double m = 1.0, l = 1.0, IO = 0.001 + 1.0, g = 9.80665;
+    const auto& th = desc.drivers[0].angle;
+    for (double t : {0.0, 0.3, 0.77, 1.5, 2.9}) {
+        const auto s = f->calcInverseDynamics(t, {});
+        const double q = th.evaluate(t, 0), qd = th.evaluate(t, 1), qdd = th.evaluate(t, 2);
+        ASSERT_EQ(s.driverEfforts.size(), 1u);
+        EXPECT_NEAR(s.q[0], q, 1e-10);
+        EXPECT_NEAR(s.u[0], qd, 1e-10);
+        EXPECT_NEAR(s.udot[0], qdd, 1e-12);
+        EXPECT_NEAR(s.driverEfforts[0], IO * qdd + m * g * l * std::sin(q), 1e-9) << t;
+        const double ax = l * qdd * std::cos(q) - l * qd * qd * std::sin(q);
+        const double ay = l * qdd * std::sin(q) + l * qd * qd * std::cos(q);
+        ASSERT_EQ(s.reactions.size(), 1u);
+        EXPECT_NEAR(s.reactions[0].force[0], m * ax, 1e-9);
+        EXPECT_NEAR(s.reactions[0].force[1], m * ay + m * g, 1e-9);
+        EXPECT_NEAR(s.reactions[0].force[2], 0.0, 1e-9);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.reactions[0].moment[i], 0.0, 1e-9);
+    }
+}
+
+// The generic udot (central difference of u along q', plus the exact q'' part) of the four-bar's
+// undriven loop angles against a central difference of u over time (h = 1e-4 s: truncation
+// h^2 u'''/6 ~ 1e-7 rad/s^2 for this motion; tolerance 1e-5 rad/s^2; same for u vs dq/dt).
+TEST(NaturalDynamics, FourBarAccelerationsOfTheLoopAngles) {
+    const ModelDescription desc = load("four_bar");
+    auto f = makeNaturalFormulation(desc);
+    const double t = 0.5, h = 1e-4;
+    const auto s = f->calcInverseDynamics(t, {});
+    const auto sp = f->calcInverseDynamics(t + h, {});
+    const auto sm = f->calcInverseDynamics(t - h, {});
+    ASSERT_EQ(s.udot.size(), 4u);
+    for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(s.udot[k], (sp.u[k] - sm.u[k]) / (2 * h), 1e-5) << k;
+        EXPECT_NEAR(s.u[k], (sp.q[k] - sm.q[k]) / (2 * h), 1e-5) << k;
+    }
+    EXPECT_GT(std::abs(s.udot[1]), 1.0);  // the coupler really accelerates
+    ASSERT_EQ(s.reactions.size(), 4u);
+    EXPECT_TRUE(std::isfinite(s.driverEfforts[0]));
+}
+
+// What the natural formulation cannot do says so and names the culprit.
+TEST(NaturalDynamics, UndrivenAndUnsupportedAreClearErrors) {
+    auto pend = makeNaturalFormulation(load("simple_pendulum"));
+    try {
+        pend->calcInverseDynamics(0.0, {});
+        FAIL() << "no throw";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("hinge"), std::string::npos) << e.what();
+    }
+    auto dp = makeNaturalFormulation(load("double_pendulum_3d"));
+    try {
+        dp->runStaticOptimization(fsim::validation::IdaOptions{}, {});
+        FAIL() << "no throw";
+    } catch (const std::runtime_error& e) {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("shoulder_0"), std::string::npos) << w;
+        EXPECT_NE(w.find("middle_1"), std::string::npos) << w;
+    }
+    auto se = makeNaturalFormulation(load("shoulder_elbow"));
+    try {
+        se->calcInverseDynamics(0.0, {});
+        FAIL() << "no throw";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("not supported"), std::string::npos) << e.what();
+    }
+}
+
+// Passive compound pendulum released from 30 degrees: energy conserved (the trapezoidal rule
+// with projections conserves energy up to O(h^2) oscillation; measured below 1e-6 J of 0.13 J
+// swing energy at h = 1 ms, tolerance 1e-5 J) and the constraints held (|Phi| < 1e-9); the
+// period equals T = 4 sqrt(I_O / (m g l)) K(sin(theta0 / 2)) (trapezoidal phase error
+// ~ (h w)^2 / 12 per period, ~3e-7 relative; the zero crossing is interpolated linearly between
+// 1 ms samples, ~1e-7 s; tolerance 2e-4 s).
+TEST(NaturalDynamics, PassivePendulumConservesEnergyAndHasTheEllipticPeriod) {
+    const ModelDescription desc = load("simple_pendulum");
+    auto f = makeNaturalFormulation(desc);
+    fsim::validation::SimulationOptions opt;
+    opt.duration = 3.0;
+    opt.outputInterval = 0.001;
+    double e0 = std::nan(""), maxDrift = 0, maxPhi = 0, prevQ = 0, prevT = 0;
+    std::vector<double> upCrossings;
+    int n = 0;
+    f->simulate(opt, [&](const fsim::validation::Sample& s) {
+        if (n++ == 0) e0 = s.energy;
+        maxDrift = std::max(maxDrift, std::abs(s.energy - e0));
+        maxPhi = std::max(maxPhi, s.constraintError);
+        if (n > 1 && prevQ < 0 && s.q[0] >= 0)
+            upCrossings.push_back(prevT + (s.time - prevT) * (-prevQ) / (s.q[0] - prevQ));
+        prevQ = s.q[0];
+        prevT = s.time;
+        return true;
+    });
+    EXPECT_EQ(n, 3001);
+    EXPECT_LT(maxDrift, 1e-5) << maxDrift;
+    EXPECT_LT(maxPhi, 1e-9);
+    // K(k) by the arithmetic-geometric mean: K = pi / (2 AGM(1, sqrt(1 - k^2))).
+    const double k = std::sin(kPi / 12), IO = 1.001, g = 9.80665;
+    double a = 1, b = std::sqrt(1 - k * k);
+    for (int i = 0; i < 30; ++i) {
+        const double an = 0.5 * (a + b);
+        b = std::sqrt(a * b);
+        a = an;
+    }
+    const double T = 4 * std::sqrt(IO / g) * kPi / (2 * a);
+    ASSERT_GE(upCrossings.size(), 1u);
+    // Released at +30 deg at rest: the first upward zero crossing is at 3T/4.
+    EXPECT_NEAR(upCrossings[0], 0.75 * T, 2e-4) << T;
+    std::printf("pendulum: energy drift %.3g J, |Phi| %.3g, period %.6f s, 3T/4 at %.6f s (expected %.6f)\n",
+                maxDrift, maxPhi, T, upCrossings[0], 0.75 * T);
+}
+
+// Forward dynamics with muscles: fatigue advances at TL = a RC (the elbow flexor at a constant
+// 0.1 activation loses capacity exactly as a standalone FatigueModel at TL = 0.1 RC over 1 ms
+// steps; 1e-12: the same closed-form advance, held per step).
+TEST(NaturalDynamics, SimulationAdvancesFatigueAtTheTargetLoad) {
+    ModelDescription desc = load("elbow");
+    desc.muscles[0].activation = fsim::model::TimeFunction::constant(0.1);
+    auto f = makeNaturalFormulation(desc);
+    fsim::validation::SimulationOptions opt;
+    opt.duration = 0.2;
+    opt.outputInterval = 0.05;
+    fsim::FatigueModel fm(desc.muscles[0].fatigue);
+    fsim::FatigueState ref = desc.muscles[0].initialState;
+    int n = 0;
+    f->simulate(opt, [&](const fsim::validation::Sample& s) {
+        if (n++ > 0)
+            for (int i = 0; i < 50; ++i) ref = fm.advance(ref, 0.1 * ref.residualCapacity(), 0.001);
+        EXPECT_NEAR(s.muscles[0].fatigue.MA, ref.MA, 1e-12);
+        EXPECT_NEAR(s.muscles[0].fatigue.MF, ref.MF, 1e-12);
+        EXPECT_NEAR(s.muscles[0].targetLoad, 0.1 * ref.residualCapacity(), 1e-12);
+        EXPECT_LT(s.constraintError, 1e-9);
+        return true;
+    });
+    EXPECT_EQ(n, 5);
+    EXPECT_GT(ref.MA, 0.05);
+}
