@@ -1,0 +1,160 @@
+// Simbody formulation: inverse dynamics of a driven pendulum against m g l sin(theta) + I_O
+// theta'' and Newton's law for the hinge reaction; closed-loop reactions against Newton's law;
+// forward dynamics conserving energy (passive models) and keeping the loop closed.
+#include "SimbodyTestModels.h"
+#include "validation/Formulation.h"
+#include "validation/ModelLoader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fsim;
+using namespace fsim::validation;
+using fsim_test::kG;
+using fsim_test::kPi;
+
+// theta = 30 + 20 sin(pi t) deg. Effort = I_O theta'' + m g l sin(theta) with I_O = I_G + m l^2;
+// hinge reaction on the bob = m (a_G - g) (force), zero moment (planar, principal axes, and the
+// driver's torque about the axis is not part of the reaction). Tolerances: 1e-10 (round-off of
+// an O(10) N m expression; nothing is iterative here).
+TEST(SimbodyInverseDynamics, DrivenPendulumEffortAndReaction) {
+    const auto desc = model::parseModel(fsim_test::drivenPendulumYaml(), "driven_pendulum.yaml");
+    auto f = makeSimbodyFormulation(desc);
+    const double m = 1.0, l = 1.0, IO = 0.001 + m * l * l;
+    const double A = 20 * kPi / 180, w = kPi;
+    for (double t : {0.0, 0.2, 0.65, 1.3}) {
+        const double th = 30 * kPi / 180 + A * std::sin(w * t);
+        const double thd = A * w * std::cos(w * t), thdd = -A * w * w * std::sin(w * t);
+        const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
+        ASSERT_EQ(id.driverEfforts.size(), 1u);
+        EXPECT_NEAR(id.q[0], th, 1e-14);
+        EXPECT_NEAR(id.u[0], thd, 1e-14);
+        EXPECT_NEAR(id.udot[0], thdd, 1e-12);
+        EXPECT_NEAR(id.driverEfforts[0], IO * thdd + m * kG * l * std::sin(th), 1e-10);
+        // COM at l (sin th, -cos th): a = l (thdd cos - thd^2 sin, thdd sin + thd^2 cos).
+        const double ax = l * (thdd * std::cos(th) - thd * thd * std::sin(th));
+        const double ay = l * (thdd * std::sin(th) + thd * thd * std::cos(th));
+        const JointReaction& r = id.reactions[0];
+        EXPECT_NEAR(r.force[0], m * ax, 1e-10);
+        EXPECT_NEAR(r.force[1], m * (ay + kG), 1e-10);
+        EXPECT_NEAR(r.force[2], 0.0, 1e-10);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.moment[i], 0.0, 1e-10);
+    }
+}
+
+// Four-bar (loop): on every body, the joint reactions (parent on child at the child joint-frame
+// origin, closure joint included) + gravity = m a_G and the moments about G balance I alpha.
+// a_G and alpha from central differences of the driven motion (h = 1e-4 s: error ~h^2 x the
+// third derivative ~1e-7 relative; tolerance 1e-5 N, 1e-6 N m).
+TEST(SimbodyInverseDynamics, FourBarReactionsSatisfyNewtonEuler) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("four_bar.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    const double t = 0.37, h = 1e-4;
+    const int nb = int(desc.bodies.size());
+    std::vector<Vec3> vp(nb), vm(nb);
+    std::vector<double> wp(nb), wm(nb);
+    Sample sp = f->setDrivenState(t + h);
+    for (int b = 0; b < nb; ++b) vp[b] = f->calcPointVelocity(b, desc.bodies[b].centerOfMass);
+    const auto up = std::vector<double>{sp.u[0], sp.u[0] + sp.u[1], sp.u[2]};
+    Sample sm = f->setDrivenState(t - h);
+    for (int b = 0; b < nb; ++b) vm[b] = f->calcPointVelocity(b, desc.bodies[b].centerOfMass);
+    const auto um = std::vector<double>{sm.u[0], sm.u[0] + sm.u[1], sm.u[2]};
+    const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
+    ASSERT_EQ(id.reactions.size(), 4u);
+    for (int b = 0; b < nb; ++b) {
+        SCOPED_TRACE(desc.bodies[b].name);
+        const double mass = desc.bodies[b].mass;
+        const Vec3 G = f->calcPointLocation(b, desc.bodies[b].centerOfMass);
+        Vec3 F{0, mass * -kG, 0};
+        double Mz = 0;
+        for (int j = 0; j < 4; ++j) {
+            const auto& J = desc.joints[j];
+            double sign = 0;
+            Vec3 at{};
+            if (J.childIndex == b) {
+                sign = 1;
+                at = f->calcPointLocation(b, J.inChild.location);
+            } else if (J.parentIndex == b) {
+                sign = -1;  // the child pushes back on the parent (the origins coincide)
+                at = f->calcPointLocation(b, J.inParent.location);
+            } else {
+                continue;
+            }
+            const JointReaction& r = id.reactions[j];
+            for (int i = 0; i < 3; ++i) F[i] += sign * r.force[i];
+            Mz += sign * (r.moment[2] + (at[0] - G[0]) * r.force[1] - (at[1] - G[1]) * r.force[0]);
+        }
+        // The driver's torque acts on the crank about z (and the opposite on ground).
+        if (b == desc.findBody("crank")) Mz += id.driverEfforts[0];
+        for (int i = 0; i < 2; ++i) EXPECT_NEAR(F[i], mass * (vp[b][i] - vm[b][i]) / (2 * h), 1e-5);
+        EXPECT_NEAR(F[2], 0.0, 1e-9);
+        const double alpha = (up[b] - um[b]) / (2 * h);
+        EXPECT_NEAR(Mz, desc.bodies[b].inertia[2][2] * alpha, 1e-6);
+    }
+}
+
+// Passive models conserve kinetic + gravitational (+ passive muscle) energy in forward dynamics
+// at accuracy 1e-8 (RK-Merson's local error control: the drift over a few seconds stays orders
+// below the 1e-6 relative tolerance used here); the four-bar (drivers ignored in FDA, so it
+// swings freely) also stays closed within the integrator's constraint tolerance (1e-8).
+TEST(SimbodyForwardDynamics, PassiveModelsConserveEnergy) {
+    for (const char* name : {"simple_pendulum.yaml", "double_pendulum_3d.yaml", "four_bar.yaml"}) {
+        SCOPED_TRACE(name);
+        const auto desc = model::loadModelFile(fsim_test::modelPath(name));
+        auto f = makeSimbodyFormulation(desc);
+        SimulationOptions o;
+        o.duration = 2.0;
+        o.outputInterval = 0.05;
+        o.accuracy = 1e-8;
+        double e0 = kNaN, maxDrift = 0, maxErr = 0, scale = 0;
+        int n = 0;
+        f->simulate(o, [&](const Sample& s) {
+            if (n++ == 0) e0 = s.energy;
+            maxDrift = std::max(maxDrift, std::abs(s.energy - e0));
+            maxErr = std::max(maxErr, s.constraintError);
+            return true;
+        });
+        EXPECT_EQ(n, 41);
+        // Scale: the potential-energy swing m g h of the motion (>= 0.1 J for all three).
+        for (const auto& b : desc.bodies) scale += b.mass * kG * 0.1;
+        EXPECT_LT(maxDrift, 1e-6 * scale);
+        EXPECT_LT(maxErr, 1e-8);
+    }
+}
+
+// Simple pendulum released at 30 deg: at small output intervals the first return to the start
+// angle happens after one period T = 4 sqrt(l_eff / g) K(sin(theta0 / 2)), l_eff = I_O / (m l)
+// (K by the arithmetic-geometric mean). Tolerance 1e-5 s: the crossing is located by linear
+// interpolation on a 1 ms output grid where u is nearly linear (error ~ dt^2 |u''| / |u'| ~ 1e-7 s),
+// integrated at accuracy 1e-9.
+TEST(SimbodyForwardDynamics, SimplePendulumPeriod) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("simple_pendulum.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    const double th0 = 30 * kPi / 180, lEff = (0.001 + 1.0) / 1.0;
+    double a = 1, b = std::cos(th0 / 2);  // K(k) = pi / (2 AGM(1, sqrt(1 - k^2)))
+    for (int i = 0; i < 30; ++i) {
+        const double an = (a + b) / 2;
+        b = std::sqrt(a * b);
+        a = an;
+    }
+    const double T = 4 * std::sqrt(lEff / kG) * kPi / (2 * a);
+    SimulationOptions o;
+    o.duration = 2.2;
+    o.outputInterval = 1e-3;
+    o.accuracy = 1e-9;
+    double prevT = 0, prevU = 0, found = kNaN;
+    int n = 0;
+    f->simulate(o, [&](const Sample& s) {
+        // u crosses 0 from below to above... the bob starts at rest at +30 deg, swings to -30
+        // (u < 0), comes back (u > 0) and u returns to 0 at t = T.
+        if (n++ > 10 && prevU > 0 && s.u[0] <= 0) {
+            found = prevT + (s.time - prevT) * prevU / (prevU - s.u[0]);
+            return false;
+        }
+        prevT = s.time;
+        prevU = s.u[0];
+        return true;
+    });
+    EXPECT_NEAR(found, T, 1e-5);
+}
