@@ -183,3 +183,21 @@ TEST(NaturalKinematics, MomentArmsMatchFiniteDifferencesOfLength) {
         EXPECT_LT(r, 0.025);
     }
 }
+
+// The four-bar stays on the assembly branch of its initial angles wherever the driven motion is
+// asked for (continuation in time): the rocker angle stays in the open branch's range seen at
+// 100 Hz from t = 0 (1.36 .. 2.47 rad; the crossed branch reaches 3.9 rad at t = 0.5 s) and the
+// loop closes (coupler tip = rocker tip to 1e-10 m, the assembly tolerance).
+TEST(NaturalKinematics, FourBarFollowsItsInitialAssemblyBranch) {
+    const ModelDescription desc = load("four_bar");
+    auto f = makeNaturalFormulation(desc);
+    const int coupler = desc.findBody("coupler"), rocker = desc.findBody("rocker");
+    for (double t : {0.5, 3.7, 1.2, 0.0, 2.55}) {
+        const auto s = f->setDrivenState(t);
+        EXPECT_GT(s.q[2], 1.3) << t;
+        EXPECT_LT(s.q[2], 2.5) << t;
+        const Vec3 a = f->calcPointLocation(coupler, {0.35, 0, 0});
+        const Vec3 b = f->calcPointLocation(rocker, {0.30, 0, 0});
+        EXPECT_LT(norm(sub(a, b)), 1e-10) << t;
+    }
+}

@@ -95,15 +95,49 @@ void NaturalFormulation::drivenCoordinates(double t, std::vector<double>& q, std
 }
 
 void NaturalFormulation::solveDriven(const nc::Model& model, nc::Data& d, double t) const {
+    auto solveAt = [&](double ti) {
+        try {
+            nc::solveKinematics(model, d, ti);
+        } catch (const nc::AssemblyError& e) {
+            throw std::runtime_error("natural formulation: the driven motion of '" + desc_.name +
+                                     "' cannot be assembled at t = " + std::to_string(ti) + ": " + e.what());
+        }
+    };
     std::vector<double> q, u, udot;
-    drivenCoordinates(t, q, u, udot);
-    placeBodies(desc_, model, q, u, d.q, d.qd);
-    try {
-        nc::solveKinematics(model, d, t);
-    } catch (const nc::AssemblyError& e) {
-        throw std::runtime_error("natural formulation: the driven motion of '" + desc_.name +
-                                 "' cannot be assembled at t = " + std::to_string(t) + ": " + e.what());
+    if (desc_.graph.isTree()) {  // forward kinematics places a tree exactly: no branch to follow
+        drivenCoordinates(t, q, u, udot);
+        placeBodies(desc_, model, q, u, d.q, d.qd);
+        solveAt(t);
+        return;
     }
+    // A closed loop has several assembly branches: follow the one of the description's initial
+    // angles continuously, from the last driven solve (or the analysis start) in steps of at
+    // most 10 ms, each from the Taylor prediction of the previous one.
+    if (!drivenCache_) {
+        const double t0 = desc_.analysis.startTime;
+        drivenCoordinates(t0, q, u, udot);
+        placeBodies(desc_, model, q, u, d.q, d.qd);
+        d.qdd.setZero();
+        solveAt(t0);
+        drivenCache_ = std::make_unique<DrivenCache>(DrivenCache{t0, d.q, d.qd, d.qdd});
+    }
+    DrivenCache& c = *drivenCache_;
+    d.t = c.t;
+    d.q = c.q;
+    d.qd = c.qd;
+    d.qdd = c.qdd;
+    const int steps = static_cast<int>(std::ceil(std::abs(t - c.t) / 0.01 - 1e-12));
+    const double t0 = c.t;
+    for (int i = 1; i <= steps; ++i) {
+        const double ti = (i == steps) ? t : t0 + (t - t0) * i / steps;
+        nc::predictState(d, ti);
+        solveAt(ti);
+    }
+    if (steps == 0) solveAt(t);
+    c.t = t;
+    c.q = d.q;
+    c.qd = d.qd;
+    c.qdd = d.qdd;
 }
 
 void NaturalFormulation::readDriven(const nc::Model& model, const nc::Data& d, std::vector<double>& q,

@@ -43,7 +43,8 @@ private:
     void drivenCoordinates(double t, std::vector<double>& q, std::vector<double>& u, std::vector<double>& udot) const;
     /// Throws std::runtime_error unless every degree of freedom is driven by a supported driver.
     void requireFullyDriven();
-    /// Places `data` of `model` on the driven motion at t (positions, velocities, accelerations).
+    /// Places `data` of `model` on the driven motion at t (positions, velocities, accelerations);
+    /// closed loops follow the assembly branch of the initial angles continuously in time.
     void solveDriven(const nc::Model& model, nc::Data& data, double t) const;
     /// Joint coordinates, rates and accelerations from a solved driven state.
     void readDriven(const nc::Model& model, const nc::Data& data, std::vector<double>& q, std::vector<double>& u,
@@ -57,6 +58,11 @@ private:
     std::unique_ptr<nc::Data> data_;     ///< current state (free model)
     mutable std::unique_ptr<nc::Data> scratch_;  ///< moment arms
     std::vector<double> qRef_;           ///< last coordinates, for angle continuity
+    struct DrivenCache {
+        double t;
+        nc::VecX q, qd, qdd;
+    };
+    mutable std::unique_ptr<DrivenCache> drivenCache_;  ///< last driven solve of a closed loop
     int fullyDriven_ = -1;               ///< cached requireFullyDriven outcome (-1 unknown)
     std::string notDrivenReason_;
 };
