@@ -169,3 +169,31 @@ TEST(NaturalDynamics, SimulationAdvancesFatigueAtTheTargetLoad) {
     EXPECT_EQ(n, 5);
     EXPECT_GT(ref.MA, 0.05);
 }
+
+// Point loads F(t) = scale(t) * force: a follower force (body axes) (2, 0, 0) N at the driven
+// pendulum's tip stays tangential, torque 2 l scale(t) about +z; a ground-axes force (0, -3, 0) N
+// adds -3 l sin(theta) scale(t). Effort = I_O theta'' + m g l sin(theta) - (load torques);
+// scale(t) = 1 + 0.5 sin(2 pi 0.3 t). Tolerance 1e-9 N m as for the pendulum above.
+TEST(NaturalDynamics, PointLoadsInBodyAndGroundAxesWithScale) {
+    ModelDescription desc = drivenPendulum();
+    fsim::model::PointLoad a, b;
+    a.name = "follower";
+    a.body = "bob";
+    a.bodyIndex = 0;
+    a.point = {0, -1, 0};
+    a.force = {2, 0, 0};
+    a.frame = fsim::model::LoadFrame::Body;
+    a.scale = fsim::model::TimeFunction::sinusoid(1, 0.5, 0.3, 0);
+    b = a;
+    b.name = "fixed";
+    b.force = {0, -3, 0};
+    b.frame = fsim::model::LoadFrame::Ground;
+    desc.loads = {a, b};
+    auto f = makeNaturalFormulation(desc);
+    const auto& th = desc.drivers[0].angle;
+    for (double t : {0.1, 0.6, 1.7}) {
+        const double q = th.evaluate(t, 0), qdd = th.evaluate(t, 2), sc = a.scale.evaluate(t, 0);
+        const double expected = 1.001 * qdd + 9.80665 * std::sin(q) - 2 * sc + 3 * sc * std::sin(q);
+        EXPECT_NEAR(f->calcInverseDynamics(t, {}).driverEfforts[0], expected, 1e-9) << t;
+    }
+}

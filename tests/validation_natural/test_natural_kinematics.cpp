@@ -201,3 +201,52 @@ TEST(NaturalKinematics, FourBarFollowsItsInitialAssemblyBranch) {
         EXPECT_LT(norm(sub(a, b)), 1e-10) << t;
     }
 }
+
+// A tree joint written "the other way round" (file parent = the outboard body): `link` is
+// reached from ground through `hinge`, and `rev` has parent `tip_body`, child `link`, so
+// tip_body hangs from link with the inverse joint transform: R(tip_body) = R(link) Rz(q_rev)^T
+// (both joint frames standard). Hand geometry: link rotated by q0 about z, its end at
+// (sin q0, -cos q0); tip_body's point (0, -0.5, 0) is at that end + Rz(q0 - q1) (0, -0.5, 0).
+// Round trip of q and u through the natural coordinates as well (1e-12).
+TEST(NaturalKinematics, ReversedTreeJointUsesTheInverseTransform) {
+    const char* yaml = R"(
+name: reversed
+bodies:
+  - name: link
+    mass: 1
+    center_of_mass: [0, -0.5, 0]
+    inertia: [0.01, 0.001, 0.01]
+  - name: tip_body
+    mass: 0.5
+    center_of_mass: [0, -0.25, 0]
+    inertia: [0.005, 0.0005, 0.005]
+joints:
+  - name: hinge
+    type: revolute
+    parent: ground
+    child: link
+    parent_frame: {location: [0, 0, 0]}
+    child_frame: {location: [0, 0, 0]}
+  - name: rev
+    type: revolute
+    parent: tip_body
+    child: link
+    parent_frame: {location: [0, 0, 0]}
+    child_frame: {location: [0, -1, 0]}
+)";
+    const ModelDescription desc = fsim::model::parseModel(yaml, "reversed.yaml");
+    ASSERT_TRUE(desc.graph.reversedInTree(1, desc.joints));
+    NaturalFormulation f(desc);
+    const double q0 = 0.4, q1 = -0.9;
+    f.setState(0, {q0, q1}, {0.3, -1.1});
+    const Vec3 p = f.calcPointLocation(1, {0, -0.5, 0});
+    const Vec3 r = rodrigues({0, 0, 1}, q0 - q1, {0, -0.5, 0});
+    EXPECT_NEAR(p[0], std::sin(q0) + r[0], 1e-12);
+    EXPECT_NEAR(p[1], -std::cos(q0) + r[1], 1e-12);
+    std::vector<double> q, u;
+    currentCoordinates(f, q, u);
+    EXPECT_NEAR(q[0], q0, 1e-12);
+    EXPECT_NEAR(q[1], q1, 1e-12);
+    EXPECT_NEAR(u[0], 0.3, 1e-12);
+    EXPECT_NEAR(u[1], -1.1, 1e-12);
+}
