@@ -158,3 +158,55 @@ TEST(SimbodyForwardDynamics, SimplePendulumPeriod) {
     });
     EXPECT_NEAR(found, T, 1e-5);
 }
+
+// Point loads: a follower force (2, 0, 0) N in the bob's axes at the tip (0, -1, 0) scaled by
+// s(t) = 1 + 0.5 sin(2 pi t) gives +2 s(t) N m about the hinge, and a ground-axes force
+// (0, -3, 0) N at the same point -3 sin(theta) N m; the driver's effort changes by minus
+// those (1e-10: round-off).
+TEST(SimbodyInverseDynamics, PointLoadsInBodyAndGroundAxes) {
+    const std::string loads = R"(
+loads:
+  - {name: follower, body: bob, point: [0, -1, 0], force: [2, 0, 0], expressed_in: body,
+     scale: {type: sinusoid, mean: 1, amplitude: 0.5, frequency: 1}}
+  - {name: weight, body: bob, point: [0, -1, 0], force: [0, -3, 0], expressed_in: ground}
+)";
+    const auto plain = model::parseModel(fsim_test::drivenPendulumYaml(), "p.yaml");
+    const auto loaded = model::parseModel(fsim_test::drivenPendulumYaml() + loads, "l.yaml");
+    auto f0 = makeSimbodyFormulation(plain);
+    auto f1 = makeSimbodyFormulation(loaded);
+    for (double t : {0.1, 0.4, 1.7}) {
+        const InverseDynamicsSample a = f0->calcInverseDynamics(t, {});
+        const InverseDynamicsSample b = f1->calcInverseDynamics(t, {});
+        const double s = 1 + 0.5 * std::sin(2 * kPi * t), th = a.q[0];
+        EXPECT_NEAR(b.driverEfforts[0] - a.driverEfforts[0], -(2 * s - 3 * std::sin(th)), 1e-10);
+    }
+}
+
+// Forward dynamics with muscles: the samples report the activation a(t) of the description
+// (exactly), TL = a RC to the plugin's midpoint rule (|a(t) - a(t_mid)| RC <= 5e-3 here), and a
+// muscle held at a = 0.1 accumulates fatigue (M_F rises from 0) while drivers are ignored.
+TEST(SimbodyForwardDynamics, MusclesFollowTheirActivationFunctions) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("example.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    SimulationOptions o;
+    o.duration = 0.5;
+    o.outputInterval = 0.1;
+    o.accuracy = 1e-6;
+    std::vector<Sample> samples;
+    f->simulate(o, [&](const Sample& s) {
+        samples.push_back(s);
+        return true;
+    });
+    ASSERT_EQ(samples.size(), 6u);
+    for (const Sample& s : samples)
+        for (size_t m = 0; m < desc.muscles.size(); ++m) {
+            const MuscleSample& ms = s.muscles[m];
+            EXPECT_NEAR(ms.activation, desc.muscles[m].activation.evaluate(s.time), 1e-14);
+            EXPECT_NEAR(ms.targetLoad, ms.activation * ms.residualCapacity(), 5e-3);
+            EXPECT_NEAR(ms.contractileForce,
+                        ms.activation * ms.residualCapacity() * ms.maxContractileForce,
+                        1e-9 * desc.muscles[m].parameters.maxIsometricForce);
+        }
+    EXPECT_EQ(samples.front().muscles[0].fatigue.MF, 0.0);
+    EXPECT_GT(samples.back().muscles[0].fatigue.MF, 1e-5);
+}

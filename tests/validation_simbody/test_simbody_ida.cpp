@@ -123,3 +123,107 @@ TEST(SimbodyIda, FourBarEffortEqualsInverseDynamics) {
             for (int i = 0; i < 3; ++i) EXPECT_NEAR(fr.reactions[j].force[i], id.reactions[j].force[i], 1e-6);
     }
 }
+
+// The paper's elbow (elbow.yaml) run until failure at 20 Hz:
+// - it ends infeasible, and the endurance time is the time of the first infeasible frame;
+// - one period (4 s) later, at the same phase, RC is lower and the activation higher, with the
+//   same contractile force a RC F^_CE (the motion is periodic; 1e-6 relative: optimizer tolerance);
+// - every frame's demand equals the inverse dynamics: TL = (tau0 - eps) / (r F^_CE), with tau0
+//   the elbow effort of calcInverseDynamics at a = 0 (the driver helps at +eps; 1e-6);
+// - a standalone fsim::FatigueModel fed the frames' TL reproduces every frame's fatigue state
+//   (1e-12: the same exact advance) and predicts failure at the same frame: the first frame
+//   whose demanded TL exceeds the standalone RC.
+TEST(SimbodyIda, ElbowRunsToInfeasibilityAndAgreesWithTheStandaloneFatigueModel) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("elbow.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    o.frameRate = 20;
+    o.untilFailure = true;
+    o.maxTime = 600;
+    std::vector<IdaFrame> frames;
+    const IdaSummary S = f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+        frames.push_back(fr);
+        return true;
+    });
+    ASSERT_EQ(S.status, "infeasible") << S.reason;
+    ASSERT_TRUE(S.enduranceTime.has_value());
+    ASSERT_GE(frames.size(), 200u);
+    EXPECT_EQ(S.frames, int(frames.size()));
+    EXPECT_DOUBLE_EQ(*S.enduranceTime, frames.back().time);
+    EXPECT_EQ(frames.back().status, "infeasible");
+    EXPECT_DOUBLE_EQ(S.lastFeasibleTime, frames[frames.size() - 2].time);
+    std::printf("elbow: endurance %.2f s after %d frames, final RC %.4f\n", *S.enduranceTime,
+                S.frames, frames[frames.size() - 2].muscles[0].residualCapacity());
+
+    const int period = 80;  // 4 s at 20 Hz
+    const int solved = int(frames.size()) - 1;
+    for (int k = 0; k + period < solved; ++k) {
+        const MuscleSample& a = frames[k].muscles[0];
+        const MuscleSample& b = frames[k + period].muscles[0];
+        ASSERT_EQ(frames[k].status, "solved");
+        EXPECT_LT(b.residualCapacity(), a.residualCapacity());
+        EXPECT_GT(b.activation, a.activation);
+        EXPECT_NEAR(b.contractileForce, a.contractileForce, 1e-6 * a.contractileForce);
+    }
+
+    const double eps = desc.drivers[1].eps, dt = 1.0 / o.frameRate;
+    const FatigueModel standalone(desc.muscles[0].fatigue);
+    FatigueState M = desc.muscles[0].initialState;
+    int predictedFailure = -1;
+    for (int k = 0; k < int(frames.size()); ++k) {
+        const IdaFrame& fr = frames[k];
+        const MuscleSample& ms = fr.muscles[0];
+        EXPECT_NEAR(ms.fatigue.MA, M.MA, 1e-12);
+        EXPECT_NEAR(ms.fatigue.MF, M.MF, 1e-12);
+        const double tau0 = f->calcInverseDynamics(fr.time, {}).driverEfforts[1];
+        f->setDrivenState(fr.time);
+        const double r = f->calcMomentArm(0, 1);  // layout: shoulder, elbow (fixed: none)
+        const double demand = (tau0 - eps) / (r * ms.maxContractileForce);
+        if (predictedFailure < 0 && demand > M.residualCapacity()) predictedFailure = k;
+        if (fr.status == "solved") {
+            EXPECT_NEAR(ms.targetLoad, demand, 1e-6) << "frame " << k;
+            M = standalone.advance(M, ms.targetLoad, dt);
+        }
+    }
+    EXPECT_EQ(predictedFailure, int(frames.size()) - 1);
+}
+
+// shoulder_elbow: a spherical (Gimbal) shoulder driven on all three coordinates with free
+// efforts, the elbow bounded, a biarticular via-point muscle and a monoarticular one. Every
+// frame solves; the inverse dynamics at the solved muscle forces (a RC at RC = 1) needs the same
+// shoulder efforts and an elbow effort within eps (1e-6 N m: optimizer tolerance), and the same
+// reactions; the spherical joint transmits no reaction moment.
+TEST(SimbodyIda, ShoulderElbowAgreesWithInverseDynamics) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("shoulder_elbow.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    o.endTime = 2.0;
+    o.frameRate = 10;
+    std::vector<IdaFrame> frames;
+    const IdaSummary S = f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+        frames.push_back(fr);
+        return true;
+    });
+    EXPECT_EQ(S.status, "completed") << S.reason;
+    ASSERT_EQ(frames.size(), 21u);
+    const double eps = desc.drivers[3].eps;
+    for (const IdaFrame& fr : frames) {
+        SCOPED_TRACE(fr.time);
+        ASSERT_EQ(fr.status, "solved");
+        EXPECT_LE(std::abs(fr.driverEfforts[3]), eps + 1e-12);
+        std::vector<double> a;
+        for (const MuscleSample& ms : fr.muscles) {
+            EXPECT_GE(ms.activation, 0.0);
+            EXPECT_LE(ms.activation, 1.0);
+            a.push_back(ms.activation * ms.residualCapacity());
+        }
+        const InverseDynamicsSample id = f->calcInverseDynamics(fr.time, a);
+        for (int d = 0; d < 4; ++d) EXPECT_NEAR(id.driverEfforts[d], fr.driverEfforts[d], 1e-6) << d;
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 3; ++i) {
+                EXPECT_NEAR(id.reactions[j].force[i], fr.reactions[j].force[i], 1e-6);
+                EXPECT_NEAR(id.reactions[j].moment[i], fr.reactions[j].moment[i], 1e-6);
+            }
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(fr.reactions[0].moment[i], 0.0, 1e-9);
+    }
+}
