@@ -35,7 +35,8 @@ Eigen::SparseMatrix<double> assembleJacobian(const Data& data);
 /// does not involve it.
 const double* rowGradient(const Data& data, int row, int body);
 
-/// Joint angle `coordinate` of joint j [rad] from the configuration (see Model.h), in (-pi, pi].
+/// Joint angle `coordinate` of joint j [rad] from the configuration (see Model.h), in (-pi, pi];
+/// 0 for spherical and weld joints (no angles defined).
 double jointAngle(const Model& model, const Data& data, int joint, int coordinate = 0);
 
 /// Global position [m] of a body point (body kGround: the point itself), and its velocity.

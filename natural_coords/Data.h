@@ -2,7 +2,9 @@
 /// @file Data.h
 /// The reusable workspace of one Model (Pinocchio's Model/Data split): state, constraint
 /// values and Jacobian, forces, analysis results and every scratch vector/matrix the analyses
-/// need, all sized once here so that the step/frame loops do not allocate.
+/// need, all sized once here so that the step/frame loops do not allocate. A Data belongs to
+/// one Model: construct it after the model is complete (it captures the sizes and the pattern).
+/// The initial q is Model::initialGuess(); qd, qdd, lambda start at zero.
 ///
 /// Layout of the constraint Jacobian Phi_q (m x n, Eq. 3): row r touches at most two bodies;
 /// `jac(r, 0..11)` is dPhi_r/dq of body `rowBody[r][0]`, `jac(r, 12..23)` that of `rowBody[r][1]`
@@ -77,7 +79,7 @@ public:
     int iterations = 0;
 
     // ---- workspace (no allocation in loops) ----
-    SystemMatrix A;  ///< D + c Phi_q^T Phi_q, sparse LDL^T
+    SystemMatrix A;  ///< D + c Phi_q^T Phi_q, block Cholesky (LinearAlgebra.h)
     /// A holds eps I + Phi_q^T Phi_q factorised at (minNormT, minNormQ) (see prepareMinimumNorm).
     bool minNormValid = false;
     double minNormT = 0;

@@ -158,14 +158,16 @@ void BM_ArmForwardDynamicsRealTime(benchmark::State& state) {
 }
 BENCHMARK(BM_ArmForwardDynamicsRealTime)->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
 
+/// Argument: the frame interval in ms (motion-capture rates are 100-200 Hz).
 void BM_ArmInverseDynamicsRealTime(benchmark::State& state) {
     const Model model = arm(true);
-    const double h = 1e-3, duration = 1.0;
+    const double h = 1e-3 * static_cast<double>(state.range(0)), duration = 1.0;
+    const int frames = static_cast<int>(std::lround(duration / h));
     double simulated = 0, wall = 0;
     for (auto _ : state) {
         Data d(model);
         const auto t0 = std::chrono::steady_clock::now();
-        for (int k = 0; k < static_cast<int>(duration / h); ++k) {
+        for (int k = 0; k < frames; ++k) {
             if (k > 0) predictState(d, k * h);
             solveKinematics(model, d, k * h);
             inverseDynamics(model, d);
@@ -177,7 +179,7 @@ void BM_ArmInverseDynamicsRealTime(benchmark::State& state) {
     state.counters["x_real_time"] = simulated / wall;
     state.counters["us_per_frame"] = 1e6 * wall / (simulated / h);
 }
-BENCHMARK(BM_ArmInverseDynamicsRealTime)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArmInverseDynamicsRealTime)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
