@@ -43,41 +43,53 @@ TEST(SimbodyInverseDynamics, DrivenPendulumEffortAndReaction) {
     }
 }
 
-// Four-bar (loop): on every body, the joint reactions (parent on child at the child joint-frame
-// origin, closure joint included) + gravity = m a_G and the moments about G balance I alpha.
-// a_G and alpha from central differences of the driven motion (h = 1e-4 s: error ~h^2 x the
-// third derivative ~1e-7 relative; tolerance 1e-5 N, 1e-6 N m).
-TEST(SimbodyInverseDynamics, FourBarReactionsSatisfyNewtonEuler) {
-    const auto desc = model::loadModelFile(fsim_test::modelPath("four_bar.yaml"));
-    auto f = makeSimbodyFormulation(desc);
-    const double t = 0.37, h = 1e-4;
+namespace {
+
+// Planar (rotation about z only) Newton-Euler check of the joint reactions at time t of the
+// driven motion: on every body, the reactions of the joints it is child of (parent on child at
+// the child joint-frame origin; closure joints included), minus those of the joints it is
+// parent of (the origins coincide), plus gravity and the drivers' torques, equal m a_G and
+// I_zz alpha about G. a_G and alpha by central differences of the driven motion (h = 1e-4 s:
+// error ~h^2 x the third derivative, ~1e-7 relative; tolerances 1e-5 N and 1e-6 N m).
+void checkPlanarNewtonEuler(const model::ModelDescription& desc, Formulation& f, double t) {
+    const double h = 1e-4;
     const int nb = int(desc.bodies.size());
+    auto omega = [&](int b) {  // planar: w = ((p2 - p1) x (v2 - v1))_z / |p2 - p1|^2
+        const Vec3 p1 = f.calcPointLocation(b, {0, 0, 0}), p2 = f.calcPointLocation(b, {1, 0, 0});
+        const Vec3 v1 = f.calcPointVelocity(b, {0, 0, 0}), v2 = f.calcPointVelocity(b, {1, 0, 0});
+        const double dx = p2[0] - p1[0], dy = p2[1] - p1[1];
+        return (dx * (v2[1] - v1[1]) - dy * (v2[0] - v1[0])) / (dx * dx + dy * dy);
+    };
     std::vector<Vec3> vp(nb), vm(nb);
     std::vector<double> wp(nb), wm(nb);
-    Sample sp = f->setDrivenState(t + h);
-    for (int b = 0; b < nb; ++b) vp[b] = f->calcPointVelocity(b, desc.bodies[b].centerOfMass);
-    const auto up = std::vector<double>{sp.u[0], sp.u[0] + sp.u[1], sp.u[2]};
-    Sample sm = f->setDrivenState(t - h);
-    for (int b = 0; b < nb; ++b) vm[b] = f->calcPointVelocity(b, desc.bodies[b].centerOfMass);
-    const auto um = std::vector<double>{sm.u[0], sm.u[0] + sm.u[1], sm.u[2]};
-    const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
-    ASSERT_EQ(id.reactions.size(), 4u);
+    f.setDrivenState(t + h);
+    for (int b = 0; b < nb; ++b) {
+        vp[b] = f.calcPointVelocity(b, desc.bodies[b].centerOfMass);
+        wp[b] = omega(b);
+    }
+    f.setDrivenState(t - h);
+    for (int b = 0; b < nb; ++b) {
+        vm[b] = f.calcPointVelocity(b, desc.bodies[b].centerOfMass);
+        wm[b] = omega(b);
+    }
+    const InverseDynamicsSample id = f.calcInverseDynamics(t, {});
+    ASSERT_EQ(id.reactions.size(), desc.joints.size());
     for (int b = 0; b < nb; ++b) {
         SCOPED_TRACE(desc.bodies[b].name);
         const double mass = desc.bodies[b].mass;
-        const Vec3 G = f->calcPointLocation(b, desc.bodies[b].centerOfMass);
+        const Vec3 G = f.calcPointLocation(b, desc.bodies[b].centerOfMass);
         Vec3 F{0, mass * -kG, 0};
         double Mz = 0;
-        for (int j = 0; j < 4; ++j) {
+        for (int j = 0; j < int(desc.joints.size()); ++j) {
             const auto& J = desc.joints[j];
             double sign = 0;
             Vec3 at{};
             if (J.childIndex == b) {
                 sign = 1;
-                at = f->calcPointLocation(b, J.inChild.location);
+                at = f.calcPointLocation(b, J.inChild.location);
             } else if (J.parentIndex == b) {
                 sign = -1;  // the child pushes back on the parent (the origins coincide)
-                at = f->calcPointLocation(b, J.inParent.location);
+                at = f.calcPointLocation(b, J.inParent.location);
             } else {
                 continue;
             }
@@ -85,12 +97,64 @@ TEST(SimbodyInverseDynamics, FourBarReactionsSatisfyNewtonEuler) {
             for (int i = 0; i < 3; ++i) F[i] += sign * r.force[i];
             Mz += sign * (r.moment[2] + (at[0] - G[0]) * r.force[1] - (at[1] - G[1]) * r.force[0]);
         }
-        // The driver's torque acts on the crank about z (and the opposite on ground).
-        if (b == desc.findBody("crank")) Mz += id.driverEfforts[0];
+        // A driver's torque acts on its joint's child about z (opposite on the parent).
+        for (size_t d = 0; d < desc.drivers.size(); ++d) {
+            const auto& J = desc.joints[desc.drivers[d].jointIndex];
+            if (J.childIndex == b) Mz += id.driverEfforts[d];
+            if (J.parentIndex == b) Mz -= id.driverEfforts[d];
+        }
         for (int i = 0; i < 2; ++i) EXPECT_NEAR(F[i], mass * (vp[b][i] - vm[b][i]) / (2 * h), 1e-5);
         EXPECT_NEAR(F[2], 0.0, 1e-9);
-        const double alpha = (up[b] - um[b]) / (2 * h);
-        EXPECT_NEAR(Mz, desc.bodies[b].inertia[2][2] * alpha, 1e-6);
+        EXPECT_NEAR(Mz, desc.bodies[b].inertia[2][2] * (wp[b] - wm[b]) / (2 * h), 1e-6);
+    }
+}
+
+}  // namespace
+
+// Four-bar (revolute closure joint): reactions satisfy Newton-Euler on every link.
+TEST(SimbodyInverseDynamics, FourBarReactionsSatisfyNewtonEuler) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("four_bar.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    for (double t : {0.37, 1.2}) {
+        SCOPED_TRACE(t);
+        checkPlanarNewtonEuler(desc, *f, t);
+    }
+}
+
+// Weld, spherical and universal closure joints: a bob and a "twin" bar both hinged to ground
+// at the origin about z, tied together at (0, -1, 0) by the closure joint, move as one body, so
+// the hinge driver's effort is (I_O1 + I_O2) theta'' + (m1 l1 + m2 l2) g sin(theta) (1e-9:
+// round-off), and the reactions (closure included) satisfy Newton-Euler on both bodies. The
+// out-of-plane and dependent closure equations are disabled (rank 1 of up to 6), which the
+// checks also exercise.
+TEST(SimbodyInverseDynamics, ClosureJointTypesTieTwoPendulums) {
+    for (const char* type : {"weld", "spherical", "universal"}) {
+        SCOPED_TRACE(type);
+        // Insert the twin body and the extra joints into the driven pendulum's file text.
+        std::string text = fsim_test::drivenPendulumYaml();
+        const std::string bodyEnd = "    inertia: [0.001, 0.001, 0.001]\n";
+        text.insert(text.find(bodyEnd) + bodyEnd.size(),
+                    "  - {name: twin, mass: 0.5, center_of_mass: [0, -0.5, 0], "
+                    "inertia: [0.002, 0.001, 0.002]}\n");
+        const std::string jointEnd = "    initial_angle_deg: 30\n";
+        text.insert(text.find(jointEnd) + jointEnd.size(),
+                    "  - {name: twin_hinge, type: revolute, parent: ground, child: twin, "
+                    "initial_angle_deg: 30}\n"
+                    "  - {name: tie, type: " + std::string(type) +
+                        ", parent: bob, child: twin, parent_frame: {location: [0, -1, 0]}, "
+                        "child_frame: {location: [0, -1, 0]}}\n");
+        const auto desc = model::parseModel(text, std::string(type) + "_tie.yaml");
+        ASSERT_EQ(desc.graph.closureJoints.size(), 1u);
+        auto f = makeSimbodyFormulation(desc);
+        const double IO = 0.001 + 1.0 + 0.002 + 0.5 * 0.25, ml = 1.0 * 1.0 + 0.5 * 0.5;
+        const double A = 20 * kPi / 180, w = kPi;
+        for (double t : {0.15, 0.8}) {
+            const double th = 30 * kPi / 180 + A * std::sin(w * t), thdd = -A * w * w * std::sin(w * t);
+            const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
+            EXPECT_NEAR(id.q[1], th, 1e-10);  // the twin follows
+            EXPECT_NEAR(id.driverEfforts[0], IO * thdd + ml * kG * std::sin(th), 1e-9);
+            checkPlanarNewtonEuler(desc, *f, t);
+        }
     }
 }
 

@@ -227,3 +227,17 @@ TEST(SimbodyIda, ShoulderElbowAgreesWithInverseDynamics) {
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(fr.reactions[0].moment[i], 0.0, 1e-9);
     }
 }
+
+// Bad inputs are clear errors, not silent clamps or crashes.
+TEST(SimbodyIda, BadInputsAreErrors) {
+    const auto desc = model::parseModel(fsim_test::oneMuscleYaml(0.01), "one_muscle.yaml");
+    auto f = makeSimbodyFormulation(desc);
+    EXPECT_THROW(f->calcInverseDynamics(0.0, {1.5}), std::runtime_error);
+    EXPECT_THROW(f->calcInverseDynamics(0.0, {0.1, 0.2}), std::runtime_error);
+    EXPECT_THROW(f->setState(0.0, {0.1, 0.2}, {0.0}), std::runtime_error);
+    EXPECT_THROW(f->calcMomentArm(0, 3), std::runtime_error);
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    o.cost = model::Cost::ForceP;
+    o.costPower = 1.5;  // the optimizer needs exponents >= 2
+    EXPECT_THROW(f->runStaticOptimization(o, {}), std::runtime_error);
+}

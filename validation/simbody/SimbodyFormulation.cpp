@@ -194,7 +194,14 @@ void SimbodyFormulation::setMuscleInputs(const SimbodyModel& m, SimTK::State& s,
     for (int i = 0; i < nm; ++i)
         m.muscles.setFatigueState(s, i, fatigue.empty() ? FatigueState() : fatigue[i]);
     for (int i = 0; i < nm; ++i) {
-        const double ai = a.empty() ? 0.0 : std::min(1.0, std::max(0.0, a[i]));
+        double ai = a.empty() ? 0.0 : a[i];
+        if (!(ai >= -1e-9 && ai <= 1.0 + 1e-9)) {  // round-off allowance only
+            std::ostringstream os;
+            os << "muscle '" << m.muscles.getMuscleName(i) << "': activation " << ai
+               << " outside [0, 1]";
+            throw std::runtime_error(os.str());
+        }
+        ai = std::min(1.0, std::max(0.0, ai));
         m.muscles.setActivation(s, i, ai);
     }
 }
