@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace fsim;
 using namespace fsim::validation;
@@ -161,7 +162,9 @@ TEST(SimbodyInverseDynamics, ClosureJointTypesTieTwoPendulums) {
 // Passive models conserve kinetic + gravitational (+ passive muscle) energy in forward dynamics
 // at accuracy 1e-8 (RK-Merson's local error control: the drift over a few seconds stays orders
 // below the 1e-6 relative tolerance used here); the four-bar (drivers ignored in FDA, so it
-// swings freely) also stays closed within the integrator's constraint tolerance (1e-8).
+// swings freely) also stays closed: the integrator projects when the error exceeds its
+// constraint tolerance (1e-8, in Simbody's weighted norm), so the test allows 5e-8 for the
+// largest component (measured 9.5e-9 m).
 TEST(SimbodyForwardDynamics, PassiveModelsConserveEnergy) {
     for (const char* name : {"simple_pendulum.yaml", "double_pendulum_3d.yaml", "four_bar.yaml"}) {
         SCOPED_TRACE(name);
@@ -180,10 +183,11 @@ TEST(SimbodyForwardDynamics, PassiveModelsConserveEnergy) {
             return true;
         });
         EXPECT_EQ(n, 41);
+        std::printf("%s: energy drift %.2e J, constraint error %.2e m\n", name, maxDrift, maxErr);
         // Scale: the potential-energy swing m g h of the motion (>= 0.1 J for all three).
         for (const auto& b : desc.bodies) scale += b.mass * kG * 0.1;
         EXPECT_LT(maxDrift, 1e-6 * scale);
-        EXPECT_LT(maxErr, 1e-8);
+        EXPECT_LT(maxErr, 5e-8);
     }
 }
 
@@ -220,6 +224,7 @@ TEST(SimbodyForwardDynamics, SimplePendulumPeriod) {
         prevU = s.u[0];
         return true;
     });
+    std::printf("pendulum period %.8f s, elliptic %.8f s\n", found, T);
     EXPECT_NEAR(found, T, 1e-5);
 }
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace fsim;
 using namespace fsim::validation;
@@ -240,4 +241,35 @@ TEST(SimbodyIda, BadInputsAreErrors) {
     o.cost = model::Cost::ForceP;
     o.costPower = 1.5;  // the optimizer needs exponents >= 2
     EXPECT_THROW(f->runStaticOptimization(o, {}), std::runtime_error);
+}
+
+// Two muscles on the same path, F0 2000 N and 4000 N (same specific tension, so PCSA 1 : 2):
+// minimising sum sigma^3 subject to F_1 + F_2 = F gives F_i proportional to PCSA_i^1.5 (KKT:
+// 3 sigma_i^2 / PCSA_i equal), at every frame whatever the two residual capacities
+// (1e-6 relative: optimizer tolerance). eps = 0 so the muscles carry everything.
+TEST(SimbodyIda, TwoMusclesSplitAsPcsaToTheOneAndAHalf) {
+    std::string text = fsim_test::oneMuscleYaml(0.0);
+    const std::string tail = "analysis:";
+    text.insert(text.find(tail), R"(  - name: twin
+    max_isometric_force: 4000
+    optimal_fiber_length: 0.12
+    tendon_slack_length: 0.10
+    path:
+      - {body: ground, location: [-0.05, 0.15, 0]}
+      - {body: bar, location: [0, -0.06, 0]}
+    fatigue: {preset: paper}
+)");
+    const auto desc = model::parseModel(text, "two_muscles.yaml");
+    ASSERT_EQ(desc.muscles.size(), 2u);
+    auto f = makeSimbodyFormulation(desc);
+    int n = 0;
+    f->runStaticOptimization(IdaOptions::fromAnalysis(desc.analysis), [&](const IdaFrame& fr) {
+        EXPECT_EQ(fr.status, "solved");
+        const double F1 = fr.muscles[0].contractileForce, F2 = fr.muscles[1].contractileForce;
+        EXPECT_GT(F1, 10.0);
+        EXPECT_NEAR(F2 / F1, std::pow(2.0, 1.5), 1e-6 * std::pow(2.0, 1.5)) << fr.time;
+        ++n;
+        return true;
+    });
+    EXPECT_EQ(n, 11);
 }
