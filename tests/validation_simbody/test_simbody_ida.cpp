@@ -273,3 +273,41 @@ TEST(SimbodyIda, TwoMusclesSplitAsPcsaToTheOneAndAHalf) {
     });
     EXPECT_EQ(n, 11);
 }
+
+// example.yaml (spline shoulder driver with free effort, bounded elbow, a weld, a follower load,
+// a via-point muscle crossing the weld): every frame of 2 s at 20 Hz solves, the bounded elbow
+// effort stays within eps, and the ID at the solved forces needs the same efforts (1e-6 N m).
+TEST(SimbodyIda, ExampleModelSolvesEveryFrame) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("example.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    o.endTime = 2.0;
+    o.frameRate = 20;
+    int n = 0;
+    const IdaSummary S = f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+        EXPECT_EQ(fr.status, "solved") << fr.time;
+        EXPECT_LE(std::abs(fr.driverEfforts[1]), desc.drivers[1].eps + 1e-12);
+        std::vector<double> a;
+        for (const MuscleSample& ms : fr.muscles) a.push_back(ms.activation * ms.residualCapacity());
+        const InverseDynamicsSample id = f->calcInverseDynamics(fr.time, a);
+        for (int d = 0; d < 2; ++d) EXPECT_NEAR(id.driverEfforts[d], fr.driverEfforts[d], 1e-6);
+        ++n;
+        return true;
+    });
+    EXPECT_EQ(S.status, "completed") << S.reason;
+    EXPECT_EQ(n, 41);
+}
+
+// The 3D double pendulum has no drivers: the error names every coordinate.
+TEST(SimbodyIda, PassiveModelErrorNamesAllCoordinates) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("double_pendulum_3d.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    try {
+        f->runStaticOptimization(IdaOptions::fromAnalysis(desc.analysis), {});
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        const std::string m = e.what();
+        for (const char* c : {"shoulder_0", "shoulder_1", "shoulder_2", "middle_0", "middle_1"})
+            EXPECT_NE(m.find(c), std::string::npos) << m;
+    }
+}
