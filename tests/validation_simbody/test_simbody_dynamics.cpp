@@ -153,6 +153,11 @@ TEST(SimbodyInverseDynamics, ClosureJointTypesTieTwoPendulums) {
             const double th = 30 * kPi / 180 + A * std::sin(w * t), thdd = -A * w * w * std::sin(w * t);
             const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
             EXPECT_NEAR(id.q[1], th, 1e-10);  // the twin follows
+            // The closure joint's own coordinates (from the relative pose) stay at zero.
+            for (size_t k = 2; k < id.q.size(); ++k) {
+                EXPECT_NEAR(id.q[k], 0.0, 1e-10);
+                EXPECT_NEAR(id.u[k], 0.0, 1e-10);
+            }
             EXPECT_NEAR(id.driverEfforts[0], IO * thdd + ml * kG * std::sin(th), 1e-9);
             checkPlanarNewtonEuler(desc, *f, t);
         }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -194,4 +195,44 @@ joints:
             }
         }
     }
+}
+
+namespace {
+using M3 = std::array<std::array<double, 3>, 3>;
+M3 mul(const M3& a, const M3& b) {
+    M3 c{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
+    return c;
+}
+Vec3 apply(const M3& a, const Vec3& v) {
+    Vec3 r{};
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) r[i] += a[i][k] * v[k];
+    return r;
+}
+M3 rot(int axis, double q) {
+    const double c = std::cos(q), s = std::sin(q);
+    if (axis == 0) return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+    if (axis == 1) return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+    return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+}
+}  // namespace
+
+// double_pendulum_3d: spherical = Rx(q0) Ry(q1) Rz(q2) body-fixed, universal = Rx(q0) Ry(q1)
+// (ModelDescription.h), written out by hand: p = R_s (bottom + R_u p_lower) (joint frames have
+// body axes here). 1e-14: round-off.
+TEST(SimbodyKinematics, SphericalAndUniversalFollowTheDocumentedSequences) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("double_pendulum_3d.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    const std::vector<double> q{0.4, -0.7, 1.1, 0.5, -0.9};
+    f->setState(0.0, q, std::vector<double>(5, 0.0));
+    const M3 Rs = mul(mul(rot(0, q[0]), rot(1, q[1])), rot(2, q[2]));
+    const M3 Ru = mul(rot(0, q[3]), rot(1, q[4]));
+    const Vec3 pLower{0.1, -0.4, 0.05}, bottom{0, -0.5, 0};
+    const Vec3 inUpper = apply(Ru, pLower);
+    const Vec3 expect = apply(Rs, {bottom[0] + inUpper[0], bottom[1] + inUpper[1], bottom[2] + inUpper[2]});
+    const Vec3 got = f->calcPointLocation(desc.findBody("lower"), pLower);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expect[i], 1e-14);
 }
