@@ -72,6 +72,8 @@ TEST(SimbodyBuild, FourBarClosesAlongTheDrivenMotion) {
         // Closure coordinate = absolute rocker angle - absolute coupler angle (all about z).
         const double coupAbs = s.q[0] + s.q[1], rockAbs = s.q[2];
         EXPECT_NEAR(std::remainder(s.q[3] - (rockAbs - coupAbs), 2 * kPi), 0.0, 1e-9);
+        EXPECT_NEAR(s.u[3], s.u[2] - (s.u[0] + s.u[1]), 1e-9);
+        EXPECT_NEAR(s.u[0], kPi, 1e-12);  // 180 deg/s
     }
 }
 
