@@ -72,7 +72,10 @@ void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>
             rowBlocks_[r][2] = blockIndex(b1, b0);
         }
     }
-    llt_.assign(nb_, Eigen::LLT<Block>());
+    linv_.assign(nb_, Block::Identity());
+    pointRow_.assign(rowBody.size(), 0);
+    for (std::size_t r = 0; r < rowBody.size() && r < model.rows().size(); ++r)
+        pointRow_[r] = model.rows()[r].kind == ConstraintRow::Kind::PointComponent ? 1 : 0;
 }
 
 void SystemMatrix::assemble(const JacobianRows& jac, double c, bool useMass, double diagShift) {
@@ -84,16 +87,34 @@ void SystemMatrix::assemble(const JacobianRows& jac, double c, bool useMass, dou
                 for (int j = 0; j < 4; ++j) B.block<3, 3>(3 * i, 3 * j).diagonal().setConstant(mbar_[b][4 * i + j]);
         B.diagonal().array() += diagShift;
     }
-    using V12 = Eigen::Matrix<double, 12, 1>;
+    using V9 = Eigen::Matrix<double, 9, 1>;
     const int nrows = static_cast<int>(jac.rows());
     for (int r = 0; r < nrows; ++r) {
         const auto& rb = rowBlocks_[r];
         if (rb[0] < 0) continue;
-        const Eigen::Map<const V12> g0(jac.row(r).data()), g1(jac.row(r).data() + 12);
-        blocks_[rb[0]].noalias() += (c * g0) * g0.transpose();
+        const double* g = jac.row(r).data();
+        if (pointRow_[r]) {
+            // A point-component row k has non-zeros only at k, 3+k, 6+k, 9+k of each body.
+            int k = 0;
+            while (k < 3 && g[k] == 0.0 && (rb[1] < 0 || g[12 + k] == 0.0)) ++k;
+            if (k == 3) continue;
+            const int nbk = rb[1] >= 0 ? 2 : 1;
+            for (int s0 = 0; s0 < nbk; ++s0)
+                for (int s1 = 0; s1 <= s0; ++s1) {
+                    Block& B = blocks_[s0 == s1 ? rb[s0] : rb[2]];  // (b1, b0) when s0 = 1, s1 = 0
+                    const double* ga = g + 12 * s0;
+                    const double* gb = g + 12 * s1;
+                    for (int i = 0; i < 4; ++i)
+                        for (int j = 0; j < 4; ++j) B(3 * i + k, 3 * j + k) += c * ga[3 * i + k] * gb[3 * j + k];
+                }
+            continue;
+        }
+        // Dot and driver rows touch only the unit-vector coordinates 3..11.
+        const Eigen::Map<const V9> g0(g + 3), g1(g + 15);
+        blocks_[rb[0]].bottomRightCorner<9, 9>().noalias() += (c * g0) * g0.transpose();
         if (rb[1] >= 0) {
-            blocks_[rb[1]].noalias() += (c * g1) * g1.transpose();
-            blocks_[rb[2]].noalias() += (c * g1) * g0.transpose();
+            blocks_[rb[1]].bottomRightCorner<9, 9>().noalias() += (c * g1) * g1.transpose();
+            blocks_[rb[2]].bottomRightCorner<9, 9>().noalias() += (c * g1) * g0.transpose();
         }
     }
 }
@@ -109,35 +130,47 @@ void SystemMatrix::addRankOne(int muscle, const Eigen::VectorXd& v, double w) {
 
 void SystemMatrix::factorize() {
     for (int j = 0; j < nb_; ++j) {
-        Eigen::LLT<Block>& llt = llt_[j];
-        llt.compute(blocks_[diag_[j]]);
-        if (llt.info() != Eigen::Success)
+        llt_.compute(blocks_[diag_[j]]);
+        if (llt_.info() != Eigen::Success)
             throw std::runtime_error("natural_coords: the system matrix D + c Phi_q^T Phi_q is not positive definite "
                                      "(block of body " + std::to_string(j) + ")");
-        for (int idx : colBlocks_[j]) {  // L(i, j) = A(i, j) L(j, j)^{-T}
-            Block T = blocks_[idx].transpose();
-            llt.matrixL().solveInPlace(T);
-            blocks_[idx] = T.transpose();
+        // Li = L(j, j)^{-1} by forward substitution on the 12x12 lower factor (column by column).
+        Block& Li = linv_[j];
+        const Block& L = llt_.matrixLLT();  // lower triangle holds L
+        Li.setZero();
+        for (int c = 0; c < 12; ++c) {
+            Li(c, c) = 1.0 / L(c, c);
+            for (int r = c + 1; r < 12; ++r) {
+                double sum = 0.0;
+                for (int k = c; k < r; ++k) sum += L(r, k) * Li(k, c);
+                Li(r, c) = -sum / L(r, r);
+            }
         }
-        for (const Update& u : updates_[j]) blocks_[u.target].noalias() -= blocks_[u.left] * blocks_[u.right].transpose();
+        for (int idx : colBlocks_[j]) {   // L(i, j) = A(i, j) L(j, j)^{-T}
+            const Block T = blocks_[idx];
+            blocks_[idx].noalias() = T.lazyProduct(Li.transpose());  // small: no GEMM packing
+        }
+        for (const Update& u : updates_[j])
+            blocks_[u.target].noalias() -= blocks_[u.left].lazyProduct(blocks_[u.right].transpose());
     }
 }
 
 void SystemMatrix::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    using V12 = Eigen::Matrix<double, 12, 1>;
     x = b;
     for (int j = 0; j < nb_; ++j) {  // L y = b
-        auto xj = x.segment<12>(12 * j);
-        llt_[j].matrixL().solveInPlace(xj);
+        const V12 yj = linv_[j].lazyProduct(x.segment<12>(12 * j));
+        x.segment<12>(12 * j) = yj;
         const auto& rows = colRows_[j];
         for (std::size_t a = 0; a < rows.size(); ++a)
-            x.segment<12>(12 * rows[a]).noalias() -= blocks_[colBlocks_[j][a]] * xj;
+            x.segment<12>(12 * rows[a]).noalias() -= blocks_[colBlocks_[j][a]].lazyProduct(yj);
     }
     for (int j = nb_ - 1; j >= 0; --j) {  // L^T x = y
-        auto xj = x.segment<12>(12 * j);
+        V12 yj = x.segment<12>(12 * j);
         const auto& rows = colRows_[j];
         for (std::size_t a = 0; a < rows.size(); ++a)
-            xj.noalias() -= blocks_[colBlocks_[j][a]].transpose() * x.segment<12>(12 * rows[a]);
-        llt_[j].matrixU().solveInPlace(xj);
+            yj.noalias() -= blocks_[colBlocks_[j][a]].transpose().lazyProduct(x.segment<12>(12 * rows[a]));
+        x.segment<12>(12 * j).noalias() = linv_[j].transpose().lazyProduct(yj);
     }
 }
 

@@ -5,7 +5,8 @@
 /// D = eps I (minimum-norm solves for kinematics and inverse dynamics), plus optional rank-one
 /// muscle terms. A is block-sparse: a dense 12x12 block for each pair of bodies that share a
 /// constraint row or a muscle path. It is factorised as A = L L^T by a block Cholesky with
-/// fixed-size 12x12 dense kernels, in body order (natural ordering). For a chain A is block-
+/// fixed-size 12x12 dense kernels, in body order (natural ordering); the inverses of the
+/// diagonal factors are kept so that solves are matrix-vector products. For a chain A is block-
 /// tridiagonal and L has no fill-in, so assembly, factorisation and solves cost O(number of
 /// bodies). The block pattern (with fill-in) is found once in init(); assemble(), addRankOne(),
 /// factorize() and solve() work in place and never allocate.
@@ -56,7 +57,9 @@ private:
     std::vector<std::vector<int>> muscleBodies_;   // per muscle: sorted distinct bodies
     std::vector<std::array<double, 16>> mbar_;     // per body
     std::vector<std::array<int, 2>> rowBody_;
-    std::vector<Eigen::LLT<Block>, Eigen::aligned_allocator<Eigen::LLT<Block>>> llt_;  // per body
+    std::vector<Block, Eigen::aligned_allocator<Block>> linv_;  // per body: L(j, j)^{-1}
+    std::vector<char> pointRow_;  // per constraint row: PointComponent (4 non-zeros per body)
+    Eigen::LLT<Block> llt_;       // workspace for the diagonal blocks
 };
 
 }  // namespace fsim::nc

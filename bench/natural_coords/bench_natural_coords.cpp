@@ -14,12 +14,21 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <string>
 
 using namespace fsim::nc;
 
 namespace {
+
+/// Thread CPU time [s]: the machine is shared, so the real-time factors are also given in CPU
+/// time (wall time counts the time other processes hold the core).
+double cpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 Inertia box(double m, double a, double b, double c) {
     Inertia I;
@@ -137,14 +146,16 @@ void BM_ArmForwardDynamicsRealTime(benchmark::State& state) {
     const Model model = arm(false);
     const double h = 1e-4 * static_cast<double>(state.range(0)), duration = 1.0;
     const int steps = static_cast<int>(std::lround(duration / h));
-    double simulated = 0, wall = 0, elbow = 0;
+    double simulated = 0, wall = 0, cpu = 0, elbow = 0;
     for (auto _ : state) {
         Data d(model);
         assemblePositions(model, d, 0.0);
         computeAccelerations(model, d, BaumgarteOptions{0, 0});
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuSeconds();
         for (int k = 0; k < steps; ++k) stepAugmentedLagrangian(model, d, h);
         wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cpu += cpuSeconds() - c0;
         simulated += duration;
         elbow = jointAngle(model, d, model.jointIndex("elbow"));
         benchmark::DoNotOptimize(d.q.data());
@@ -152,6 +163,7 @@ void BM_ArmForwardDynamicsRealTime(benchmark::State& state) {
     static double reference = 0;
     if (state.range(0) == 5) reference = elbow;
     state.counters["x_real_time"] = simulated / wall;
+    state.counters["x_real_time_cpu"] = simulated / cpu;
     state.counters["us_per_step"] = 1e6 * wall / (simulated / h);
     state.counters["elbow_at_1s_rad"] = elbow;
     state.counters["diff_vs_h0.5ms_rad"] = elbow - reference;
@@ -163,20 +175,23 @@ void BM_ArmInverseDynamicsRealTime(benchmark::State& state) {
     const Model model = arm(true);
     const double h = 1e-3 * static_cast<double>(state.range(0)), duration = 1.0;
     const int frames = static_cast<int>(std::lround(duration / h));
-    double simulated = 0, wall = 0;
+    double simulated = 0, wall = 0, cpu = 0;
     for (auto _ : state) {
         Data d(model);
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuSeconds();
         for (int k = 0; k < frames; ++k) {
             if (k > 0) predictState(d, k * h);
             solveKinematics(model, d, k * h);
             inverseDynamics(model, d);
         }
         wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cpu += cpuSeconds() - c0;
         simulated += duration;
         benchmark::DoNotOptimize(d.lambda.data());
     }
     state.counters["x_real_time"] = simulated / wall;
+    state.counters["x_real_time_cpu"] = simulated / cpu;
     state.counters["us_per_frame"] = 1e6 * wall / (simulated / h);
 }
 BENCHMARK(BM_ArmInverseDynamicsRealTime)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
