@@ -17,10 +17,13 @@ namespace fsim::cli {
 
 namespace {
 
+using validation::suite::SuiteSettings;
+
 struct ValidateOptions {
     std::vector<std::string> models;
     std::string out = "results/validation";
     bool json = false;
+    SuiteSettings settings;
 };
 
 int runValidate(const ValidateOptions& o) {
@@ -37,7 +40,7 @@ int runValidate(const ValidateOptions& o) {
     for (const auto& f : files)
         if (!std::filesystem::exists(f)) throw UsageError("model file '" + f + "' does not exist");
 
-    SuiteSettings settings;
+    SuiteSettings settings = o.settings;
     settings.progress = &std::cerr;
     SuiteResult result;
     try {
@@ -72,6 +75,13 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("models", o->models, "Model files (default: the bundled suite in validation/models/)");
     cmd->add_option("--out", o->out, "Report folder (default results/validation)");
     cmd->add_flag("--json", o->json, "Print summary.json as the only output on stdout");
+    cmd->add_option("--fda-duration", o->settings.fdaDuration, "Forward-dynamics span compared [s] (default 2)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--fda-accuracy", o->settings.fdaAccuracy, "Accuracy asked of simbody's integrator (default 1e-10)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--so-frame-rate", o->settings.soFrameRate,
+                    "Static-optimization frame rate [Hz], at most the model's (default 10)")
+        ->check(CLI::PositiveNumber);
     cmd->callback([o, &run] { run = [o] { return runValidate(*o); }; });
 }
 

@@ -464,39 +464,46 @@ private:
     // ---------------------------------------------------------------------------------------
     void forwardDynamics() {
         const bool muscles = !d_.muscles.empty();
-        const std::string acc = fmt::format("{:g}", s_.fdaAccuracy);
         const std::string why = fmt::format(
-            "integrator error over {} s: Simbody's error-controlled integrator at accuracy {} and the natural "
-            "coordinates' own integrator asked for the same accuracy; the tolerance allows each a local error of "
-            "about 1e-6 accumulated over ~{} steps",
-            s_.fdaDuration, acc, static_cast<int>(s_.fdaDuration / 0.001));
+            "integrator error over {} s: {} at accuracy {:g} (error-controlled, a reference well below the "
+            "tolerance) against {}'s fixed-step trapezoidal rule {}; measured on the bundled models, the raw "
+            "trapezoidal error falls 13-27x from 1 ms to 0.25 ms (second order) and the extrapolation leaves up to "
+            "1.4e-4 rad on the fastest motions (the elbow arm dropping under its 100 N hand load, the chaotic 3D "
+            "double pendulum): the tolerance is about 3x that",
+            s_.fdaDuration, kFormulationA, s_.fdaAccuracy, kFormulationB,
+            s_.fdaRichardson ? "Richardson-extrapolated from h = 1 ms and 0.25 ms (removes its h^2 error term)"
+                             : "at h = 1 ms (error O(h^2))");
         std::vector<Spec> specs;
         specs.push_back({"fda.joint_angles",
                          fmt::format("joint coordinates over {} s of forward dynamics from the initial state "
                                      "(muscles at their activation functions, drivers ignored)",
                                      s_.fdaDuration),
-                         "rad", why, 1e-5});
+                         "rad", why, 5e-4});
         specs.push_back({"fda.point_positions", "positions of every body's origin, centre of mass and named points and "
                                                 "of every muscle path point over the same run",
-                         "m", why, 1e-5});
+                         "m", why, 1e-4});
         specs.push_back({"fda.energy_change",
                          "change of the total energy (kinetic + gravitational + passive muscle) since the start",
-                         "J", why + "; energy reference levels may differ, so changes are compared", 1e-5});
+                         "J",
+                         why + "; energy reference levels may differ, so changes are compared; 1e-4 of the largest "
+                               "energy change (at least 1e-5 J, for the passive models whose energy is conserved and whose "
+                               "trapezoidal drift is ~1e-6 J)",
+                         kNaN});
         if (muscles)
-            specs.push_back({"fda.muscle_lengths", "muscle path lengths over the same run", "m", why, 1e-6});
+            specs.push_back({"fda.muscle_lengths", "muscle path lengths over the same run", "m", why, 1e-5});
 
         group(specs, [&](const std::vector<Spec>& sp) {
             struct Rec {
                 std::vector<double> t, E;
                 std::vector<std::vector<double>> q, L;
                 std::vector<std::vector<Vec3>> p;
-            } rec[2];
-            SimulationOptions o;
-            o.duration = s_.fdaDuration;
-            o.outputInterval = s_.fdaInterval;
-            o.accuracy = s_.fdaAccuracy;
-            for (int i = 0; i < 2; ++i) {
-                Rec& R = rec[i];
+            } rec[3];  // A; B (fine or only); B coarse
+            double rawStep = 0.0;  // largest joint-angle change of B from h = 1 ms to 0.25 ms
+            auto run = [&](int i, double accuracy, Rec& R) {
+                SimulationOptions o;
+                o.duration = s_.fdaDuration;
+                o.outputInterval = s_.fdaInterval;
+                o.accuracy = accuracy;
                 Formulation& f = *f_[i];
                 call(i, "simulate", [&] {
                     f.simulate(o, [&](const Sample& smp) {
@@ -512,6 +519,30 @@ private:
                         return true;
                     });
                 });
+            };
+            run(0, s_.fdaAccuracy, rec[0]);
+            if (s_.fdaRichardson) {
+                run(1, 1e-9, rec[1]);
+                run(1, 1e-8, rec[2]);
+                Rec& F = rec[1];
+                const Rec& C = rec[2];
+                if (C.t.size() != F.t.size())
+                    throw std::runtime_error(fmt::format("{} gave {} samples at accuracy 1e-9 and {} at 1e-8",
+                                                         kFormulationB, F.t.size(), C.t.size()));
+                constexpr double r = 1.0 / 15.0;  // 1 / (4^2 - 1)
+                for (std::size_t k = 0; k < F.t.size(); ++k) {
+                    for (std::size_t c = 0; c < F.q[k].size() && c < C.q[k].size(); ++c) {
+                        rawStep = std::max(rawStep, std::abs(wrapAngle(F.q[k][c] - C.q[k][c])));
+                        F.q[k][c] += r * wrapAngle(F.q[k][c] - C.q[k][c]);
+                    }
+                    for (std::size_t c = 0; c < F.L[k].size() && c < C.L[k].size(); ++c)
+                        F.L[k][c] += r * (F.L[k][c] - C.L[k][c]);
+                    for (std::size_t j = 0; j < F.p[k].size(); ++j)
+                        for (int c = 0; c < 3; ++c) F.p[k][j][c] += r * (F.p[k][j][c] - C.p[k][j][c]);
+                    F.E[k] += r * (F.E[k] - C.E[k]);
+                }
+            } else {
+                run(1, 1e-8, rec[1]);
             }
             Comparison ang("time [s]", "t", "joint angle [rad]", true), pos("time [s]", "t", "position [m]"),
                 en("time [s]", "t", "energy change [J]"), len("time [s]", "t", "muscle length [m]");
@@ -543,7 +574,13 @@ private:
             }
             std::vector<CheckResult> out;
             for (const Spec& s : sp) {
-                if (s.name == "fda.joint_angles") out.push_back(ang.finish(s));
+                if (s.name == "fda.joint_angles") {
+                    out.push_back(ang.finish(s));
+                    if (s_.fdaRichardson)
+                        out.back().detail += fmt::format(
+                            "; for scale: {}'s own joint angles change by up to {:.3g} rad from h = 1 ms to 0.25 ms",
+                            kFormulationB, rawStep);
+                }
                 else if (s.name == "fda.point_positions") out.push_back(pos.finish(s, 3));
                 else if (s.name == "fda.muscle_lengths") out.push_back(len.finish(s));
                 else if (s.name == "fda.energy_change") {
@@ -559,7 +596,9 @@ private:
                                                !energyA ? kFormulationA : kFormulationB);
                         out.push_back(c);
                     } else {
-                        out.push_back(en.finish(s));
+                        Spec rel = s;
+                        rel.tolerance = relativeTolerance(en, 1e-4, 1e-5);
+                        out.push_back(en.finish(rel));
                     }
                 }
             }
