@@ -284,3 +284,50 @@ TEST(SimbodyForwardDynamics, MusclesFollowTheirActivationFunctions) {
     EXPECT_EQ(samples.front().muscles[0].fatigue.MF, 0.0);
     EXPECT_GT(samples.back().muscles[0].fatigue.MF, 1e-5);
 }
+
+// A joint written with its outboard body as parent (mounted with MobilizedBody::Reverse): the
+// same driven motion written both ways (the reversed angle is minus the forward one) needs the
+// opposite effort on that joint (effort is conjugate to the file's coordinate) and reports the
+// opposite reaction (parent on child, and parent and child are swapped; the joint-frame origins
+// coincide). The other joint is unchanged. 1e-10: round-off.
+TEST(SimbodyInverseDynamics, ReversedJointEffortAndReactionSigns) {
+    const std::string common = R"(
+bodies:
+  - {name: a, mass: 1, center_of_mass: [0.2, 0, 0], inertia: [0.001, 0.002, 0.002]}
+  - {name: b, mass: 0.7, center_of_mass: [0.15, 0.02, 0], inertia: [0.001, 0.002, 0.002]}
+)";
+    const auto fwd = model::parseModel(common + R"(
+joints:
+  - {name: j1, type: revolute, parent: ground, child: a}
+  - {name: j2, type: revolute, parent: a, child: b, parent_frame: {location: [0.4, 0, 0]},
+     child_frame: {location: [0.1, 0.05, 0]}}
+drivers:
+  - {joint: j1, angle: {type: sinusoid, mean_deg: 10, amplitude_deg: 30, frequency: 0.7}}
+  - {joint: j2, angle: {type: sinusoid, mean_deg: 40, amplitude_deg: 25, frequency: 1.1}}
+)", "fwd.yaml");
+    const auto rev = model::parseModel(common + R"(
+joints:
+  - {name: j1, type: revolute, parent: ground, child: a}
+  - {name: j2, type: revolute, parent: b, child: a, parent_frame: {location: [0.1, 0.05, 0]},
+     child_frame: {location: [0.4, 0, 0]}}
+drivers:
+  - {joint: j1, angle: {type: sinusoid, mean_deg: 10, amplitude_deg: 30, frequency: 0.7}}
+  - {joint: j2, angle: {type: sinusoid, mean_deg: -40, amplitude_deg: -25, frequency: 1.1}}
+)", "rev.yaml");
+    auto ff = makeSimbodyFormulation(fwd);
+    auto fr = makeSimbodyFormulation(rev);
+    for (double t : {0.1, 0.6}) {
+        const InverseDynamicsSample a = ff->calcInverseDynamics(t, {});
+        const InverseDynamicsSample b = fr->calcInverseDynamics(t, {});
+        EXPECT_NEAR(b.q[1], -a.q[1], 1e-14);
+        EXPECT_NEAR(b.driverEfforts[0], a.driverEfforts[0], 1e-10);
+        EXPECT_NEAR(b.driverEfforts[1], -a.driverEfforts[1], 1e-10);
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(b.reactions[0].force[i], a.reactions[0].force[i], 1e-10);
+            EXPECT_NEAR(b.reactions[0].moment[i], a.reactions[0].moment[i], 1e-10);
+            EXPECT_NEAR(b.reactions[1].force[i], -a.reactions[1].force[i], 1e-10);
+            EXPECT_NEAR(b.reactions[1].moment[i], -a.reactions[1].moment[i], 1e-10);
+        }
+        checkPlanarNewtonEuler(rev, *fr, t);
+    }
+}
