@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "natural_coords/Forces.h"
+
+#include <cstdio>
 #include <stdexcept>
 
 using namespace vn_test;
@@ -73,7 +76,8 @@ TEST(NaturalDynamics, FourBarAccelerationsOfTheLoopAngles) {
     EXPECT_TRUE(std::isfinite(s.driverEfforts[0]));
 }
 
-// What the natural formulation cannot do says so and names the culprit.
+// What the natural formulation cannot do says so and names the culprit: a passive model has no
+// driven motion; undriven spherical and universal coordinates are named.
 TEST(NaturalDynamics, UndrivenAndUnsupportedAreClearErrors) {
     auto pend = makeNaturalFormulation(load("simple_pendulum"));
     try {
@@ -91,13 +95,61 @@ TEST(NaturalDynamics, UndrivenAndUnsupportedAreClearErrors) {
         EXPECT_NE(w.find("shoulder_0"), std::string::npos) << w;
         EXPECT_NE(w.find("middle_1"), std::string::npos) << w;
     }
-    auto se = makeNaturalFormulation(load("shoulder_elbow"));
-    try {
-        se->calcInverseDynamics(0.0, {});
-        FAIL() << "no throw";
-    } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("not supported"), std::string::npos) << e.what();
+    // Forward dynamics is the only analysis of a passive model; a driven one is fine.
+}
+
+// Spherical-joint drivers (shoulder_elbow): the natural formulation drives the three body-fixed
+// angles through a chain Rx, Ry, Rz of revolute joints with two 1e-12 kg auxiliary bodies.
+// Held static (elbow driver made constant), the efforts are the gradient of the potential
+// energy (gravity + passive muscles), effort_k = dV/dq_k, computed here by central differences
+// of nc::potentialEnergy on the model *without* the chain (true spherical joint; h = 1e-6 rad,
+// round-off ~1e-16 * 10 J / 1e-6 = 1e-9 N m, the auxiliary masses ~1e-11 N m; tolerance
+// 1e-7 N m). The ball joint's reaction moment (after removing the drivers') is zero (1e-9).
+// Its IDA runs (10 Hz, 2 s): every frame solved, the bounded elbow effort within eps.
+TEST(NaturalDynamics, SphericalDriversMatchTheEnergyGradient) {
+    ModelDescription desc = load("shoulder_elbow");
+    desc.drivers[3].angle = fsim::model::TimeFunction::constant(70 * kPi / 180);
+    auto f = makeNaturalFormulation(desc);
+    const auto s = f->calcInverseDynamics(0.0, {});
+    ASSERT_EQ(s.driverEfforts.size(), 4u);
+    fsim::validation::natural::NaturalFormulation g(desc);
+    auto V = [&](const std::vector<double>& q) {
+        g.setState(0.0, q, std::vector<double>(q.size(), 0.0));
+        fsim::nc::Data d = g.state();
+        fsim::nc::computeForces(g.freeModel(), d);
+        return fsim::nc::potentialEnergy(g.freeModel(), d);
+    };
+    for (int k = 0; k < 4; ++k) {
+        const double h = 1e-6;
+        std::vector<double> qp = s.q, qm = s.q;
+        qp[k] += h;
+        qm[k] -= h;
+        const double fd = (V(qp) - V(qm)) / (2 * h);
+        EXPECT_NEAR(s.driverEfforts[k], fd, 1e-7) << k;
+        std::printf("shoulder_elbow effort %d: %.9f N m (dV/dq %.9f)\n", k, s.driverEfforts[k], fd);
     }
+    std::printf("shoulder reaction moment %.3g %.3g %.3g N m\n", s.reactions[0].moment[0], s.reactions[0].moment[1],
+                s.reactions[0].moment[2]);
+    EXPECT_GT(std::abs(s.driverEfforts[0]) + std::abs(s.driverEfforts[2]), 0.5);  // not trivially zero
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.reactions[0].moment[i], 0.0, 1e-9);
+
+    auto ida = makeNaturalFormulation(load("shoulder_elbow"));
+    fsim::validation::IdaOptions opt;
+    opt.endTime = 2.0;
+    opt.frameRate = 10;
+    int n = 0;
+    const auto sum = ida->runStaticOptimization(opt, [&](const fsim::validation::IdaFrame& fr) {
+        ++n;
+        EXPECT_EQ(fr.status, "solved");
+        EXPECT_LE(std::abs(fr.driverEfforts[3]), 1e-3 + 1e-9);
+        for (const auto& m : fr.muscles) {
+            EXPECT_GE(m.activation, 0.0);
+            EXPECT_LE(m.activation, 1.0);
+        }
+        return true;
+    });
+    EXPECT_EQ(n, 21);
+    EXPECT_EQ(sum.status, "completed");
 }
 
 // Passive compound pendulum released from 30 degrees: energy conserved (the trapezoidal rule

@@ -118,6 +118,45 @@ void placeBodies(const model::ModelDescription& desc, const nc::Model& model, co
     }
 }
 
+void placeChains(const model::ModelDescription& desc, const nc::Model& freeModel,
+                 const std::vector<SphericalChain>& chains, const std::vector<double>& q,
+                 const std::vector<double>& u, nc::VecX& qnc, nc::VecX& qdnc) {
+    const int nb = static_cast<int>(desc.bodies.size());
+    const int total = nb + 2 * static_cast<int>(chains.size());
+    qnc.conservativeResize(12 * total);
+    qdnc.conservativeResize(12 * total);
+    std::vector<int> first(desc.joints.size(), 0);
+    int k = 0;
+    for (std::size_t j = 0; j < desc.joints.size(); ++j) {
+        first[j] = k;
+        k += model::coordinateCount(desc.joints[j].type);
+    }
+    for (const SphericalChain& c : chains) {
+        const model::Joint& dj = desc.joints[static_cast<std::size_t>(c.joint)];
+        const nc::Joint& nj = freeModel.joints()[static_cast<std::size_t>(c.joint)];
+        const double* qj = q.data() + first[static_cast<std::size_t>(c.joint)];
+        const double* uj = u.data() + first[static_cast<std::size_t>(c.joint)];
+        const Pose P = poseOf(qnc, qdnc, dj.parentIndex);
+        const Mat3d GP = P.R * fromRowMajor(nj.axesInParent);
+        const Vec3d oP = P.R * vec(nj.inParent.origin);
+        const Vec3d center = P.r + oP, vc = P.v + P.w.cross(oP);
+        const Mat3d R1 = GP * rotX(qj[0]), R2 = R1 * rotY(qj[1]);
+        const Vec3d w1 = P.w + uj[0] * GP.col(0), w2 = w1 + uj[1] * R1.col(1);
+        const Mat3d* Rs[2] = {&R1, &R2};
+        const Vec3d* ws[2] = {&w1, &w2};
+        const int bodies[2] = {c.aux1, c.aux2};
+        for (int i = 0; i < 2; ++i) {
+            const int o = 12 * bodies[i];
+            qnc.segment<3>(o) = center;
+            qdnc.segment<3>(o) = vc;
+            for (int col = 0; col < 3; ++col) {
+                qnc.segment<3>(o + 3 + 3 * col) = Rs[i]->col(col);
+                qdnc.segment<3>(o + 3 + 3 * col) = ws[i]->cross(Rs[i]->col(col));
+            }
+        }
+    }
+}
+
 void readJoint(const model::ModelDescription& desc, const nc::Model& model, const nc::VecX& qnc,
                const nc::VecX& qdnc, int joint, double* q, double* u) {
     const model::Joint& dj = desc.joints[static_cast<std::size_t>(joint)];

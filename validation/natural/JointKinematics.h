@@ -11,6 +11,7 @@
 
 #include "natural_coords/Data.h"
 #include "validation/Formulation.h"
+#include "validation/natural/NaturalBuilder.h"
 
 #include <vector>
 
@@ -20,6 +21,13 @@ namespace fsim::validation::natural {
 /// mounted the other way round) from q, u in coordinateLayout order: natural coordinates qnc
 /// and their rates qdnc (sized 12 nb). Closure joints are not imposed (assemble afterwards).
 void placeBodies(const model::ModelDescription& desc, const nc::Model& model, const std::vector<double>& q,
+                 const std::vector<double>& u, nc::VecX& qnc, nc::VecX& qdnc);
+
+/// After placeBodies (with the model without chains): appends the auxiliary bodies of the
+/// spherical chains (BuildOptions::sphericalChains) at their places, aux1 = J_P Rx(q0),
+/// aux2 = J_P Rx(q0) Ry(q1), both with origin at the joint centre.
+void placeChains(const model::ModelDescription& desc, const nc::Model& freeModel,
+                 const std::vector<SphericalChain>& chains, const std::vector<double>& q,
                  const std::vector<double>& u, nc::VecX& qnc, nc::VecX& qdnc);
 
 /// Coordinates (and rates) of joint j read from natural coordinates; angles in (-pi, pi].

@@ -7,13 +7,14 @@
 ///   coordinates take loops natively); joint frames as in the file (axis = z, reference = x);
 /// - drivers from model::TimeFunction (optional; revolute and universal coordinates only:
 ///   natural_coords has no driver for spherical-joint angles, such drivers are listed in
-///   BuildResult::unsupportedDrivers and left out);
+///   BuildResult::unsupportedDrivers and left out, unless BuildOptions::sphericalChains);
 /// - gravity, point loads F(t) = scale(t) * force in ground or body axes, muscles along their
 ///   paths with their activation functions (or constants given by the caller).
 
 #include "natural_coords/Model.h"
 #include "validation/ModelDescription.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,28 @@ struct BuildOptions {
     /// Constant activations per muscle (description order) instead of the activation functions;
     /// empty: the description's activation functions.
     std::vector<double> activations;
+    /// Model every spherical joint as a chain of three revolute joints Rx, Ry, Rz through two
+    /// auxiliary bodies of negligible mass (1e-12 kg), so that its three angles can be driven
+    /// (natural_coords drives revolute angles only). Used for driven analyses (ID, IDA), where the
+    /// motion is prescribed; forward dynamics keeps the true spherical joint.
+    bool sphericalChains = false;
+};
+
+/// The chain standing for a spherical joint (BuildOptions::sphericalChains).
+struct SphericalChain {
+    int joint = -1;                ///< description (and first nc) joint index: Rx
+    std::array<int, 3> ncJoints{};  ///< nc joints Rx (parent -> aux1), Ry (aux1 -> aux2), Rz (aux2 -> child)
+    int aux1 = -1, aux2 = -1;       ///< nc body indices (after the description's bodies)
 };
 
 struct BuildResult {
     nc::Model model;
     std::vector<int> driverIndex;  ///< per description driver: nc driver index, or -1
     std::vector<std::string> unsupportedDrivers;  ///< names of drivers left out (spherical)
+    std::vector<SphericalChain> chains;           ///< with sphericalChains
+    /// Per description joint: the nc joint whose reaction acts on the description's child (the
+    /// joint itself, or a chain's Rz joint).
+    std::vector<int> reactionJoint;
 };
 
 /// Throws std::runtime_error naming the body/joint/muscle natural_coords refuses.

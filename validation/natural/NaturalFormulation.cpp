@@ -94,7 +94,8 @@ void NaturalFormulation::drivenCoordinates(double t, std::vector<double>& q, std
     }
 }
 
-void NaturalFormulation::solveDriven(const nc::Model& model, nc::Data& d, double t) const {
+void NaturalFormulation::solveDriven(const BuildResult& built, nc::Data& d, double t) const {
+    const nc::Model& model = built.model;
     auto solveAt = [&](double ti) {
         try {
             nc::solveKinematics(model, d, ti);
@@ -106,7 +107,8 @@ void NaturalFormulation::solveDriven(const nc::Model& model, nc::Data& d, double
     std::vector<double> q, u, udot;
     if (desc_.graph.isTree()) {  // forward kinematics places a tree exactly: no branch to follow
         drivenCoordinates(t, q, u, udot);
-        placeBodies(desc_, model, q, u, d.q, d.qd);
+        placeBodies(desc_, free_.model, q, u, d.q, d.qd);
+        placeChains(desc_, free_.model, built.chains, q, u, d.q, d.qd);
         solveAt(t);
         return;
     }
@@ -116,7 +118,8 @@ void NaturalFormulation::solveDriven(const nc::Model& model, nc::Data& d, double
     if (!drivenCache_) {
         const double t0 = desc_.analysis.startTime;
         drivenCoordinates(t0, q, u, udot);
-        placeBodies(desc_, model, q, u, d.q, d.qd);
+        placeBodies(desc_, free_.model, q, u, d.q, d.qd);
+        placeChains(desc_, free_.model, built.chains, q, u, d.q, d.qd);
         d.qdd.setZero();
         solveAt(t0);
         drivenCache_ = std::make_unique<DrivenCache>(DrivenCache{t0, d.q, d.qd, d.qdd});
@@ -140,8 +143,9 @@ void NaturalFormulation::solveDriven(const nc::Model& model, nc::Data& d, double
     c.qdd = d.qdd;
 }
 
-void NaturalFormulation::readDriven(const nc::Model& model, const nc::Data& d, std::vector<double>& q,
-                                    std::vector<double>& u, std::vector<double>& udot) const {
+void NaturalFormulation::readDriven(const nc::Data& d, std::vector<double>& q, std::vector<double>& u,
+                                    std::vector<double>& udot) const {
+    const nc::Model& model = free_.model;  // the description's bodies come first in every build
     readCoordinates(desc_, model, d.q, d.qd, qRef_, q, u);
     // u is linear in q' at fixed q: du/dt = (du/dq) q' + u(q, q''). The first term by a central
     // difference along q' (h q' moves q by ~1e-6), the second exactly.
@@ -163,14 +167,12 @@ void NaturalFormulation::readDriven(const nc::Model& model, const nc::Data& d, s
 
 Sample NaturalFormulation::setDrivenState(double t) {
     nc::Data& d = *data_;
-    BuildOptions o;
-    o.drivers = true;
-    BuildResult driven = buildNaturalModel(desc_, o);
+    const BuildResult driven = buildDriven({});
     nc::Data dd(driven.model);
-    solveDriven(driven.model, dd, t);
+    solveDriven(driven, dd, t);
     d.t = t;
-    d.q = dd.q;
-    d.qd = dd.qd;
+    d.q = dd.q.head(d.n);
+    d.qd = dd.qd.head(d.n);
     d.qdd.setZero();
     std::vector<double> q, u;
     readCoordinates(desc_, free_.model, d.q, d.qd, qRef_, q, u);
@@ -293,7 +295,7 @@ void NaturalFormulation::simulate(const SimulationOptions& opt, const std::funct
 void NaturalFormulation::requireFullyDriven() {
     if (fullyDriven_ == 1) return;
     if (fullyDriven_ == 0) throw std::runtime_error(notDrivenReason_);
-    BuildResult driven = buildNaturalModel(desc_, BuildOptions{});
+    const BuildResult driven = buildDriven({});
     if (!driven.unsupportedDrivers.empty()) {
         std::string s;
         for (const std::string& n : driven.unsupportedDrivers) s += (s.empty() ? "" : ", ") + n;
@@ -303,7 +305,7 @@ void NaturalFormulation::requireFullyDriven() {
         throw std::runtime_error(notDrivenReason_);
     }
     nc::Data dd(driven.model);
-    solveDriven(driven.model, dd, desc_.analysis.startTime);
+    solveDriven(driven, dd, desc_.analysis.startTime);
     const Eigen::MatrixXd J(nc::assembleJacobian(dd));
     Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
     lu.setThreshold(1e-9);
@@ -331,26 +333,62 @@ void NaturalFormulation::requireFullyDriven() {
 
 InverseDynamicsSample NaturalFormulation::calcInverseDynamics(double t, const std::vector<double>& activations) {
     requireFullyDriven();
-    BuildOptions o;
-    o.activations = activations.empty() ? std::vector<double>(desc_.muscles.size(), 0.0) : activations;
-    BuildResult driven = buildNaturalModel(desc_, o);
+    const BuildResult driven =
+        buildDriven(activations.empty() ? std::vector<double>(desc_.muscles.size(), 0.0) : activations);
     nc::Data dd(driven.model);
-    solveDriven(driven.model, dd, t);
+    solveDriven(driven, dd, t);
     nc::inverseDynamics(driven.model, dd);
     InverseDynamicsSample s;
     s.time = t;
-    readDriven(driven.model, dd, s.q, s.u, s.udot);
+    readDriven(dd, s.q, s.u, s.udot);
     for (std::size_t k = 0; k < desc_.drivers.size(); ++k)
         s.driverEfforts.push_back(dd.driverEfforts[static_cast<std::size_t>(driven.driverIndex[k])].torque);
-    for (const nc::JointReaction& r : dd.jointReactions)
-        s.reactions.push_back(JointReaction{toVec3(r.force), toVec3(r.moment)});
+    reactions(driven, dd, s.reactions);
     // Leave the formulation placed at this instant.
     data_->t = t;
-    data_->q = dd.q;
-    data_->qd = dd.qd;
-    data_->qdd = dd.qdd;
+    data_->q = dd.q.head(data_->n);
+    data_->qd = dd.qd.head(data_->n);
+    data_->qdd = dd.qdd.head(data_->n);
     qRef_ = s.q;
     return s;
+}
+
+BuildResult NaturalFormulation::buildDriven(const std::vector<double>& activations) const {
+    BuildOptions o;
+    o.drivers = true;
+    o.sphericalChains = true;
+    o.activations = activations;
+    return buildNaturalModel(desc_, o);
+}
+
+void NaturalFormulation::reactions(const BuildResult& built, const nc::Data& d, std::vector<JointReaction>& out) const {
+    out.clear();
+    for (std::size_t j = 0; j < desc_.joints.size(); ++j) {
+        const nc::JointReaction& r = d.jointReactions[static_cast<std::size_t>(built.reactionJoint[j])];
+        JointReaction jr{toVec3(r.force), toVec3(r.moment)};
+        for (const SphericalChain& c : built.chains) {
+            if (c.joint != static_cast<int>(j)) continue;
+            // The chain's Rz joint carries, besides the ball joint's force, the moment of the three
+            // angle drivers: M with M . axis_k = tau_k (axes x_P, y', z_C). A ball joint transmits
+            // no moment of its own: report what is left after removing the drivers' (~0).
+            Eigen::Matrix3d B;
+            B.col(0) = d.q.segment<3>(12 * c.aux1 + 3);
+            B.col(1) = d.q.segment<3>(12 * c.aux1 + 6);
+            B.col(2) = d.q.segment<3>(12 * c.aux2 + 9);
+            Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+            Eigen::Vector3d total = r.moment;
+            const nc::Model& m = built.model;
+            for (std::size_t di = 0; di < m.drivers().size(); ++di)
+                for (int k = 0; k < 3; ++k)
+                    if (m.drivers()[di].joint == c.ncJoints[static_cast<std::size_t>(k)]) {
+                        tau[k] += d.driverEfforts[di].torque;
+                        if (k == 2) total += d.driverEfforts[di].torque * d.driverEfforts[di].axis;
+                    }
+            const Eigen::Vector3d Md = B.transpose().partialPivLu().solve(tau);
+            jr.moment = toVec3(total - Md);
+        }
+        out.push_back(jr);
+    }
 }
 
 }  // namespace fsim::validation::natural

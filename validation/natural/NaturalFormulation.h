@@ -45,9 +45,14 @@ private:
     void requireFullyDriven();
     /// Places `data` of `model` on the driven motion at t (positions, velocities, accelerations);
     /// closed loops follow the assembly branch of the initial angles continuously in time.
-    void solveDriven(const nc::Model& model, nc::Data& data, double t) const;
+    void solveDriven(const BuildResult& built, nc::Data& data, double t) const;
+    /// The driven model (drivers, spherical joints as driven chains), muscles at constant
+    /// activations (empty: the description's activation functions).
+    BuildResult buildDriven(const std::vector<double>& activations) const;
+    /// Joint reactions in description joint order from a driven solve (lambda and Jacobian set).
+    void reactions(const BuildResult& built, const nc::Data& d, std::vector<JointReaction>& out) const;
     /// Joint coordinates, rates and accelerations from a solved driven state.
-    void readDriven(const nc::Model& model, const nc::Data& data, std::vector<double>& q, std::vector<double>& u,
+    void readDriven(const nc::Data& data, std::vector<double>& q, std::vector<double>& u,
                     std::vector<double>& udot) const;
     MuscleSample muscleSample(const nc::Data& data, int k, double activation, const FatigueState& s) const;
     Sample makeSample(nc::Data& data, const std::vector<FatigueState>& states);

@@ -28,7 +28,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     if (opt.cost == model::Cost::ForceP && !(opt.costPower >= 2))
         throw std::runtime_error("natural formulation: force_p cost needs p >= 2 (the optimizer needs a C2 "
                                  "cost), got p = " + std::to_string(opt.costPower));
-    BuildResult driven = buildNaturalModel(desc_, BuildOptions{});
+    const BuildResult driven = buildDriven({});
     const nc::Model& M = driven.model;
     nc::Data d(M);
     const int n = d.n, m = d.m, nm = d.nm;
@@ -114,7 +114,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         frameStates = loop.states();
         if (first) {
-            solveDriven(M, d, t);
+            solveDriven(driven, d, t);
             first = false;
         } else {
             nc::predictState(d, t);
@@ -156,7 +156,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         IdaFrame fr;
         fr.index = k;
         fr.time = t;
-        readDriven(M, d, fr.q, fr.u, fr.udot);
+        readDriven(d, fr.q, fr.u, fr.udot);
         qRef_ = fr.q;
         for (int i = 0; i < m; ++i) d.lambda[i] = res.x[static_cast<std::size_t>(i)];
         nc::computeReactions(M, d);
@@ -167,8 +167,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         for (std::size_t q = 0; q < desc_.drivers.size(); ++q)
             fr.driverEfforts.push_back(-res.x[static_cast<std::size_t>(
                 M.drivers()[static_cast<std::size_t>(driven.driverIndex[q])].row)]);
-        for (const nc::JointReaction& r : d.jointReactions)
-            fr.reactions.push_back(JointReaction{{r.force[0], r.force[1], r.force[2]}, {r.moment[0], r.moment[1], r.moment[2]}});
+        reactions(driven, d, fr.reactions);
         fr.status = res.status == ida::FrameStatus::Solved       ? "solved"
                     : res.status == ida::FrameStatus::Infeasible ? "infeasible"
                                                                  : "failed";
@@ -211,9 +210,9 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     }
     // Leave the formulation placed at the last frame.
     data_->t = d.t;
-    data_->q = d.q;
-    data_->qd = d.qd;
-    data_->qdd = d.qdd;
+    data_->q = d.q.head(data_->n);
+    data_->qd = d.qd.head(data_->n);
+    data_->qdd = d.qdd.head(data_->n);
     return summary;
 }
 
