@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -330,4 +331,75 @@ drivers:
         }
         checkPlanarNewtonEuler(rev, *fr, t);
     }
+}
+
+// 3D: shoulder_elbow without its muscles (a spherical shoulder held at (10, 0, 20) deg, the
+// elbow about its tilted axis). On the forearm: elbow reaction + gravity = m a_G, and about G:
+// M_elbow + (p_E - G) x F_elbow + tau_elbow axis = I_G alpha + w x I_G w, everything in ground
+// axes; w from the velocities of the body's axis points (w = 1/2 sum r_i x dv_i), alpha and a_G
+// by central differences (h = 1e-4 s; tolerances 1e-5 N, 1e-6 N m). Checks the reaction moment
+// with the driver's torque along a non-z axis removed.
+TEST(SimbodyInverseDynamics, ThreeDimensionalElbowReactionSatisfiesNewtonEuler) {
+    auto desc = model::loadModelFile(fsim_test::modelPath("shoulder_elbow.yaml"));
+    desc.muscles.clear();
+    auto f = makeSimbodyFormulation(desc);
+    const int fa = desc.findBody("forearm");
+    const auto& B = desc.bodies[fa];
+    const double t = 0.9, h = 1e-4;
+    struct Kin { Vec3 vG, w; std::array<Vec3, 3> r; };
+    auto kin = [&](double tt) {
+        f->setDrivenState(tt);
+        Kin k;
+        const Vec3 o = f->calcPointLocation(fa, {0, 0, 0}), vo = f->calcPointVelocity(fa, {0, 0, 0});
+        k.w = {0, 0, 0};
+        for (int i = 0; i < 3; ++i) {
+            Vec3 e{0, 0, 0};
+            e[i] = 1;
+            const Vec3 p = f->calcPointLocation(fa, e), v = f->calcPointVelocity(fa, e);
+            const Vec3 r{p[0] - o[0], p[1] - o[1], p[2] - o[2]}, dv{v[0] - vo[0], v[1] - vo[1], v[2] - vo[2]};
+            k.r[i] = r;
+            k.w[0] += 0.5 * (r[1] * dv[2] - r[2] * dv[1]);
+            k.w[1] += 0.5 * (r[2] * dv[0] - r[0] * dv[2]);
+            k.w[2] += 0.5 * (r[0] * dv[1] - r[1] * dv[0]);
+        }
+        k.vG = f->calcPointVelocity(fa, B.centerOfMass);
+        return k;
+    };
+    const Kin kp = kin(t + h), km = kin(t - h), k0 = kin(t);
+    const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
+    const Vec3 G = f->calcPointLocation(fa, B.centerOfMass);
+    const Vec3 E = f->calcPointLocation(fa, desc.joints[1].inChild.location);
+    const JointReaction& r = id.reactions[1];
+    // I_G in ground axes: R I R^T with R's columns the body axes k0.r[i].
+    auto IG = [&](const Vec3& v) {  // I_G v in ground axes
+        Vec3 vb{}, out{};
+        for (int i = 0; i < 3; ++i) vb[i] = k0.r[i][0] * v[0] + k0.r[i][1] * v[1] + k0.r[i][2] * v[2];
+        for (int i = 0; i < 3; ++i) {
+            double s = 0;
+            for (int j = 0; j < 3; ++j) s += B.inertia[i][j] * vb[j];
+            for (int c = 0; c < 3; ++c) out[c] += k0.r[i][c] * s;
+        }
+        return out;
+    };
+    auto cross = [](const Vec3& a, const Vec3& b) {
+        return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    };
+    // The elbow axis in ground axes (child joint-frame z = the file's axis in forearm axes).
+    const Vec3 ax = desc.joints[1].inChild.axis;
+    Vec3 axisG{};
+    for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < 3; ++c) axisG[c] += k0.r[i][c] * ax[i];
+    Vec3 alpha{}, aG{};
+    for (int i = 0; i < 3; ++i) {
+        alpha[i] = (kp.w[i] - km.w[i]) / (2 * h);
+        aG[i] = (kp.vG[i] - km.vG[i]) / (2 * h);
+    }
+    const Vec3 Ia = IG(alpha), wIw = cross(k0.w, IG(k0.w));
+    const Vec3 arm = cross({E[0] - G[0], E[1] - G[1], E[2] - G[2]}, r.force);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(r.force[i] + B.mass * desc.gravity[i], B.mass * aG[i], 1e-5) << i;
+        EXPECT_NEAR(r.moment[i] + arm[i] + id.driverEfforts[3] * axisG[i], Ia[i] + wIw[i], 1e-6) << i;
+    }
+    // The reaction moment of the revolute elbow has no component along its axis.
+    EXPECT_NEAR(r.moment[0] * axisG[0] + r.moment[1] * axisG[1] + r.moment[2] * axisG[2], 0.0, 1e-10);
 }
