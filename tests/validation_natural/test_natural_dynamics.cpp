@@ -249,3 +249,47 @@ TEST(NaturalDynamics, PointLoadsInBodyAndGroundAxesWithScale) {
         EXPECT_NEAR(f->calcInverseDynamics(t, {}).driverEfforts[0], expected, 1e-9) << t;
     }
 }
+
+// Passive 3D and closed-loop models (drivers removed): the spherical + universal double pendulum
+// with its out-of-plane start and spin, and the four-bar falling under gravity (redundant loop
+// constraints, handled by the augmented Lagrangian). The trapezoidal rule's energy error is an
+// O(h^2) oscillation: measured 4.1e-4 J (of m g l/2 summed = 8.8 J) and 5.1e-4 J (of 5.4 J) at
+// 1 ms steps; tolerance 2e-4 of that scale, and quartering the step (accuracy < 1e-8 selects
+// 0.25 ms) must cut the drift by more than 8 (16 expected). Constraints hold (|Phi| < 1e-8).
+TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
+    for (const char* name : {"double_pendulum_3d", "four_bar"}) {
+        SCOPED_TRACE(name);
+        const ModelDescription desc = load(name);
+        double scale = 0;
+        for (const auto& b : desc.bodies) scale += b.mass * 9.80665 * 0.5;
+        double drifts[2] = {0, 0};
+        for (int run = 0; run < 2; ++run) {
+            auto f = makeNaturalFormulation(desc);
+            fsim::validation::SimulationOptions opt;
+            opt.duration = 2.0;
+            opt.outputInterval = 0.01;
+            opt.accuracy = run == 0 ? 1e-8 : 1e-10;
+            double e0 = 0, drift = 0, phi = 0, qMove = 0;
+            std::vector<double> q0;
+            int n = 0;
+            f->simulate(opt, [&](const fsim::validation::Sample& s) {
+                if (n++ == 0) {
+                    e0 = s.energy;
+                    q0 = s.q;
+                }
+                drift = std::max(drift, std::abs(s.energy - e0));
+                phi = std::max(phi, s.constraintError);
+                for (std::size_t k = 0; k < s.q.size(); ++k) qMove = std::max(qMove, std::abs(s.q[k] - q0[k]));
+                return true;
+            });
+            EXPECT_EQ(n, 201);
+            EXPECT_LT(drift, 2e-4 * scale);
+            EXPECT_LT(phi, 1e-8);
+            EXPECT_GT(qMove, 0.3);  // it really moved
+            drifts[run] = drift;
+            std::printf("%s (accuracy %.0e): energy drift %.3g J (scale %.3g J), |Phi| %.3g, max angle change %.3f rad\n",
+                        name, opt.accuracy, drift, scale, phi, qMove);
+        }
+        EXPECT_GT(drifts[0] / drifts[1], 8.0);
+    }
+}
