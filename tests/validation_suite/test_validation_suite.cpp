@@ -147,7 +147,7 @@ TEST(ValidationSuiteMachinery, IdenticalFormulationsPassEveryCheckAndTheReportHa
     SuiteResult r;
     std::vector<ModelDescription> models;
     for (const auto& f : bundledModelFiles()) models.push_back(fsim::model::loadModelFile(f));
-    ASSERT_EQ(models.size(), 5u);  // the bundled suite: all models except example.yaml
+    ASSERT_EQ(models.size(), 6u);  // the bundled suite: the five validation models and example.yaml
     SuiteSettings s;
     s.soMaxSpan = 5.0;
     for (const auto& d : models) r.models.push_back(validateModel(d, fakes(d, d, 1e-7), s));
@@ -157,19 +157,23 @@ TEST(ValidationSuiteMachinery, IdenticalFormulationsPassEveryCheckAndTheReportHa
     }
     EXPECT_TRUE(r.passed());
     // Applicable checks only: the four-bar (a closed loop without muscles) has no muscle or SO checks.
-    const ModelResult& fourBar = r.models[2];
-    ASSERT_EQ(fourBar.name, "four_bar");
+    auto named = [&r](const std::string& n) -> const ModelResult& {
+        for (const auto& m : r.models)
+            if (m.name == n) return m;
+        throw std::runtime_error("no model " + n);
+    };
+    const ModelResult& fourBar = named("four_bar");
     EXPECT_EQ(find(fourBar, "muscle.lengths"), nullptr);
     EXPECT_EQ(find(fourBar, "so.activations"), nullptr);
     EXPECT_NE(find(fourBar, "kinematics.assembled_coordinates"), nullptr);
     EXPECT_NE(find(fourBar, "id.joint_reaction_moments"), nullptr);
-    const ModelResult& elbow = r.models[1];
+    const ModelResult& elbow = named("elbow");
     for (const char* c : {"kinematics.points", "muscle.lengths", "muscle.lengthening_speeds", "muscle.moment_arms",
                           "fda.joint_angles", "fda.point_positions", "id.driver_efforts", "id.joint_reaction_forces",
                           "so.activations", "so.fatigue_states", "so.endurance_time"})
         EXPECT_NE(find(elbow, c), nullptr) << c;
     // The known forward-dynamics offset shows up as the error (1e-7 rad/s over the span).
-    EXPECT_NEAR(find(r.models[0], "fda.joint_angles")->maxError, 1e-7 * s.fdaDuration, 1e-9);
+    EXPECT_NEAR(find(named("simple_pendulum"), "fda.joint_angles")->maxError, 1e-7 * s.fdaDuration, 1e-9);
 
     const std::string dir = outDir("machinery");
     const ReportFiles files = writeReport(r, dir);
@@ -303,7 +307,7 @@ TEST(BundledSuite, BothFormulationsAgreeOnEveryCheckOfEveryBundledModel) {
     SuiteSettings s;
     s.progress = &std::cerr;
     const SuiteResult r = runSuite(bundledModelFiles(), s);
-    ASSERT_EQ(r.models.size(), 5u);
+    ASSERT_EQ(r.models.size(), 6u);
     bool anyNotAvailable = false;
     for (const auto& m : r.models) {
         EXPECT_GE(m.checks.size(), 5u) << m.name;

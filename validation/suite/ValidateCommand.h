@@ -2,7 +2,7 @@
 /// @file ValidateCommand.h
 /// `fatiguesim validate [MODEL.yaml ...] [--out DIR] [--json]`: the cross-formulation validation
 /// suite (ValidationSuite.h) and its report (Report.h). With no model it runs the bundled suite
-/// (validation/models/ except example.yaml). A progress line per model goes to stderr; stdout gets
+/// (every model in validation/models/). A progress line per model goes to stderr; stdout gets
 /// a short table, or with --json exactly summary.json's text. Exit status 0 only if every check
 /// of every model passed, 1 otherwise, 2 for bad input (cli/UsageError.h).
 

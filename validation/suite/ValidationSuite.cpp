@@ -678,15 +678,16 @@ private:
         const std::string span =
             fmt::format("frames at {} Hz from {} s to {} s or the first infeasible frame", o.frameRate, o.startTime, o.endTime);
         const std::string solverWhy = fmt::format(
-            "Ipopt's tolerance {:g} on the same convex problem (strictly convex cost, unique minimiser) gives "
-            "activations to ~1e-7; the difference is carried through the fatigue states from frame to frame",
+            "Ipopt's tolerance {:g} on the same convex problem (strictly convex cost, unique minimiser): measured "
+            "differences up to 1e-8 with two muscles sharing a joint (example_arm; a single muscle is determined "
+            "exactly); 1e-6 leaves 100x for the difference carried through the fatigue states from frame to frame",
             o.solver.tolerance);
         std::vector<Spec> specs;
         specs.push_back({"so.activations", "static-optimization activations of every muscle, frame by frame (" + span + ")",
-                         "1", solverWhy, 1e-5});
+                         "1", solverWhy, 1e-6});
         specs.push_back({"so.fatigue_states", "fatigue states (M_A, M_R, M_F) of every muscle, frame by frame", "1",
                          solverWhy + "; both advance the same exact per-branch integrator (muscle/FatigueModel.h)",
-                         1e-5});
+                         1e-6});
         specs.push_back({"so.endurance_time", "time of the first infeasible frame (the endurance time)", "s",
                          fmt::format("feasibility is decided frame by frame, so the two may differ by one frame "
                                      "({:g} s) when a frame lies at the limit within the solver tolerance",
@@ -859,7 +860,6 @@ std::vector<std::string> bundledModelFiles() {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
         if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
-        if (e.path().filename() == "example.yaml") continue;
         files.push_back(e.path().string());
     }
     if (ec) throw std::runtime_error("cannot read the bundled models folder '" + dir.string() + "': " + ec.message());

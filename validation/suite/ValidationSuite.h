@@ -131,7 +131,9 @@ SuiteResult runSuite(const std::vector<std::string>& modelFiles,
 /// The folder of the bundled models: $FSIM_MODELS_DIR if set, else the source tree's
 /// validation/models.
 std::string bundledModelsDir();
-/// The bundled suite: every *.yaml there except example.yaml (the format's showcase), sorted.
+/// The bundled suite: every *.yaml there, sorted — the five validation models and example.yaml
+/// (the format's showcase, which adds a weld, a follower load, spline drivers, two muscles sharing
+/// the elbow, an initially fatigued muscle and non-zero activations in forward dynamics).
 std::vector<std::string> bundledModelFiles();
 
 }  // namespace fsim::validation::suite
