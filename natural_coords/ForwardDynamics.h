@@ -8,8 +8,10 @@
 /// (Phi' = Phi_q q' + Phi_t), solved by the index-1 augmented Lagrangian iteration
 ///   (M + a Phi_q^T Phi_q) q''_{i+1} = g - Phi_q^T lambda_i + a Phi_q^T gamma_B,
 ///   lambda_{i+1} = lambda_i + a (Phi_q q''_{i+1} - gamma_B),
-/// which converges to the minimum-norm multipliers and tolerates redundant constraints;
-/// a = 1e6 * max diag(M) by default.
+/// (implemented in residual form, so round-off of the solve is corrected by the next
+/// iteration), which converges to the minimum-norm multipliers and tolerates redundant
+/// constraints; a = 1e6 * max diag(M) by default. RK4 is explicit: with muscles, whose damping
+/// dF/dL' is large, it needs steps below ~1 ms.
 ///
 /// ## Index-3 augmented Lagrangian with mass-orthogonal projections, trapezoidal rule
 /// (Bayo & Ledesma 1996; de Jalon & Bayo Ch. 5; stepAugmentedLagrangian). With
@@ -22,8 +24,11 @@
 /// factorised once per step at the
 /// predictor and refreshed only when an iteration contracts by less than 4 (modified Newton),
 /// and lambda_{i+1} = lambda_i + alpha Phi,
-/// then projections of the velocities and accelerations, minimising the kinetic metric:
-///   A q' = M q'* - h^2/4 alpha Phi_q^T Phi_t,   A q'' = M q''* + h^2/4 alpha Phi_q^T gamma.
+/// then projections of the velocities and accelerations, minimising the kinetic metric
+/// (1/2 (v - v*)^T M (v - v*) subject to the velocity / acceleration constraints):
+///   A q' = M q'* - h^2/4 alpha Phi_q^T Phi_t,   A q'' = M q''* + h^2/4 alpha Phi_q^T gamma
+/// (A without the muscle terms), iterated as augmented-Lagrangian updates until the constraint
+/// is met to round-off (the single solve leaves an O(M / (h^2/4 alpha)) residual).
 /// alpha = 4e4 * max diag(M) / h^2 by default (h^2/4 alpha = 1e4 max diag M).
 /// Both report constraint violation and energy (report()).
 

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 using namespace fsim::nc;
@@ -62,23 +63,27 @@ double exactPeriod(double theta0) {
 }  // namespace
 
 // Trapezoidal rule: relative period error ~ (omega h)^2 / 12 = (3.5e-3)^2 / 12 ~ 1e-6 at
-// h = 1 ms; tolerance 2e-5 relative. At 90 degrees the period is 18% longer than the small-
-// angle one, so a linearised or wrongly scaled model fails by far more.
+// h = 1 ms (measured 1.3e-6 at 30 deg, 2.8e-6 at 90 deg); tolerance 2e-5 relative. At 90
+// degrees the period is 18% longer than the small-angle one, so a linearised or wrongly scaled
+// model fails by far more.
 TEST(NcPendulum, AugmentedLagrangianPeriodMatchesEllipticIntegral) {
     for (double deg : {30.0, 90.0}) {
         const double th0 = deg * M_PI / 180;
         const double T = measuredPeriod(th0, Method::ALF, 1e-3), Te = exactPeriod(th0);
+        std::printf("[ measured ] ALF %g deg: period %.9f s, exact %.9f s, relative error %.2e\n", deg, T, Te, T / Te - 1);
         EXPECT_NEAR(T / Te, 1.0, 2e-5) << deg << " deg: measured " << T << " s, exact " << Te << " s";
     }
 }
 
-// RK4 (Baumgarte index-1): global error O(h^4) ~ 1e-10 at h = 1 ms; the bound 1e-7 is set by the
-// zero-crossing interpolation and leaves margin.
+// RK4 (Baumgarte index-1): global error O(h^4) ~ 1e-10 at h = 1 ms, and the zero-crossing
+// interpolation error is O(h^3) theta''' / theta' ~ 1e-10 too: measured 5e-11 and 3e-11;
+// tolerance 1e-9 relative.
 TEST(NcPendulum, BaumgarteRK4PeriodMatchesEllipticIntegral) {
     for (double deg : {30.0, 90.0}) {
         const double th0 = deg * M_PI / 180;
         const double T = measuredPeriod(th0, Method::RK4, 1e-3), Te = exactPeriod(th0);
-        EXPECT_NEAR(T / Te, 1.0, 1e-7) << deg << " deg: measured " << T << " s, exact " << Te << " s";
+        std::printf("[ measured ] RK4 %g deg: period %.9f s, exact %.9f s, relative error %.2e\n", deg, T, Te, T / Te - 1);
+        EXPECT_NEAR(T / Te, 1.0, 1e-9) << deg << " deg: measured " << T << " s, exact " << Te << " s";
     }
 }
 
