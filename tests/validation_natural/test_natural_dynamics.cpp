@@ -293,3 +293,44 @@ TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
         EXPECT_GT(drifts[0] / drifts[1], 8.0);
     }
 }
+
+// Universal and spherical drivers together: the double pendulum held static by constant
+// drivers on all five angles (spherical Rx Ry Rz through the chain, universal Rx Ry through
+// natural_coords' own drivers). Efforts = dV/dq_k (central differences of the gravity potential
+// on the free model, h = 1e-6 rad; tolerance 1e-7 N m as above): sign and conjugacy of every
+// driver convention at once.
+TEST(NaturalDynamics, UniversalAndSphericalStaticEffortsAreTheEnergyGradient) {
+    ModelDescription desc = load("double_pendulum_3d");
+    const std::vector<double> q0{0.5, -0.3, 0.8, -0.6, 1.1};
+    const auto layout = fsim::validation::coordinateLayout(desc);
+    for (std::size_t k = 0; k < layout.size(); ++k) {
+        fsim::model::Driver dr;
+        dr.name = "hold_" + layout[k].label;
+        dr.joint = desc.joints[layout[k].joint].name;
+        dr.jointIndex = layout[k].joint;
+        dr.coordinate = layout[k].coordinate;
+        dr.angle = fsim::model::TimeFunction::constant(q0[k]);
+        desc.drivers.push_back(dr);
+    }
+    auto f = makeNaturalFormulation(desc);
+    const auto s = f->calcInverseDynamics(0.0, {});
+    fsim::validation::natural::NaturalFormulation g(desc);
+    auto V = [&](const std::vector<double>& q) {
+        g.setState(0.0, q, std::vector<double>(q.size(), 0.0));
+        fsim::nc::Data d = g.state();
+        fsim::nc::computeForces(g.freeModel(), d);
+        return fsim::nc::potentialEnergy(g.freeModel(), d);
+    };
+    for (std::size_t k = 0; k < q0.size(); ++k) {
+        EXPECT_NEAR(s.q[k], q0[k], 1e-10);
+        const double h = 1e-6;
+        std::vector<double> qp = q0, qm = q0;
+        qp[k] += h;
+        qm[k] -= h;
+        EXPECT_NEAR(s.driverEfforts[k], (V(qp) - V(qm)) / (2 * h), 1e-7) << layout[k].label;
+        EXPECT_GT(std::abs(s.driverEfforts[k]), 1e-3) << layout[k].label;  // every one loaded (>= 5e-3)
+        std::printf("double pendulum effort %s: %.9f N m\n", layout[k].label.c_str(), s.driverEfforts[k]);
+    }
+    // The ball joint transmits no moment of its own.
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.reactions[0].moment[i], 0.0, 1e-9);
+}
