@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 using namespace fsim;
 using namespace fsim::validation;
@@ -247,7 +248,9 @@ TEST(SimbodyIda, BadInputsAreErrors) {
 // minimising sum sigma^3 subject to F_1 + F_2 = F gives F_i proportional to PCSA_i^1.5 (KKT:
 // 3 sigma_i^2 / PCSA_i equal), at every frame whatever the two residual capacities
 // (1e-6 relative: optimizer tolerance). eps = 0 so the muscles carry everything.
-TEST(SimbodyIda, TwoMusclesSplitAsPcsaToTheOneAndAHalf) {
+namespace {
+// The one-muscle model plus a twin muscle on the same path with twice the F0 (PCSA 1 : 2).
+model::ModelDescription twoMuscles() {
     std::string text = fsim_test::oneMuscleYaml(0.0);
     const std::string tail = "analysis:";
     text.insert(text.find(tail), R"(  - name: twin
@@ -259,7 +262,12 @@ TEST(SimbodyIda, TwoMusclesSplitAsPcsaToTheOneAndAHalf) {
       - {body: bar, location: [0, -0.06, 0]}
     fatigue: {preset: paper}
 )");
-    const auto desc = model::parseModel(text, "two_muscles.yaml");
+    return model::parseModel(text, "two_muscles.yaml");
+}
+}  // namespace
+
+TEST(SimbodyIda, TwoMusclesSplitAsPcsaToTheOneAndAHalf) {
+    const auto desc = twoMuscles();
     ASSERT_EQ(desc.muscles.size(), 2u);
     auto f = makeSimbodyFormulation(desc);
     int n = 0;
@@ -309,5 +317,30 @@ TEST(SimbodyIda, PassiveModelErrorNamesAllCoordinates) {
         const std::string m = e.what();
         for (const char* c : {"shoulder_0", "shoulder_1", "shoulder_2", "middle_0", "middle_1"})
             EXPECT_NE(m.find(c), std::string::npos) << m;
+    }
+}
+
+// The other costs on the same two muscles at the first frame (RC = 1 for both, same fL fV, so
+// the activation columns are c_i = r F^_i with c_2 = 2 c_1): a2 -> a_i ~ c_i, F_2/F_1 = 4;
+// a3 -> a_i ~ c_i^(1/2), F_2/F_1 = 2^1.5; force_p (p = 2, sum (F_CE/F0)^2) -> F_i ~ F0_i^2 = 4.
+// 1e-6 relative: optimizer tolerance.
+TEST(SimbodyIda, OtherCostsSplitAsTheirClosedForms) {
+    const auto desc = twoMuscles();
+    auto f = makeSimbodyFormulation(desc);
+    for (auto [cost, ratio] : {std::pair{model::Cost::A2, 4.0}, std::pair{model::Cost::A3, std::pow(2.0, 1.5)},
+                               std::pair{model::Cost::ForceP, 4.0}}) {
+        SCOPED_TRACE(model::toString(cost));
+        IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+        o.cost = cost;
+        o.costPower = 2.0;
+        o.endTime = 0.0;  // one frame
+        int n = 0;
+        f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+            EXPECT_EQ(fr.status, "solved");
+            EXPECT_NEAR(fr.muscles[1].contractileForce / fr.muscles[0].contractileForce, ratio, 1e-6 * ratio);
+            ++n;
+            return true;
+        });
+        EXPECT_EQ(n, 1);
     }
 }

@@ -77,7 +77,7 @@ TEST(SimbodyBuild, FourBarClosesAlongTheDrivenMotion) {
     }
 }
 
-// Simple pendulum: the bob at l (sin q, -cos q), velocity l w (cos q, sin q), exactly.
+// Simple pendulum: the bob at l (sin q, -cos q), velocity l w (cos q, sin q) (1e-14: round-off).
 TEST(SimbodyKinematics, SimplePendulumPointAndVelocity) {
     const auto desc = model::loadModelFile(fsim_test::modelPath("simple_pendulum.yaml"));
     auto f = makeSimbodyFormulation(desc);
@@ -163,7 +163,7 @@ TEST(SimbodyMuscles, MomentArmsEqualMinusDLdq) {
 
 // A joint written with its outboard body as `parent` (reversedInTree) is mounted with
 // MobilizedBody::Reverse and keeps the file's meaning: R(parent frame -> child frame) = Rz(q).
-// The same chain written forwards has the joint angle of the opposite sign.
+// The same chain written forwards has the joint angle of the opposite sign (1e-14: round-off).
 TEST(SimbodyKinematics, ReversedTreeJointKeepsTheFileConvention) {
     const std::string common = R"(
 bodies:
