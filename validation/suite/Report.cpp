@@ -287,6 +287,16 @@ ReportFiles writeReport(const SuiteResult& result, const std::string& dirName) {
             os << "| " << mdCell(m.name) << " | " << (m.passed() ? "passed" : "**NOT PASSED**") << " | " << p << " / "
                << m.checks.size() << " |\n";
         }
+        bool header = false;
+        for (const ModelResult& m : result.models)
+            for (const CheckResult& c : m.checks) {
+                if (c.passed()) continue;
+                if (!header) {
+                    os << "\nChecks that did not pass:\n\n";
+                    header = true;
+                }
+                os << "- " << m.name << " " << c.name << " — " << toString(c.status) << ": " << c.detail << "\n";
+            }
         for (const ModelResult& m : result.models) {
             os << "\n## " << m.name << " — " << (m.passed() ? "passed" : "NOT PASSED") << "\n\n";
             if (!m.description.empty()) os << m.description << "\n\n";
@@ -347,6 +357,19 @@ ReportFiles writeReport(const SuiteResult& result, const std::string& dirName) {
                << " / " << m.checks.size() << "</td></tr>\n";
         }
         os << "</table>\n";
+        bool header = false;
+        for (const ModelResult& m : result.models)
+            for (const CheckResult& c : m.checks) {
+                if (c.passed()) continue;
+                if (!header) {
+                    os << "<p>Checks that did not pass:</p><ul>\n";
+                    header = true;
+                }
+                os << "<li><a href=\"#" << html(m.name + "." + c.name) << "\">" << html(m.name + " " + c.name)
+                   << "</a> — <span class=\"" << cls(c) << "\">" << toString(c.status) << "</span>: " << html(c.detail)
+                   << "</li>\n";
+            }
+        if (header) os << "</ul>\n";
         for (const ModelResult& m : result.models) {
             os << "<h2 id=\"" << html(m.name) << "\">" << html(m.name) << " — <span class=\""
                << (m.passed() ? "passed" : "failed") << "\">" << (m.passed() ? "passed" : "NOT PASSED") << "</span></h2>\n";
