@@ -238,3 +238,17 @@ TEST(SimbodyKinematics, SphericalAndUniversalFollowTheDocumentedSequences) {
     const Vec3 got = f->calcPointLocation(desc.findBody("lower"), pLower);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expect[i], 1e-14);
 }
+
+// Four-bar accelerations: every coordinate's udot (the revolute closure joint's included) equals
+// the central difference of its u along the driven motion (h = 1e-5 s: truncation ~h^2 |u'''|
+// ~1e-8, round-off ~1e-16 / h ~ 1e-11; tolerance 1e-6 rad/s^2).
+TEST(SimbodyKinematics, FourBarAccelerationsMatchFiniteDifferences) {
+    const auto desc = model::loadModelFile(fsim_test::modelPath("four_bar.yaml"));
+    auto f = makeSimbodyFormulation(desc);
+    const double t = 0.61, h = 1e-5;
+    const Sample sp = f->setDrivenState(t + h);
+    const Sample sm = f->setDrivenState(t - h);
+    const InverseDynamicsSample id = f->calcInverseDynamics(t, {});
+    ASSERT_EQ(id.udot.size(), 4u);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(id.udot[k], (sp.u[k] - sm.u[k]) / (2 * h), 1e-6) << k;
+}

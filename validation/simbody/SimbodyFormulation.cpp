@@ -95,6 +95,25 @@ void SimbodyFormulation::layoutQU(const SimbodyModel& m, const SimTK::State& s,
     }
 }
 
+std::vector<double> SimbodyFormulation::layoutUDot(const SimbodyModel& m,
+                                                   const SimTK::State& s) const {
+    std::vector<double> udot(layout_.size(), kNaN);
+    for (size_t k = 0; k < layout_.size(); ++k) {
+        const CoordinateMap& c = m.coordinates[k];
+        if (!c.closure) {
+            udot[k] = s.getUDot()[c.uIndex];
+            continue;
+        }
+        const model::Joint& J = desc_.joints[c.joint];
+        if (J.type != model::JointType::Revolute) continue;
+        // q' = (w_C - w_P) . z_P with w_C - w_P parallel to z_P, so q'' = (a_C - a_P) . z_P.
+        const SimTK::Vec3 z = m.jointFrameRotationInGround(s, J.parentIndex, J.inParent).z();
+        udot[k] = ~(m.body(J.childIndex).getBodyAngularAcceleration(s) -
+                    m.body(J.parentIndex).getBodyAngularAcceleration(s)) * z;
+    }
+    return udot;
+}
+
 void SimbodyFormulation::setState(double t, const std::vector<double>& q,
                                   const std::vector<double>& u) {
     checkState(q, "q");
@@ -369,9 +388,7 @@ InverseDynamicsSample SimbodyFormulation::calcInverseDynamics(double t,
     InverseDynamicsSample out;
     out.time = t;
     layoutQU(m, s, out.q, out.u);
-    out.udot.assign(layout_.size(), kNaN);
-    for (size_t k = 0; k < layout_.size(); ++k)
-        if (!m.coordinates[k].closure) out.udot[k] = s.getUDot()[m.coordinates[k].uIndex];
+    out.udot = layoutUDot(m, s);
     // NOTES.md: the driver's effort on its coordinate is minus the prescribed-motion multiplier.
     for (SimTK::ConstraintIndex d : m.drivers)
         out.driverEfforts.push_back(-m.matter.getConstraint(d).getMultipliersAsVector(s)[0]);

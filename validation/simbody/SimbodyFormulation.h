@@ -50,6 +50,9 @@ private:
     // coordinates are computed from the bodies' relative pose.
     void layoutQU(const SimbodyModel& m, const SimTK::State& s, std::vector<double>& q,
                   std::vector<double>& u) const;
+    // Description udot (layout order) from a state at Acceleration stage; closure-joint
+    // coordinates: revolute (alpha_C - alpha_P) . z, others NaN.
+    std::vector<double> layoutUDot(const SimbodyModel& m, const SimTK::State& s) const;
     // Places the ID state on the driven motion at t (Velocity stage, loops assembled).
     void placeDriven(double t);
     // Throws naming the coordinates the drivers leave free (IDA and ID need a fully driven model).

@@ -117,9 +117,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
                                    m.system.getRigidBodyForces(s, SimTK::Stage::Dynamics), udot,
                                    SimTK::Vector(), R0);
         layoutQU(m, s, fd.q, fd.u);
-        fd.udot.assign(layout_.size(), kNaN);
-        for (size_t k = 0; k < layout_.size(); ++k)
-            if (!m.coordinates[k].closure) fd.udot[k] = udot[m.coordinates[k].uIndex];
+        fd.udot = layoutUDot(m, s);
         fd.length.resize(nm);
         fd.speed.resize(nm);
         fd.passive.resize(nm);
