@@ -99,6 +99,9 @@ struct IdaOptions {
     model::Cost cost = model::Cost::Sigma3;
     double costPower = 2.0;
     model::SolverOptions solver;
+    /// The reference baseline of the benchmarks: every frame one cold Ipopt solve (no warm start,
+    /// no active-set fast path, no polish). Same answers to the solver tolerance, much slower.
+    bool referenceSolver = false;
     /// Options from a model's analysis section.
     static IdaOptions fromAnalysis(const model::Analysis& a);
 };
