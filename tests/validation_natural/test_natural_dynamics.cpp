@@ -152,12 +152,12 @@ TEST(NaturalDynamics, SphericalDriversMatchTheEnergyGradient) {
     EXPECT_EQ(sum.status, "completed");
 }
 
-// Passive compound pendulum released from 30 degrees: energy conserved (the trapezoidal rule
-// with projections conserves energy up to O(h^2) oscillation; measured below 1e-6 J of 0.13 J
-// swing energy at h = 1 ms, tolerance 1e-5 J) and the constraints held (|Phi| < 1e-9); the
-// period equals T = 4 sqrt(I_O / (m g l)) K(sin(theta0 / 2)) (trapezoidal phase error
-// ~ (h w)^2 / 12 per period, ~3e-7 relative; the zero crossing is interpolated linearly between
-// 1 ms samples, ~1e-7 s; tolerance 2e-4 s).
+// Passive compound pendulum released from 30 degrees, default accuracy (1e-8: Baumgarte RK4,
+// h = 0.25 ms, error O(h^4)): energy conserved (measured 1.7e-13 J of the 0.13 J swing energy;
+// tolerance 1e-10 J) and the constraints held (|Phi| < 1e-9); the period equals
+// T = 4 sqrt(I_O / (m g l)) K(sin(theta0 / 2)) (the upward zero crossing at 3T/4, interpolated
+// linearly between 1 ms samples where theta'' ~ 0, so ~1e-9 s; measured within 1e-6 s with
+// the integrator; tolerance 1e-5 s).
 TEST(NaturalDynamics, PassivePendulumConservesEnergyAndHasTheEllipticPeriod) {
     const ModelDescription desc = load("simple_pendulum");
     auto f = makeNaturalFormulation(desc);
@@ -178,7 +178,7 @@ TEST(NaturalDynamics, PassivePendulumConservesEnergyAndHasTheEllipticPeriod) {
         return true;
     });
     EXPECT_EQ(n, 3001);
-    EXPECT_LT(maxDrift, 1e-5) << maxDrift;
+    EXPECT_LT(maxDrift, 1e-10) << maxDrift;
     EXPECT_LT(maxPhi, 1e-9);
     // K(k) by the arithmetic-geometric mean: K = pi / (2 AGM(1, sqrt(1 - k^2))).
     const double k = std::sin(kPi / 12), IO = 1.001, g = 9.80665;
@@ -191,14 +191,15 @@ TEST(NaturalDynamics, PassivePendulumConservesEnergyAndHasTheEllipticPeriod) {
     const double T = 4 * std::sqrt(IO / g) * kPi / (2 * a);
     ASSERT_GE(upCrossings.size(), 1u);
     // Released at +30 deg at rest: the first upward zero crossing is at 3T/4.
-    EXPECT_NEAR(upCrossings[0], 0.75 * T, 2e-4) << T;
-    std::printf("pendulum: energy drift %.3g J, |Phi| %.3g, period %.6f s, 3T/4 at %.6f s (expected %.6f)\n",
+    EXPECT_NEAR(upCrossings[0], 0.75 * T, 1e-5) << T;
+    std::printf("pendulum: energy drift %.3g J, |Phi| %.3g, period %.9f s, 3T/4 at %.9f s (expected %.9f)\n",
                 maxDrift, maxPhi, T, upCrossings[0], 0.75 * T);
 }
 
 // Forward dynamics with muscles: fatigue advances at TL = a RC (the elbow flexor at a constant
-// 0.1 activation loses capacity exactly as a standalone FatigueModel at TL = 0.1 RC over 1 ms
-// steps; 1e-12: the same closed-form advance, held per step).
+// 0.1 activation loses capacity exactly as a standalone FatigueModel at TL = 0.1 RC over the
+// integrator's 0.25 ms steps (default accuracy 1e-8: RK4); 1e-12: the same closed-form advance,
+// held per step).
 TEST(NaturalDynamics, SimulationAdvancesFatigueAtTheTargetLoad) {
     ModelDescription desc = load("elbow");
     desc.muscles[0].activation = fsim::model::TimeFunction::constant(0.1);
@@ -211,7 +212,7 @@ TEST(NaturalDynamics, SimulationAdvancesFatigueAtTheTargetLoad) {
     int n = 0;
     f->simulate(opt, [&](const fsim::validation::Sample& s) {
         if (n++ > 0)
-            for (int i = 0; i < 50; ++i) ref = fm.advance(ref, 0.1 * ref.residualCapacity(), 0.001);
+            for (int i = 0; i < 200; ++i) ref = fm.advance(ref, 0.1 * ref.residualCapacity(), 0.00025);
         EXPECT_NEAR(s.muscles[0].fatigue.MA, ref.MA, 1e-12);
         EXPECT_NEAR(s.muscles[0].fatigue.MF, ref.MF, 1e-12);
         EXPECT_NEAR(s.muscles[0].targetLoad, 0.1 * ref.residualCapacity(), 1e-12);
@@ -252,10 +253,11 @@ TEST(NaturalDynamics, PointLoadsInBodyAndGroundAxesWithScale) {
 
 // Passive 3D and closed-loop models (drivers removed): the spherical + universal double pendulum
 // with its out-of-plane start and spin, and the four-bar falling under gravity (redundant loop
-// constraints, handled by the augmented Lagrangian). The trapezoidal rule's energy error is an
-// O(h^2) oscillation: measured 4.1e-4 J (of m g l/2 summed = 8.8 J) and 5.1e-4 J (of 5.4 J) at
-// 1 ms steps; tolerance 2e-4 of that scale, and quartering the step (accuracy < 1e-8 selects
-// 0.25 ms) must cut the drift by more than 8 (16 expected). Constraints hold (|Phi| < 1e-8).
+// constraints). With the trapezoidal augmented Lagrangian (accuracy 1e-5: h = 1 ms; 1e-6:
+// 0.25 ms) the energy error is an O(h^2) oscillation: measured 4.1e-4 J (of m g l/2 summed =
+// 8.8 J) and 5.1e-4 J (of 5.4 J) at 1 ms; tolerance 2e-4 of that scale, and quartering the step
+// must cut the drift by more than 8 (16 expected; measured 16-18). With the default accuracy
+// (RK4, O(h^4)) the drift must be below 1e-7 of the scale. Constraints hold (|Phi| < 1e-8).
 TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
     for (const char* name : {"double_pendulum_3d", "four_bar"}) {
         SCOPED_TRACE(name);
@@ -268,7 +270,7 @@ TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
             fsim::validation::SimulationOptions opt;
             opt.duration = 2.0;
             opt.outputInterval = 0.01;
-            opt.accuracy = run == 0 ? 1e-8 : 1e-10;
+            opt.accuracy = run == 0 ? 1e-5 : 1e-6;  // trapezoidal ALF, h = 1 ms and 0.25 ms
             double e0 = 0, drift = 0, phi = 0, qMove = 0;
             std::vector<double> q0;
             int n = 0;
@@ -291,6 +293,20 @@ TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
                         name, opt.accuracy, drift, scale, phi, qMove);
         }
         EXPECT_GT(drifts[0] / drifts[1], 8.0);
+        auto f = makeNaturalFormulation(desc);
+        fsim::validation::SimulationOptions opt;
+        opt.duration = 2.0;
+        opt.outputInterval = 0.01;
+        double e0 = std::nan(""), drift = 0, phi = 0;
+        f->simulate(opt, [&](const fsim::validation::Sample& s) {
+            if (std::isnan(e0)) e0 = s.energy;
+            drift = std::max(drift, std::abs(s.energy - e0));
+            phi = std::max(phi, s.constraintError);
+            return true;
+        });
+        EXPECT_LT(drift, 1e-7 * scale);
+        EXPECT_LT(phi, 1e-8);
+        std::printf("%s (default accuracy, RK4): energy drift %.3g J, |Phi| %.3g\n", name, drift, phi);
     }
 }
 
