@@ -350,3 +350,28 @@ TEST(NaturalDynamics, UniversalAndSphericalStaticEffortsAreTheEnergyGradient) {
     // The ball joint transmits no moment of its own.
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.reactions[0].moment[i], 0.0, 1e-9);
 }
+
+// Every bundled model simulates 1 s at the default accuracy (muscles at their activation
+// functions, loads on, drivers off) without blowing up: constraints held (|Phi| < 1e-8), finite
+// energy, fatigue states valid (M_A + M_R + M_F = 1 to 1e-12).
+TEST(NaturalDynamics, EveryBundledModelSimulates) {
+    for (const std::string& name : bundledModels()) {
+        SCOPED_TRACE(name);
+        auto f = makeNaturalFormulation(load(name));
+        fsim::validation::SimulationOptions opt;
+        opt.duration = 1.0;
+        opt.outputInterval = 0.1;
+        int n = 0;
+        double phi = 0;
+        f->simulate(opt, [&](const fsim::validation::Sample& s) {
+            ++n;
+            phi = std::max(phi, s.constraintError);
+            EXPECT_TRUE(std::isfinite(s.energy));
+            for (const auto& m : s.muscles)
+                EXPECT_NEAR(m.fatigue.MA + m.fatigue.MR + m.fatigue.MF, 1.0, 1e-12);
+            return true;
+        });
+        EXPECT_EQ(n, 11);
+        EXPECT_LT(phi, 1e-8);
+    }
+}
