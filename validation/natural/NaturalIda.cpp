@@ -177,7 +177,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         if (res.status == ida::FrameStatus::Infeasible) {
             std::ostringstream os;
             os << "frame " << k << " (t = " << t << " s) infeasible: the motion needs more than full activation ("
-               << "least residual " << res.constraintViolation << " N)";
+               << "least equation-of-motion residual " << res.constraintViolation << " N or N m)";
             for (int j = 0; j < nm; ++j)
                 os << "; " << desc_.muscles[static_cast<std::size_t>(j)].parameters.name << " RC "
                    << frameStates[static_cast<std::size_t>(j)].residualCapacity();
