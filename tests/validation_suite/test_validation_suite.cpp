@@ -181,7 +181,8 @@ TEST(ValidationSuiteMachinery, IdenticalFormulationsPassEveryCheckAndTheReportHa
     const nlohmann::json j = nlohmann::json::parse(readAll(files.summaryJson));
     expectSummaryShape(j, r);
     EXPECT_TRUE(j["passed"].get<bool>());
-    EXPECT_EQ(j.dump(), summaryJson(r));
+    EXPECT_EQ(j, nlohmann::json::parse(summaryJson(r)));
+    EXPECT_EQ(summaryJson(r).rfind("{\"passed\":true,\"models\":[{\"name\":", 0), 0u);  // documented key order
 }
 
 TEST(ValidationSuiteMachinery, AShiftedMusclePointFailsTheChecksItAffectsAndOnlyThose) {
@@ -268,7 +269,7 @@ TEST(ValidateCommand, JsonIsTheOnlyStdoutAndTheExitStatusFollowsTheResult) {
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     const nlohmann::json j = nlohmann::json::parse(readAll(json));  // nothing else on stdout
-    EXPECT_EQ(j.dump() + "\n", readAll(dir + "/summary.json"));
+    EXPECT_EQ(readAll(json), readAll(dir + "/summary.json"));
     EXPECT_EQ(WEXITSTATUS(status), j["passed"].get<bool>() ? 0 : 1);
     const std::string err = readAll(json + ".stderr");
     EXPECT_NE(err.find("validate [1/1] simple_pendulum"), std::string::npos) << err;

@@ -167,16 +167,16 @@ void plotCommands(std::ostream& g, const FigureJob& job, const std::string& term
 }  // namespace
 
 std::string summaryJson(const SuiteResult& result) {
-    nlohmann::json j;
+    nlohmann::ordered_json j;  // keys in the documented order
     j["passed"] = result.passed();
-    j["models"] = nlohmann::json::array();
+    j["models"] = nlohmann::ordered_json::array();
     for (const ModelResult& m : result.models) {
-        nlohmann::json jm;
+        nlohmann::ordered_json jm;
         jm["name"] = m.name;
         jm["passed"] = m.passed();
-        jm["checks"] = nlohmann::json::array();
+        jm["checks"] = nlohmann::ordered_json::array();
         for (const CheckResult& c : m.checks) {
-            nlohmann::json jc;
+            nlohmann::ordered_json jc;
             jc["name"] = c.name;
             jc["max_error"] = maxErrorJson(c);
             jc["tolerance"] = number(c.tolerance);
