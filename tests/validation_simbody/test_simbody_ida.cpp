@@ -344,3 +344,26 @@ TEST(SimbodyIda, OtherCostsSplitAsTheirClosedForms) {
         EXPECT_EQ(n, 1);
     }
 }
+
+// IdaOptions::referenceSolver (cold Ipopt every frame, no fast path, no polish) gives the same
+// activations as the default path to Ipopt's accuracy on this non-degenerate problem (1e-6),
+// and every frame really calls Ipopt.
+TEST(SimbodyIda, ReferenceSolverAgreesWithTheDefault) {
+    const auto desc = model::parseModel(fsim_test::oneMuscleYaml(0.05), "one_muscle.yaml");
+    auto f = makeSimbodyFormulation(desc);
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    std::vector<double> fast, ref;
+    f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+        fast.push_back(fr.muscles[0].activation);
+        return true;
+    });
+    o.referenceSolver = true;
+    f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+        EXPECT_NE(fr.solverStatus, "Not_Called");
+        EXPECT_GT(fr.iterations, 0);
+        ref.push_back(fr.muscles[0].activation);
+        return true;
+    });
+    ASSERT_EQ(fast.size(), ref.size());
+    for (size_t k = 0; k < fast.size(); ++k) EXPECT_NEAR(fast[k], ref[k], 1e-6) << k;
+}

@@ -79,6 +79,11 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
     so.tolerance = std::min(so.tolerance, options.solver.tolerance);
     so.maxIterations = options.solver.maxIterations;
     so.printLevel = options.solver.printLevel;
+    if (options.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
+        so.warmStart = false;
+        so.activeSetFastPath = false;
+        so.polish = false;
+    }
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actIndex;
