@@ -289,43 +289,18 @@ TEST(ValidateCommand, JsonIsTheOnlyStdoutAndTheExitStatusFollowsTheResult) {
 // ---- The real thing: both formulations ----------------------------------------------------
 
 #ifdef FSIM_HAVE_BOTH_FORMULATIONS
-// Checks known to be not available with today's builders, and why. They keep the suite's overall
-// result (and `fatiguesim validate`'s exit status) at "not passed", as they must; this test asks
-// that every other check passes and that these stay "not available" (never "failed") until the
-// builder gains the feature — then the entry is to be removed here.
-const std::map<std::string, std::string> kKnownNotAvailable = {
-    {"shoulder_elbow/id.", "natural: drivers on spherical-joint coordinates are not supported"},
-    {"shoulder_elbow/so.", "natural: drivers on spherical-joint coordinates are not supported"},
-};
-
-bool knownNotAvailable(const std::string& model, const std::string& check) {
-    for (const auto& [prefix, why] : kKnownNotAvailable)
-        if ((model + "/" + check).rfind(prefix, 0) == 0) return true;
-    return false;
-}
-
 TEST(BundledSuite, BothFormulationsAgreeOnEveryCheckOfEveryBundledModel) {
     SuiteSettings s;
     s.progress = &std::cerr;
     const SuiteResult r = runSuite(bundledModelFiles(), s);
     ASSERT_EQ(r.models.size(), 6u);
-    bool anyNotAvailable = false;
     for (const auto& m : r.models) {
         EXPECT_GE(m.checks.size(), 5u) << m.name;
-        for (const auto& c : m.checks) {
-            if (knownNotAvailable(m.name, c.name) && c.status == CheckStatus::NotAvailable) {
-                anyNotAvailable = true;
-                std::cerr << "known not available: " << m.name << " " << c.name << ": " << c.detail << "\n";
-                continue;
-            }
+        for (const auto& c : m.checks)
             EXPECT_TRUE(c.passed()) << m.name << " " << c.name << ": " << toString(c.status) << ", max error "
                                     << c.maxError << " " << c.units << " (tolerance " << c.tolerance << "): " << c.detail;
-        }
     }
-    EXPECT_EQ(r.passed(), !anyNotAvailable);
-    if (anyNotAvailable) {
-        EXPECT_FALSE(r.passed());  // never a pass with a check missing
-    }
+    EXPECT_TRUE(r.passed());
     const std::string dir = outDir("bundled");
     const ReportFiles files = writeReport(r, dir);
     expectOutputs(r, files, dir);
@@ -338,12 +313,14 @@ TEST(BundledSuite, AShiftedMusclePointInOneFormulationFailsTheMuscleChecks) {
     ModelDescription moved = d;
     moved.muscles[0].path[1].location[0] += 0.005;  // insertion 5 mm off, natural formulation only
     SuiteSettings s;
-    s.groups = {"kinematics", "id"};
+    s.groups = {"kinematics", "id", "so"};
+    s.soMaxSpan = 20.0;
     const ModelResult r = validateModel(d, [&](const std::string& name) {
         return makeFormulation(name == kFormulationB ? moved : d, name);
     }, s);
     EXPECT_FALSE(r.passed());
-    for (const char* c : {"muscle.lengths", "muscle.moment_arms", "id.driver_efforts"}) {
+    for (const char* c : {"muscle.lengths", "muscle.moment_arms", "id.driver_efforts", "so.activations",
+                          "so.fatigue_states"}) {
         ASSERT_NE(find(r, c), nullptr) << c;
         EXPECT_EQ(find(r, c)->status, CheckStatus::Failed) << explain(r);
         EXPECT_TRUE(std::isfinite(find(r, c)->maxError)) << explain(r);

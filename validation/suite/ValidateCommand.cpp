@@ -77,7 +77,7 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
     cmd->add_flag("--json", o->json, "Print summary.json as the only output on stdout");
     cmd->add_option("--fda-duration", o->settings.fdaDuration, "Forward-dynamics span compared [s] (default 2)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--fda-accuracy", o->settings.fdaAccuracy, "Accuracy asked of simbody's integrator (default 1e-10)")
+    cmd->add_option("--fda-accuracy", o->settings.fdaAccuracy, "Integrator accuracy asked of both (default 1e-10)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--so-frame-rate", o->settings.soFrameRate,
                     "Static-optimization frame rate [Hz], at most the model's (default 10)")

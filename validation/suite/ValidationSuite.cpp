@@ -465,40 +465,48 @@ private:
     void forwardDynamics() {
         const bool muscles = !d_.muscles.empty();
         const std::string why = fmt::format(
-            "integrator error over {} s: {} at accuracy {:g} (error-controlled, a reference well below the "
-            "tolerance) against {}'s fixed-step trapezoidal rule {}; measured on the bundled models, the raw "
-            "trapezoidal error falls 13-27x from 1 ms to 0.25 ms (second order) and the extrapolation leaves up to "
-            "1.4e-4 rad on the fastest motions (the elbow arm dropping under its 100 N hand load, the chaotic 3D "
-            "double pendulum): the tolerance is about 3x that",
-            s_.fdaDuration, kFormulationA, s_.fdaAccuracy, kFormulationB,
-            s_.fdaRichardson ? "Richardson-extrapolated from h = 1 ms and 0.25 ms (removes its h^2 error term)"
-                             : "at h = 1 ms (error O(h^2))");
+            "integrator error over {} s, both asked for accuracy {:g}: {} error-controlled Runge-Kutta-Merson, {} "
+            "fixed-step Baumgarte RK4 (h = 79 us at 1e-10); measured on the bundled models at 1e-10: up to "
+            "1.8e-7 rad, 4e-8 m, 5e-9 m of muscle length (1.6e-6 rad at accuracy 1e-8), so the tolerances leave "
+            "a margin of about 50x",
+            s_.fdaDuration, s_.fdaAccuracy, kFormulationA, kFormulationB);
         std::vector<Spec> specs;
         specs.push_back({"fda.joint_angles",
                          fmt::format("joint coordinates over {} s of forward dynamics from the initial state "
                                      "(muscles at their activation functions, drivers ignored)",
                                      s_.fdaDuration),
-                         "rad", why, 5e-4});
+                         "rad", why, 1e-5});
         specs.push_back({"fda.point_positions", "positions of every body's origin, centre of mass and named points and "
                                                 "of every muscle path point over the same run",
-                         "m", why, 1e-4});
+                         "m", why, 1e-6});
         specs.push_back({"fda.energy_change",
                          "change of the total energy (kinetic + gravitational + passive muscle) since the start",
                          "J",
-                         why + "; energy reference levels may differ, so changes are compared; 1e-4 of the largest "
-                               "energy change (at least 1e-5 J, for the passive models whose energy is conserved and whose "
-                               "trapezoidal drift is ~1e-6 J)",
+                         why + "; energy reference levels may differ, so changes are compared; 1e-6 of the largest "
+                               "energy change (measured up to 8e-8 of it), at least 1e-7 J for the passive models whose "
+                               "energy is conserved (measured drift difference <= 6e-10 J)",
                          kNaN});
-        if (muscles)
-            specs.push_back({"fda.muscle_lengths", "muscle path lengths over the same run", "m", why, 1e-5});
+        if (muscles) {
+            specs.push_back({"fda.muscle_lengths", "muscle path lengths over the same run", "m", why, 1e-7});
+            specs.push_back({"fda.fatigue_states",
+                             "fatigue states (M_A, M_R, M_F) of every muscle over the same run, from the activation "
+                             "functions",
+                             "1",
+                             "both hold each step's target load TL = a RC over the step and advance the same exact "
+                             "per-branch solution (muscle/FatigueModel.h); the difference is the first-order "
+                             "error of holding TL over steps of different length (Simbody's variable steps, "
+                             "natural's fixed ones), first order in the step: measured 7.1e-6 at accuracy 1e-10 "
+                             "(natural h = 79 us) and 2.2e-5 at 1e-8 (h = 0.25 ms) on example_arm, the model with "
+                             "non-zero activations",
+                             5e-5});
+        }
 
         group(specs, [&](const std::vector<Spec>& sp) {
             struct Rec {
                 std::vector<double> t, E;
                 std::vector<std::vector<double>> q, L;
-                std::vector<std::vector<Vec3>> p;
-            } rec[3];  // A; B (fine or only); B coarse
-            double rawStep = 0.0;  // largest joint-angle change of B from h = 1 ms to 0.25 ms
+                std::vector<std::vector<Vec3>> p, fat;
+            } rec[2];
             auto run = [&](int i, double accuracy, Rec& R) {
                 SimulationOptions o;
                 o.duration = s_.fdaDuration;
@@ -511,8 +519,13 @@ private:
                         R.q.push_back(smp.q);
                         R.E.push_back(smp.energy);
                         std::vector<double> L;
-                        for (const auto& m : smp.muscles) L.push_back(m.pathLength);
+                        std::vector<Vec3> fat;
+                        for (const auto& m : smp.muscles) {
+                            L.push_back(m.pathLength);
+                            fat.push_back({m.fatigue.MA, m.fatigue.MR, m.fatigue.MF});
+                        }
                         R.L.push_back(L);
+                        R.fat.push_back(fat);
                         std::vector<Vec3> pts;
                         for (const PointRef& p : points_) pts.push_back(f.calcPointLocation(p.body, p.p));
                         R.p.push_back(pts);
@@ -521,33 +534,12 @@ private:
                 });
             };
             run(0, s_.fdaAccuracy, rec[0]);
-            if (s_.fdaRichardson) {
-                run(1, 1e-9, rec[1]);
-                run(1, 1e-8, rec[2]);
-                Rec& F = rec[1];
-                const Rec& C = rec[2];
-                if (C.t.size() != F.t.size())
-                    throw std::runtime_error(fmt::format("{} gave {} samples at accuracy 1e-9 and {} at 1e-8",
-                                                         kFormulationB, F.t.size(), C.t.size()));
-                constexpr double r = 1.0 / 15.0;  // 1 / (4^2 - 1)
-                for (std::size_t k = 0; k < F.t.size(); ++k) {
-                    for (std::size_t c = 0; c < F.q[k].size() && c < C.q[k].size(); ++c) {
-                        rawStep = std::max(rawStep, std::abs(wrapAngle(F.q[k][c] - C.q[k][c])));
-                        F.q[k][c] += r * wrapAngle(F.q[k][c] - C.q[k][c]);
-                    }
-                    for (std::size_t c = 0; c < F.L[k].size() && c < C.L[k].size(); ++c)
-                        F.L[k][c] += r * (F.L[k][c] - C.L[k][c]);
-                    for (std::size_t j = 0; j < F.p[k].size(); ++j)
-                        for (int c = 0; c < 3; ++c) F.p[k][j][c] += r * (F.p[k][j][c] - C.p[k][j][c]);
-                    F.E[k] += r * (F.E[k] - C.E[k]);
-                }
-            } else {
-                run(1, 1e-8, rec[1]);
-            }
+            run(1, s_.fdaAccuracy, rec[1]);
             Comparison ang("time [s]", "t", "joint angle [rad]", true), pos("time [s]", "t", "position [m]"),
-                en("time [s]", "t", "energy change [J]"), len("time [s]", "t", "muscle length [m]");
+                en("time [s]", "t", "energy change [J]"), len("time [s]", "t", "muscle length [m]"),
+                fat("time [s]", "t", "fatigue state fraction");
             const std::size_t n = std::min(rec[0].t.size(), rec[1].t.size());
-            std::vector<Comparison*> all{&ang, &pos, &en, &len};
+            std::vector<Comparison*> all{&ang, &pos, &en, &len, &fat};
             if (rec[0].t.size() != rec[1].t.size())
                 for (Comparison* c : all)
                     c->mismatch(fmt::format("{} gave {} samples, {} gave {}", kFormulationA, rec[0].t.size(),
@@ -568,21 +560,20 @@ private:
                 for (std::size_t j = 0; j < points_.size(); ++j)
                     pos.add(points_[j].label, rec[0].p[k][j], rec[1].p[k][j]);
                 en.add("energy change", rec[0].E[k] - rec[0].E[0], rec[1].E[k] - rec[1].E[0]);
-                for (int m = 0; m < static_cast<int>(d_.muscles.size()); ++m)
-                    len.add(d_.muscles[static_cast<std::size_t>(m)].parameters.name, at(rec[0].L[k], m),
-                            at(rec[1].L[k], m));
+                for (int m = 0; m < static_cast<int>(d_.muscles.size()); ++m) {
+                    const std::size_t mm = static_cast<std::size_t>(m);
+                    len.add(d_.muscles[mm].parameters.name, at(rec[0].L[k], m), at(rec[1].L[k], m));
+                    const Vec3 none{kNaN, kNaN, kNaN};
+                    fat.add(d_.muscles[mm].parameters.name, mm < rec[0].fat[k].size() ? rec[0].fat[k][mm] : none,
+                            mm < rec[1].fat[k].size() ? rec[1].fat[k][mm] : none);
+                }
             }
             std::vector<CheckResult> out;
             for (const Spec& s : sp) {
-                if (s.name == "fda.joint_angles") {
-                    out.push_back(ang.finish(s));
-                    if (s_.fdaRichardson)
-                        out.back().detail += fmt::format(
-                            "; for scale: {}'s own joint angles change by up to {:.3g} rad from h = 1 ms to 0.25 ms",
-                            kFormulationB, rawStep);
-                }
+                if (s.name == "fda.joint_angles") out.push_back(ang.finish(s));
                 else if (s.name == "fda.point_positions") out.push_back(pos.finish(s, 3));
                 else if (s.name == "fda.muscle_lengths") out.push_back(len.finish(s));
+                else if (s.name == "fda.fatigue_states") out.push_back(fat.finish(s));
                 else if (s.name == "fda.energy_change") {
                     if (!energyA || !energyB) {
                         CheckResult c;
@@ -597,7 +588,7 @@ private:
                         out.push_back(c);
                     } else {
                         Spec rel = s;
-                        rel.tolerance = relativeTolerance(en, 1e-4, 1e-5);
+                        rel.tolerance = relativeTolerance(en, 1e-6, 1e-7);
                         out.push_back(en.finish(rel));
                     }
                 }

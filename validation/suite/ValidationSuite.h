@@ -93,16 +93,12 @@ struct SuiteSettings {
     /// Closed loops: driven configurations at this many instants over kinematicsSpan.
     int drivenConfigurations = 9;
     double kinematicsSpan = 2.0;  ///< [s]
-    /// Forward dynamics: span and output interval. Simbody's error-controlled integrator runs at
-    /// fdaAccuracy (a reference far more accurate than the tolerances). The natural coordinates
-    /// integrate with a fixed-step trapezoidal rule (error O(h^2); h = 1 ms when asked for
-    /// accuracy 1e-8, 0.25 ms when asked for less: validation/natural): it runs at both and the
-    /// compared trajectory is their Richardson extrapolation x_f + (x_f - x_c) / (4^2 - 1),
-    /// which removes the h^2 term (set fdaRichardson false to compare the 1e-8 run alone).
+    /// Forward dynamics: span, output interval, and the accuracy asked of both integrators
+    /// (Simbody's error-controlled Runge-Kutta-Merson; the natural coordinates' fixed-step
+    /// Baumgarte RK4, whose step it sets: validation/natural).
     double fdaDuration = 1.0;     ///< [s]
     double fdaInterval = 0.01;    ///< [s]
     double fdaAccuracy = 1e-10;
-    bool fdaRichardson = true;
     /// Inverse dynamics (no optimization): instants over idSpan at idRate, muscles at this
     /// activation (the same in both).
     double idSpan = 4.0;          ///< [s]
