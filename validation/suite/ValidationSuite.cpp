@@ -343,6 +343,12 @@ private:
                          loop ? "as the positions: driven rates solved from the velocity constraints; 1e-8 m/s"
                               : "same q and u in, so only round-off (1e-9 m/s for speeds of order 1 m/s)",
                          posTol});
+        if (!loop && !d_.drivers.empty())
+            specs.push_back({"kinematics.driven_coordinates",
+                             fmt::format("joint coordinates of the driven motion (setDrivenState) at {} instants over "
+                                         "{} s",
+                                         std::max(1, s_.drivenConfigurations), s_.kinematicsSpan),
+                             "rad", "both evaluate the same driver time functions: round-off only", 1e-10});
         if (loop)
             specs.push_back({"kinematics.assembled_coordinates",
                              "joint coordinates of the assembled driven configuration (every joint, closure included)",
@@ -430,9 +436,23 @@ private:
                                     call(1, "calcMomentArm", [&] { return f_[1]->calcMomentArm(m, c); }));
                 }
             }
+            Comparison driven("time of the driven motion [s]", "t", "joint coordinate [rad]", true);
+            if (!loop && !d_.drivers.empty()) {
+                const int nd = std::max(1, s_.drivenConfigurations);
+                for (int k = 0; k < nd; ++k) {
+                    const double t = nd > 1 ? t0() + s_.kinematicsSpan * k / (nd - 1) : t0();
+                    Sample smp[2];
+                    for (int i = 0; i < 2; ++i)
+                        smp[i] = call(i, "setDrivenState", [&] { return f_[i]->setDrivenState(t); });
+                    driven.sample(t);
+                    for (int c = 0; c < nq; ++c)
+                        driven.add(layout_[static_cast<std::size_t>(c)].label, at(smp[0].q, c), at(smp[1].q, c));
+                }
+            }
             std::vector<CheckResult> out;
             for (const Spec& s : sp) {
                 if (s.name == "kinematics.points") out.push_back(pos.finish(s));
+                else if (s.name == "kinematics.driven_coordinates") out.push_back(driven.finish(s));
                 else if (s.name == "kinematics.point_velocities") out.push_back(vel.finish(s));
                 else if (s.name == "kinematics.assembled_coordinates") out.push_back(coords.finish(s));
                 else if (s.name == "muscle.lengths") out.push_back(len.finish(s));
