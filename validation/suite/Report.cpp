@@ -1,6 +1,7 @@
 #include "validation/suite/Report.h"
 
 #include "cli/AtomicFile.h"
+#include "cli/UsageError.h"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -194,7 +195,7 @@ ReportFiles writeReport(const SuiteResult& result, const std::string& dirName) {
     std::error_code ec;
     fs::create_directories(dir / "figures", ec);
     if (!ec) fs::create_directories(dir / "data", ec);
-    if (ec) throw std::runtime_error("cannot create the report folder '" + dirName + "': " + ec.message());
+    if (ec) throw cli::UsageError("cannot create the report folder '" + dirName + "': " + ec.message());
 
     ReportFiles files;
     files.summaryJson = (dir / "summary.json").string();

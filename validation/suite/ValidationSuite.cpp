@@ -270,6 +270,9 @@ private:
     bool wants(const std::string& g) const { return s_.groups.empty() || s_.groups.count(g) != 0; }
     bool tree() const { return d_.graph.isTree(); }
     double t0() const { return d_.analysis.startTime; }
+    /// Spans within the model's analysis span (time functions need only cover that).
+    double drivenSpan() const { return std::min(s_.kinematicsSpan, d_.analysis.endTime - t0()); }
+    double fdaSpan() const { return std::min(s_.fdaDuration, d_.analysis.endTime - t0()); }
 
     /// Runs `body` (which fills the checks of `specs` in order) unless a formulation is missing;
     /// anything a formulation throws marks every check of the group not available or failed.
@@ -347,7 +350,7 @@ private:
             specs.push_back({"kinematics.driven_coordinates",
                              fmt::format("joint coordinates of the driven motion (setDrivenState) at {} instants over "
                                          "{} s",
-                                         std::max(1, s_.drivenConfigurations), s_.kinematicsSpan),
+                                         std::max(1, s_.drivenConfigurations), drivenSpan()),
                              "rad", "both evaluate the same driver time functions: round-off only", 1e-10});
         if (loop)
             specs.push_back({"kinematics.assembled_coordinates",
@@ -383,7 +386,7 @@ private:
                 double t = t0();
                 std::vector<double> q[2], u[2];
                 if (loop) {
-                    if (!d_.drivers.empty() && n > 1) t = t0() + s_.kinematicsSpan * k / (n - 1);
+                    if (!d_.drivers.empty() && n > 1) t = t0() + drivenSpan() * k / (n - 1);
                     for (int i = 0; i < 2; ++i) {
                         if (d_.drivers.empty()) {
                             q[i] = initialQ();
@@ -440,7 +443,7 @@ private:
             if (!loop && !d_.drivers.empty()) {
                 const int nd = std::max(1, s_.drivenConfigurations);
                 for (int k = 0; k < nd; ++k) {
-                    const double t = nd > 1 ? t0() + s_.kinematicsSpan * k / (nd - 1) : t0();
+                    const double t = nd > 1 ? t0() + drivenSpan() * k / (nd - 1) : t0();
                     Sample smp[2];
                     for (int i = 0; i < 2; ++i)
                         smp[i] = call(i, "setDrivenState", [&] { return f_[i]->setDrivenState(t); });
@@ -489,12 +492,12 @@ private:
             "fixed-step Baumgarte RK4 (h = 79 us at 1e-10); measured on the bundled models at 1e-10: up to "
             "1.8e-7 rad, 4e-8 m, 5e-9 m of muscle length (1.6e-6 rad at accuracy 1e-8), so the tolerances leave "
             "a margin of about 50x",
-            s_.fdaDuration, s_.fdaAccuracy, kFormulationA, kFormulationB);
+            fdaSpan(), s_.fdaAccuracy, kFormulationA, kFormulationB);
         std::vector<Spec> specs;
         specs.push_back({"fda.joint_angles",
                          fmt::format("joint coordinates over {} s of forward dynamics from the initial state "
                                      "(muscles at their activation functions, drivers ignored)",
-                                     s_.fdaDuration),
+                                     fdaSpan()),
                          "rad", why, 1e-5});
         specs.push_back({"fda.point_positions", "positions of every body's origin, centre of mass and named points and "
                                                 "of every muscle path point over the same run",
@@ -529,7 +532,7 @@ private:
             } rec[2];
             auto run = [&](int i, double accuracy, Rec& R) {
                 SimulationOptions o;
-                o.duration = s_.fdaDuration;
+                o.duration = fdaSpan();
                 o.outputInterval = s_.fdaInterval;
                 o.accuracy = accuracy;
                 Formulation& f = *f_[i];
