@@ -329,3 +329,20 @@ TEST(BundledSuite, AShiftedMusclePointInOneFormulationFailsTheMuscleChecks) {
     EXPECT_TRUE(find(r, "kinematics.points")->passed()) << explain(r);
 }
 #endif
+
+#ifdef FSIM_HAVE_BOTH_FORMULATIONS
+TEST(BundledSuite, ADifferentInertiaInOneFormulationFailsForwardDynamicsOnly) {
+    const ModelDescription d = load("simple_pendulum");
+    ModelDescription heavier = d;
+    heavier.bodies[0].inertia[2][2] *= 1.5;  // I_zz of the bob, natural formulation only
+    SuiteSettings s;
+    s.groups = {"kinematics", "fda"};
+    const ModelResult r = validateModel(d, [&](const std::string& name) {
+        return makeFormulation(name == kFormulationB ? heavier : d, name);
+    }, s);
+    EXPECT_FALSE(r.passed());
+    EXPECT_TRUE(find(r, "kinematics.points")->passed()) << explain(r);
+    EXPECT_EQ(find(r, "fda.joint_angles")->status, CheckStatus::Failed) << explain(r);
+    EXPECT_GT(find(r, "fda.joint_angles")->maxError, 1e-4) << explain(r);
+}
+#endif
