@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -46,7 +47,9 @@ Table readCsv(const fs::path& p) {
 class ElbowRun : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        dir_ = fs::temp_directory_path() / "fsim_elbow_example";
+        // ctest runs each test of this file in its own process, possibly at the same time: one
+        // folder per process.
+        dir_ = fs::temp_directory_path() / ("fsim_elbow_example_" + std::to_string(::getpid()));
         fs::remove_all(dir_);
         const std::string cmd = std::string(FSIM_TOOL) + " elbow --json --out " + dir_.string() + " > " +
                                 (dir_.string() + ".json") + " 2> " + (dir_.string() + ".err");
@@ -97,7 +100,9 @@ TEST_F(ElbowRun, ActivationRisesAsFatigueAccumulates) {
     for (std::size_t k = 0; k < t.rows.size(); ++k) {
         const auto& r = t.rows[k];
         if (r[status] != 0) break;
-        if (k > 0 && t.rows[k - 1][status] == 0) EXPECT_GE(r[mf], t.rows[k - 1][mf] - 1e-12) << "t=" << r[time];
+        if (k > 0 && t.rows[k - 1][status] == 0) {
+            EXPECT_GE(r[mf], t.rows[k - 1][mf] - 1e-12) << "t=" << r[time];
+        }
         EXPECT_NEAR(r[rc], 1 - r[mf], 1e-9);
         windowPeak = std::max(windowPeak, r[a]);
         if (r[time] - windowStart >= 4.0) {  // one period of the 0.25 Hz motion
