@@ -31,6 +31,16 @@ if(FSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets in fuzz/ (clang only; scripts/fuzz). Everything is instrumented for coverage.
+option(FSIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(FSIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FSIM_BUILD_FUZZERS needs clang (e.g. CXX=clang++); this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  enable_testing()  # fuzz/ registers one bounded ctest per fuzzer
+endif()
 
 include(cmake/FatigueSim.cmake)
 
@@ -47,7 +57,10 @@ endif()
 # Layers, lowest first (DESIGN.md). Each folder owns its CMakeLists.txt, library and tests; a layer
 # that does not exist yet is simply skipped, so layers can land one at a time.
 set(FSIM_SKIP_LAYERS "" CACHE STRING "Layers to leave out of this build (a ;-list), e.g. for a quick muscle-only build")
-foreach(layer muscle plugin natural_coords ida validation examples cli bench)
+foreach(layer muscle plugin natural_coords ida validation examples cli bench fuzz)
+  if(layer STREQUAL fuzz AND NOT FSIM_BUILD_FUZZERS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST FSIM_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()

@@ -36,6 +36,15 @@ bool parseNumber(const std::string& field, double& v) {
 LoadTable LoadTable::read(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw UsageError("cannot read load file '" + path + "': " + std::strerror(errno));
+    return parse(in, path);
+}
+
+LoadTable LoadTable::fromString(const std::string& text, const std::string& source) {
+    std::istringstream in(text);
+    return parse(in, source);
+}
+
+LoadTable LoadTable::parse(std::istream& in, const std::string& path) {
     std::vector<double> t, tl;
     std::string line;
     int lineNo = 0;

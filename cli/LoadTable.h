@@ -4,6 +4,7 @@
 /// load in [0, 1]), piecewise linear between rows and held constant before the first and after the
 /// last row. An optional first line that is not numeric is taken as a header.
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ public:
     /// Reads and checks the file; throws UsageError "FILE:LINE: ..." for a malformed row, a load
     /// outside [0, 1], a non-finite number, times that do not increase, or a file with no rows.
     static LoadTable read(const std::string& path);
+    /// Same rows and checks from a stream or a string; `source` takes the place of FILE in messages.
+    static LoadTable parse(std::istream& in, const std::string& source);
+    static LoadTable fromString(const std::string& text, const std::string& source);
     /// Builds from columns (same checks; `source` names the data in messages).
     static LoadTable fromColumns(std::vector<double> t, std::vector<double> tl, const std::string& source);
 
