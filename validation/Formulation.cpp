@@ -31,6 +31,7 @@ IdaOptions IdaOptions::fromAnalysis(const model::Analysis& a) {
     o.cost = a.cost;
     o.costPower = a.costPower;
     o.solver = a.solver;
+    o.reactionPenalties = a.reactionPenalties;
     return o;
 }
 

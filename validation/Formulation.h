@@ -104,6 +104,10 @@ struct IdaOptions {
     bool referenceSolver = false;
     /// Options from a model's analysis section.
     static IdaOptions fromAnalysis(const model::Analysis& a);
+    /// Joint-load penalties (model file `analysis.reaction_penalty`): the cost gains
+    /// weight * |F|^2 per entry, F the joint reaction force [N] (JointReaction::force; the
+    /// moment is not penalised). Natural formulation only; the Simbody one refuses a non-empty list.
+    std::vector<model::ReactionPenalty> reactionPenalties;
 };
 
 /// One frame of the static-optimization inverse dynamics (paper Sec. 2.4-2.5).

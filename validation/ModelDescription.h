@@ -196,6 +196,18 @@ struct SolverOptions {
     std::vector<std::pair<std::string, std::string>> extra;
 };
 
+/// A weighted penalty on one joint's reaction force (the paper's conclusion: simulate a joint
+/// pathology by penalising its load). The static optimizer's cost gains weight * |F|^2, F the
+/// force the parent exerts on the child through the joint constraint [N], ground axes (the joint
+/// reaction of validation/Formulation.h; the moment is not penalised).
+struct ReactionPenalty {
+    std::string joint;    ///< joint name
+    int jointIndex = -1;  ///< index into ModelDescription::joints
+    /// [cost unit / N^2] >= 0: 1/N^2 for the dimensionless costs a2, a3, force_p; Pa^3/N^2 for sigma3.
+    double weight = 0.0;
+    int line = 0;
+};
+
 struct Analysis {
     double startTime = 0.0;    ///< [s]
     double endTime = 1.0;      ///< [s], > startTime
@@ -205,6 +217,8 @@ struct Analysis {
     Cost cost = Cost::Sigma3;
     double costPower = 2.0;  ///< p of force_p, >= 1
     SolverOptions solver;
+    /// `reaction_penalty`: at most one entry per joint, in file order.
+    std::vector<ReactionPenalty> reactionPenalties;
 };
 
 /// How the joints connect the bodies.

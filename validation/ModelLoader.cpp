@@ -15,6 +15,7 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -532,6 +533,7 @@ public:
         readBodies(top.need("bodies"));
         readJoints(top.need("joints"));
         buildGraph();
+        if (penaltyNode_) readReactionPenalties(*penaltyNode_);
         if (top.has("muscles")) readMuscles(top.get("muscles"));
         if (top.has("drivers")) readDrivers(top.get("drivers"));
         if (top.has("loads")) readLoads(top.get("loads"));
@@ -640,7 +642,39 @@ private:
             }
             s.finish();
         }
+        // Names joints, which are read later: kept and read after the joints.
+        if (m.has("reaction_penalty")) penaltyNode_.emplace(m.get("reaction_penalty"));
         m.finish();
+    }
+
+    /// analysis.reaction_penalty: [{joint: NAME, weight: W}], W >= 0, one entry per joint.
+    void readReactionPenalties(const YAML::Node& n) {
+        const std::string field = "analysis.reaction_penalty";
+        sequence(n, field, false);
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            const std::string path = item(field, i);
+            MapReader m(src_, n[i], path);
+            ReactionPenalty p;
+            p.line = m.line();
+            const YAML::Node jn = m.need("joint");
+            p.joint = text(src_, jn, m.field("joint"));
+            p.jointIndex = m_.findJoint(p.joint);
+            if (p.jointIndex < 0) {
+                std::vector<std::string> names;
+                for (const Joint& j : m_.joints) names.push_back(j.name);
+                src_.fail(jn, m.field("joint"),
+                          "unknown joint '" + p.joint + "'" + suggestion(p.joint, names) +
+                              " (known: " + listNames(names) + ")");
+            }
+            for (const ReactionPenalty& other : m_.analysis.reactionPenalties)
+                if (other.jointIndex == p.jointIndex)
+                    src_.fail(jn, m.field("joint"),
+                              "joint '" + p.joint + "' is already penalised (line " +
+                                  std::to_string(other.line) + ")");
+            p.weight = nonNegative(src_, m.need("weight"), m.field("weight"), "");
+            m.finish();
+            m_.analysis.reactionPenalties.push_back(std::move(p));
+        }
     }
 
     void readBodies(const YAML::Node& n) {
@@ -1061,6 +1095,7 @@ private:
 
     Source src_;
     ModelDescription m_;
+    std::optional<YAML::Node> penaltyNode_;  // analysis.reaction_penalty, read after the joints
 };
 
 }  // namespace
