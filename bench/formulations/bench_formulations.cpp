@@ -120,6 +120,7 @@ struct IdaRun {
     double steadyUsPerFrame = kNaN;    // wall, frames after the first `skip`
     std::vector<std::string> frameStatus;
     std::vector<std::vector<double>> activations;  // per frame (kept only when asked)
+    std::vector<double> objectives;                  // per frame (kept only when asked)
 
     double framesPerSecond() const { return wall > 0 ? frames / wall : kNaN; }
     double cpuFramesPerSecond() const { return cpu > 0 ? frames / cpu : kNaN; }
@@ -144,6 +145,7 @@ IdaRun runIda(Formulation& f, const IdaOptions& opt, bool keep, int skip, double
             a.reserve(fr.muscles.size());
             for (const auto& m : fr.muscles) a.push_back(m.activation);
             r.activations.push_back(std::move(a));
+            r.objectives.push_back(fr.objective);
         }
         const double now = wallNow();
         if (r.frames == skip) {
@@ -177,9 +179,10 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
     double headlineBest = -1;
     out("\n%s IDA to failure: %s (%d muscles, %d coordinates, %.0f Hz)\n", label.c_str(), path.c_str(),
         int(desc.muscles.size()), desc.coordinateCount(), desc.analysis.frameRate);
-    out("  %-8s %7s %11s %13s %13s %9s %11s %10s %s\n", "formul.", "frames", "endurance", "reference",
-        "fastest", "ratio", "max|da|", "fast-path", "check");
-    out("  %-8s %7s %11s %13s %13s %9s %11s %10s\n", "", "", "[s]", "[frames/s]", "[frames/s]", "", "", "frames");
+    out("  %-8s %7s %10s %11s %11s %7s %11s %11s %7s %10s %9s %s\n", "formul.", "frames", "endurance", "reference",
+        "fastest", "ratio", "reference", "fastest", "ratio", "max|da|", "fast-path", "check");
+    out("  %-8s %7s %10s %11s %11s %7s %11s %11s %7s %10s %9s\n", "", "", "[s]", "[fr/s]", "[fr/s]", "wall",
+        "[fr/s cpu]", "[fr/s cpu]", "cpu", "", "frames");
     for (const std::string& name : co.formulations) {
         IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
         opt.untilFailure = true;
@@ -216,14 +219,29 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
 
         // Cross-check: same frames, same statuses, same endurance time, activations within 1e-6.
         double maxDiff = 0;
-        int compared = 0;
+        int compared = 0, worstFrame = -1, worstMuscle = -1;
+        // Frames whose activations differ by more than the tolerance, and among them those where
+        // the fastest method's objective is not above the reference's (both solve one convex
+        // problem: the lower objective is the better answer).
+        int overTolerance = 0, fastestNotWorse = 0;
         bool sameStatus = ref.frames == best0.frames;
         for (int i = 0; i < std::min(ref.frames, best0.frames); ++i) {
             if (ref.frameStatus[i] != best0.frameStatus[i]) sameStatus = false;
             if (ref.frameStatus[i] != "solved" || best0.frameStatus[i] != "solved") continue;
             const auto& a = ref.activations[i];
             const auto& b = best0.activations[i];
-            for (std::size_t m = 0; m < std::min(a.size(), b.size()); ++m) maxDiff = std::max(maxDiff, std::fabs(a[m] - b[m]));
+            double frameDiff = 0;
+            for (std::size_t m = 0; m < std::min(a.size(), b.size()); ++m) frameDiff = std::max(frameDiff, std::fabs(a[m] - b[m]));
+            if (frameDiff > kActivationTolerance) {
+                ++overTolerance;
+                if (best0.objectives[i] <= ref.objectives[i] * (1 + 1e-12) + 1e-300) ++fastestNotWorse;
+            }
+            for (std::size_t m = 0; m < std::min(a.size(), b.size()); ++m)
+                if (std::fabs(a[m] - b[m]) > maxDiff) {
+                    maxDiff = std::fabs(a[m] - b[m]);
+                    worstFrame = i;
+                    worstMuscle = int(m);
+                }
             ++compared;
         }
         const bool sameEndurance = ref.endurance.has_value() == best0.endurance.has_value() &&
@@ -231,21 +249,41 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
         const bool reachedFailure = ref.status == "infeasible" && best0.status == "infeasible";
         const bool ok = maxDiff <= kActivationTolerance && sameEndurance && sameStatus && reachedFailure && compared > 0;
         std::ostringstream detail;
-        detail << "max |da| = " << maxDiff << " over " << compared << " frames (limit " << kActivationTolerance
-               << "); endurance reference " << (ref.endurance ? fmtDouble("%.4f s", *ref.endurance) : "none")
+        detail << "max |da| = " << maxDiff << " over " << compared << " frames (limit " << kActivationTolerance << ")";
+        if (worstFrame >= 0)
+            detail << " at frame " << worstFrame << ", " << desc.muscles[worstMuscle].parameters.name << ": reference "
+                   << ref.activations[worstFrame][worstMuscle] << ", fastest " << best0.activations[worstFrame][worstMuscle];
+        if (overTolerance > 0)
+            detail << "; " << overTolerance << " frames over the limit, in " << fastestNotWorse
+                   << " of them the fastest method's objective is not above the reference's (worst frame: (fastest - "
+                   << "reference) / reference = "
+                   << (best0.objectives[worstFrame] - ref.objectives[worstFrame]) / std::fabs(ref.objectives[worstFrame])
+                   << ")";
+        detail << "; endurance reference " << (ref.endurance ? fmtDouble("%.4f s", *ref.endurance) : "none")
                << ", fastest " << (best0.endurance ? fmtDouble("%.4f s", *best0.endurance) : "none") << "; status "
                << ref.status << " / " << best0.status << "; frames " << ref.frames << " / " << best0.frames;
         check(label + " " + name + ": reference vs fastest", ok, detail.str());
         const double ratio = bestFps / ref.framesPerSecond();
-        out("  %-8s %7d %11s %13.1f %13.1f %9.1f %11.2e %10d %s\n", name.c_str(), best0.frames,
+        out("  %-8s %7d %10s %11.1f %11.1f %7.1f %11.1f %11.1f %7.1f %10.2e %9d %s\n", name.c_str(), best0.frames,
             best0.endurance ? fmtDouble("%.2f", *best0.endurance).c_str() : "none", ref.framesPerSecond(), bestFps,
-            ratio, maxDiff, best0.fastPath, ok ? "ok" : "FAILED");
+            ratio, ref.cpuFramesPerSecond(), bestCpuFps, bestCpuFps / ref.cpuFramesPerSecond(), maxDiff,
+            best0.fastPath, ok ? "ok" : "FAILED");
 
         json j;
         j["baseline_frames_per_s"] = number(ref.framesPerSecond());
         j["best_frames_per_s"] = number(bestFps);
         j["ratio"] = number(ratio);
         j["max_abs_activation_diff"] = number(maxDiff);
+        if (worstFrame >= 0) {
+            j["max_diff_frame"] = worstFrame;
+            j["max_diff_muscle"] = desc.muscles[worstMuscle].parameters.name;
+            j["max_diff_reference_activation"] = ref.activations[worstFrame][worstMuscle];
+            j["max_diff_fastest_activation"] = best0.activations[worstFrame][worstMuscle];
+            j["max_diff_reference_objective"] = ref.objectives[worstFrame];
+            j["max_diff_fastest_objective"] = best0.objectives[worstFrame];
+            j["frames_over_tolerance"] = overTolerance;
+            j["frames_over_tolerance_fastest_objective_not_worse"] = fastestNotWorse;
+        }
         j["frames"] = best0.frames;
         j["endurance_time_s"] = best0.endurance ? json(*best0.endurance) : json(nullptr);
         j["reference_endurance_time_s"] = ref.endurance ? json(*ref.endurance) : json(nullptr);
