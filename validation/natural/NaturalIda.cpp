@@ -6,6 +6,8 @@
 // A driver row is Phi = sin(angle - theta(t)) (natural_coords/Model.h): at the solution
 // dPhi/d(angle) = 1, so its multiplier is in N m and the driver effort is -lambda exactly; eps
 // bounds lambda directly, no scale conversion.
+// Joint-load penalties (IdaOptions::reactionPenalties, the paper's conclusion): one quadratic
+// group W |F|^2 per penalised joint, see penaltyGroups().
 #include "validation/natural/NaturalFormulation.h"
 
 #include "ida/FatigueLoop.h"
@@ -20,6 +22,58 @@
 #include <stdexcept>
 
 namespace fsim::validation::natural {
+
+namespace {
+
+/// One ida::QuadraticGroup per penalised joint, with ||R lambda_J||^2 = |F|^2 exactly, F the
+/// reaction force on the description's child (natural_coords computeReactions: the first three
+/// components of Q = -sum over the joint's rows of (dPhi_r/dq_child)^T lambda_r). Of a joint's
+/// rows only the PointComponent rows o_P - o_C involve the child's origin r_C (Dot rows hold unit
+/// vectors only), each with dPhi/dr_C = -e_k when the child is the row's body B (+e_k as body A).
+/// So F_k = +-lambda of the component-k row: R is a constant signed identity on those three
+/// multipliers, valid in every configuration (the multipliers of o_P = o_C, written in ground
+/// axes, are the force components themselves). No per-frame map is needed.
+std::vector<ida::QuadraticGroup> penaltyGroups(const model::ModelDescription& desc, const BuildResult& built,
+                                               const std::vector<model::ReactionPenalty>& penalties) {
+    std::vector<ida::QuadraticGroup> groups;
+    const nc::Model& M = built.model;
+    for (const model::ReactionPenalty& pen : penalties) {
+        if (pen.jointIndex < 0 || pen.jointIndex >= static_cast<int>(desc.joints.size()))
+            throw std::runtime_error("natural formulation: reaction_penalty names joint index " +
+                                     std::to_string(pen.jointIndex) + " ('" + pen.joint + "'), which the model does not have");
+        const std::string& name = desc.joints[static_cast<std::size_t>(pen.jointIndex)].name;
+        if (!(pen.weight >= 0) || !std::isfinite(pen.weight))
+            throw std::runtime_error("natural formulation: reaction_penalty weight of joint '" + name +
+                                     "' must be finite and >= 0, got " + std::to_string(pen.weight));
+        for (const ida::QuadraticGroup& g : groups)
+            if (g.name == name + " reaction")
+                throw std::runtime_error("natural formulation: joint '" + name + "' is penalised twice");
+        const nc::Joint& J = M.joints()[static_cast<std::size_t>(built.reactionJoint[static_cast<std::size_t>(pen.jointIndex)])];
+        ida::QuadraticGroup g;
+        g.name = name + " reaction";
+        g.variables.assign(3, -1);
+        g.map.assign(9, 0.0);
+        g.rows = 3;
+        for (int r = J.firstRow; r < J.firstRow + J.numRows; ++r) {
+            const nc::ConstraintRow& row = M.rows()[static_cast<std::size_t>(r)];
+            if (row.kind != nc::ConstraintRow::Kind::PointComponent) continue;
+            const double sign = row.bodyB == J.child ? 1.0 : row.bodyA == J.child ? -1.0 : 0.0;
+            const int k = row.component;
+            if (sign == 0.0 || k < 0 || k > 2 || g.variables[static_cast<std::size_t>(k)] != -1)
+                throw std::logic_error("natural formulation: unexpected point rows of joint '" + name + "'");
+            g.variables[static_cast<std::size_t>(k)] = r;
+            g.map[static_cast<std::size_t>(4 * k)] = sign;
+        }
+        for (int v : g.variables)
+            if (v < 0)
+                throw std::runtime_error("natural formulation: joint '" + name +
+                                         "' has no shared-point rows, so its reaction force cannot be penalised");
+        groups.push_back(std::move(g));
+    }
+    return groups;
+}
+
+}  // namespace
 
 IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                                                      const std::function<bool(const IdaFrame&)>& observer) {
@@ -65,7 +119,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                         : opt.cost == model::Cost::A2                                 ? 2.0
                                                                                       : opt.costPower;
     for (int k = 0; k < nm; ++k) exponents[static_cast<std::size_t>(m + k)] = pExp;
-    ida::ProblemStructure structure(m + nm, n, jr, jc, exponents);
+    ida::ProblemStructure structure(m + nm, n, jr, jc, exponents, penaltyGroups(desc_, driven, opt.reactionPenalties));
     ida::SolverOptions so;
     so.tolerance = opt.solver.tolerance;
     so.maxIterations = opt.solver.maxIterations;
@@ -99,6 +153,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         P.lower[static_cast<std::size_t>(m + k)] = 0.0;
         P.upper[static_cast<std::size_t>(m + k)] = 1.0;
     }
+    for (std::size_t g = 0; g < opt.reactionPenalties.size(); ++g) P.groupWeights[g] = opt.reactionPenalties[g].weight;
 
     const double dt = 1.0 / opt.frameRate;
     const double t0 = opt.startTime;

@@ -40,6 +40,10 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
     const IdaOptions& options, const std::function<bool(const IdaFrame&)>& observer) {
     requireFullyDriven("static optimization");
     if (!(options.frameRate > 0)) throw std::runtime_error("ida: frameRate must be positive");
+    // In joint space a reaction is affine in x (it includes the inertial and gravity part); the
+    // optimizer's group term has no offset, so the joint-load penalty is not offered here.
+    if (!options.reactionPenalties.empty())
+        throw std::runtime_error("reaction_penalty is supported by the natural formulation (the paper's method) only");
     SimbodyModel& m = *id_;
     SimTK::State& s = idState_;
     const int nd = int(m.drivers.size());
