@@ -117,17 +117,16 @@ struct IdaRun {
     std::optional<double> endurance;
     double lastFeasible = kNaN;
     double wall = 0, cpu = 0;          // the whole runStaticOptimization call (build included)
-    double steadyUsPerFrame = kNaN;    // wall, frames after the first `skip`
+    double steadyUsPerFrame = kNaN;    // process CPU time, frames after the first `skip`
     std::vector<std::string> frameStatus;
     std::vector<std::vector<double>> activations;  // per frame (kept only when asked)
-    std::vector<double> objectives;                  // per frame (kept only when asked)
 
     double framesPerSecond() const { return wall > 0 ? frames / wall : kNaN; }
     double cpuFramesPerSecond() const { return cpu > 0 ? frames / cpu : kNaN; }
 };
 
 // skip: frames left out of steadyUsPerFrame (the first is a cold Ipopt solve). budget > 0: stop
-// the run (observer returns false) once the steady part has lasted `budget` seconds of wall time
+// the run (observer returns false) once the steady part has lasted `budget` seconds of CPU time
 // and has at least 5 frames.
 IdaRun runIda(Formulation& f, const IdaOptions& opt, bool keep, int skip, double budget = 0) {
     IdaRun r;
@@ -145,9 +144,8 @@ IdaRun runIda(Formulation& f, const IdaOptions& opt, bool keep, int skip, double
             a.reserve(fr.muscles.size());
             for (const auto& m : fr.muscles) a.push_back(m.activation);
             r.activations.push_back(std::move(a));
-            r.objectives.push_back(fr.objective);
         }
-        const double now = wallNow();
+        const double now = cpuNow();
         if (r.frames == skip) {
             tSkip = now;
             framesAtSkip = r.frames;
@@ -181,8 +179,8 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
         int(desc.muscles.size()), desc.coordinateCount(), desc.analysis.frameRate);
     out("  %-8s %7s %10s %11s %11s %7s %11s %11s %7s %10s %9s %s\n", "formul.", "frames", "endurance", "reference",
         "fastest", "ratio", "reference", "fastest", "ratio", "max|da|", "fast-path", "check");
-    out("  %-8s %7s %10s %11s %11s %7s %11s %11s %7s %10s %9s\n", "", "", "[s]", "[fr/s]", "[fr/s]", "wall",
-        "[fr/s cpu]", "[fr/s cpu]", "cpu", "", "frames");
+    out("  %-8s %7s %10s %11s %11s %7s %11s %11s %7s %10s %9s\n", "", "", "[s]", "[fr/s cpu]", "[fr/s cpu]", "cpu",
+        "[fr/s wall]", "[fr/s wall]", "wall", "", "frames");
     for (const std::string& name : co.formulations) {
         IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
         opt.untilFailure = true;
@@ -214,16 +212,13 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
             std::sort(cpus.begin(), cpus.end());
             medianCpu = cpus[cpus.size() / 2];
         }
-        const double bestFps = best0.frames / medianWall;
-        const double bestCpuFps = best0.frames / medianCpu;
+        const double bestWallFps = best0.frames / medianWall;
+        const double bestFps = best0.frames / medianCpu;  // headline: process CPU time (one core)
 
         // Cross-check: same frames, same statuses, same endurance time, activations within 1e-6.
         double maxDiff = 0;
         int compared = 0, worstFrame = -1, worstMuscle = -1;
-        // Frames whose activations differ by more than the tolerance, and among them those where
-        // the fastest method's objective is not above the reference's (both solve one convex
-        // problem: the lower objective is the better answer).
-        int overTolerance = 0, fastestNotWorse = 0;
+        int overTolerance = 0;  // frames whose activations differ by more than the tolerance
         bool sameStatus = ref.frames == best0.frames;
         for (int i = 0; i < std::min(ref.frames, best0.frames); ++i) {
             if (ref.frameStatus[i] != best0.frameStatus[i]) sameStatus = false;
@@ -232,10 +227,7 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
             const auto& b = best0.activations[i];
             double frameDiff = 0;
             for (std::size_t m = 0; m < std::min(a.size(), b.size()); ++m) frameDiff = std::max(frameDiff, std::fabs(a[m] - b[m]));
-            if (frameDiff > kActivationTolerance) {
-                ++overTolerance;
-                if (best0.objectives[i] <= ref.objectives[i] * (1 + 1e-12) + 1e-300) ++fastestNotWorse;
-            }
+            if (frameDiff > kActivationTolerance) ++overTolerance;
             for (std::size_t m = 0; m < std::min(a.size(), b.size()); ++m)
                 if (std::fabs(a[m] - b[m]) > maxDiff) {
                     maxDiff = std::fabs(a[m] - b[m]);
@@ -253,24 +245,19 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
         if (worstFrame >= 0)
             detail << " at frame " << worstFrame << ", " << desc.muscles[worstMuscle].parameters.name << ": reference "
                    << ref.activations[worstFrame][worstMuscle] << ", fastest " << best0.activations[worstFrame][worstMuscle];
-        if (overTolerance > 0)
-            detail << "; " << overTolerance << " frames over the limit, in " << fastestNotWorse
-                   << " of them the fastest method's objective is not above the reference's (worst frame: (fastest - "
-                   << "reference) / reference = "
-                   << (best0.objectives[worstFrame] - ref.objectives[worstFrame]) / std::fabs(ref.objectives[worstFrame])
-                   << ")";
+        if (overTolerance > 0) detail << "; " << overTolerance << " frames over the limit";
         detail << "; endurance reference " << (ref.endurance ? fmtDouble("%.4f s", *ref.endurance) : "none")
                << ", fastest " << (best0.endurance ? fmtDouble("%.4f s", *best0.endurance) : "none") << "; status "
                << ref.status << " / " << best0.status << "; frames " << ref.frames << " / " << best0.frames;
         check(label + " " + name + ": reference vs fastest", ok, detail.str());
-        const double ratio = bestFps / ref.framesPerSecond();
+        const double ratio = bestFps / ref.cpuFramesPerSecond();
         out("  %-8s %7d %10s %11.1f %11.1f %7.1f %11.1f %11.1f %7.1f %10.2e %9d %s\n", name.c_str(), best0.frames,
-            best0.endurance ? fmtDouble("%.2f", *best0.endurance).c_str() : "none", ref.framesPerSecond(), bestFps,
-            ratio, ref.cpuFramesPerSecond(), bestCpuFps, bestCpuFps / ref.cpuFramesPerSecond(), maxDiff,
+            best0.endurance ? fmtDouble("%.2f", *best0.endurance).c_str() : "none", ref.cpuFramesPerSecond(), bestFps,
+            ratio, ref.framesPerSecond(), bestWallFps, bestWallFps / ref.framesPerSecond(), maxDiff,
             best0.fastPath, ok ? "ok" : "FAILED");
 
         json j;
-        j["baseline_frames_per_s"] = number(ref.framesPerSecond());
+        j["baseline_frames_per_s"] = number(ref.cpuFramesPerSecond());
         j["best_frames_per_s"] = number(bestFps);
         j["ratio"] = number(ratio);
         j["max_abs_activation_diff"] = number(maxDiff);
@@ -279,16 +266,15 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
             j["max_diff_muscle"] = desc.muscles[worstMuscle].parameters.name;
             j["max_diff_reference_activation"] = ref.activations[worstFrame][worstMuscle];
             j["max_diff_fastest_activation"] = best0.activations[worstFrame][worstMuscle];
-            j["max_diff_reference_objective"] = ref.objectives[worstFrame];
-            j["max_diff_fastest_objective"] = best0.objectives[worstFrame];
             j["frames_over_tolerance"] = overTolerance;
-            j["frames_over_tolerance_fastest_objective_not_worse"] = fastestNotWorse;
         }
         j["frames"] = best0.frames;
         j["endurance_time_s"] = best0.endurance ? json(*best0.endurance) : json(nullptr);
         j["reference_endurance_time_s"] = ref.endurance ? json(*ref.endurance) : json(nullptr);
-        j["baseline_cpu_frames_per_s"] = number(ref.cpuFramesPerSecond());
-        j["best_cpu_frames_per_s"] = number(bestCpuFps);
+        j["timing"] = "process CPU time (single-threaded: time on one core); wall-clock figures in *_wall_*";
+        j["baseline_wall_frames_per_s"] = number(ref.framesPerSecond());
+        j["best_wall_frames_per_s"] = number(bestWallFps);
+        j["wall_ratio"] = number(bestWallFps / ref.framesPerSecond());
         j["best_wall_s_runs"] = walls;
         j["reference_wall_s"] = ref.wall;
         j["best_fast_path_frames"] = best0.fastPath;
@@ -370,8 +356,8 @@ std::string chainYaml(int N) {
 
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
              json& extra) {
-    out("\nScaling: planar chains, IDA with fatigue, up to %.0f s at 100 Hz (at most ~%.0f s of wall time each),\n"
-        "steady-state wall time per frame (frames after the 5th)\n", duration, budget);
+    out("\nScaling: planar chains, IDA with fatigue, up to %.0f s at 100 Hz (at most ~%.0f s of CPU time each),\n"
+        "steady-state CPU time per frame (frames after the 5th)\n", duration, budget);
     out("  %-8s %6s %8s %13s %10s %12s %9s %s\n", "formul.", "bodies", "muscles", "us/frame", "x(N/2)",
         "us/muscle", "fastpath", "status");
     json natural = json::array();
@@ -583,7 +569,7 @@ void usage() {
                  "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 64)\n"
                  "  --scaling-formulations LIST  (default natural,simbody)\n"
                  "  --scaling-duration S  simulated seconds per chain (default 2)\n"
-                 "  --scaling-budget S    wall seconds of steady frames per chain at most (default 3)\n"
+                 "  --scaling-budget S    CPU seconds of steady frames per chain at most (default 3)\n"
                  "  --fda-duration S      (default 10)\n"
                  "  --plugin-json FILE    bench_plugin --benchmark_format=json output\n"
                  "  --fatigue-json FILE   bench_fatigue --benchmark_format=json output\n"
