@@ -176,6 +176,8 @@ public:
 private:
     void need(const std::string& what) const {
         if (unsupported_.count(what)) throw std::runtime_error(what + " is not supported by the fake formulation");
+        if (unsupported_.count(what + " only elsewhere"))
+            throw std::runtime_error(what + " is supported by the other formulation only");
     }
     double angle(int body) const {
         double th = 0;

@@ -224,6 +224,16 @@ TEST(ValidationSuiteMachinery, NotSupportedIsNotAvailableNeverPassed) {
     EXPECT_FALSE(j["passed"].get<bool>());
 }
 
+TEST(ValidationSuiteMachinery, AFeatureOnlyTheOtherFormulationHasIsNotAvailable) {
+    const ModelDescription d = load("elbow");
+    SuiteSettings s;
+    s.groups = {"id"};
+    const ModelResult r = validateModel(d, fakes(d, d, 0.0, {"calcInverseDynamics only elsewhere"}), s);
+    ASSERT_NE(find(r, "id.driver_efforts"), nullptr);
+    EXPECT_EQ(find(r, "id.driver_efforts")->status, CheckStatus::NotAvailable) << explain(r);
+    EXPECT_FALSE(r.passed());
+}
+
 TEST(ValidationSuiteMachinery, AFormulationMissingFromTheBuildMakesEveryCheckNotAvailable) {
     const ModelDescription d = load("simple_pendulum");
     const ModelResult r = validateModel(d, [&d](const std::string& name) -> std::unique_ptr<Formulation> {

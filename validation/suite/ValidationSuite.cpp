@@ -59,7 +59,8 @@ bool looksUnavailable(const std::string& msg) {
     for (const char* key : {"not part of this build", "not supported", "not implemented", "unsupported",
                             "not yet available"})
         if (m.find(key) != std::string::npos) return true;
-    return false;
+    // "reaction_penalty is supported by the natural formulation only"
+    return m.find("supported") != std::string::npos && m.find("only") != std::string::npos;
 }
 
 double wrapAngle(double d) {
