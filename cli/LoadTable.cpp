@@ -49,6 +49,7 @@ LoadTable LoadTable::parse(std::istream& in, const std::string& path) {
     std::string line;
     int lineNo = 0;
     bool firstContent = true;
+    std::string prevTimeText;
     while (std::getline(in, line)) {
         ++lineNo;
         const std::string s = trim(line);
@@ -72,9 +73,11 @@ LoadTable LoadTable::parse(std::istream& in, const std::string& path) {
             throw UsageError(where.str() + "time and target_load must be finite numbers, got '" + s + "'");
         if (b < 0.0 || b > 1.0)
             throw UsageError(where.str() + "target_load must lie in [0, 1], got " + trim(s.substr(comma + 1)));
+        const std::string timeText = trim(s.substr(0, comma));
         if (!t.empty() && !(a > t.back()))
-            throw UsageError(where.str() + "time must increase from row to row, got " +
-                             trim(s.substr(0, comma)) + " after " + std::to_string(t.back()));
+            throw UsageError(where.str() + "time must increase from row to row, got " + timeText + " after " +
+                             prevTimeText + (a == t.back() ? " (a repeated time)" : " (times out of order)"));
+        prevTimeText = timeText;
         t.push_back(a);
         tl.push_back(b);
     }

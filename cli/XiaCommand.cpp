@@ -78,6 +78,10 @@ int runXiaCommand(const XiaOptions& o) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     }
+    if (!o.duration && s.table && !(s.table->endTime() > 0.0))
+        throw UsageError(fmt::format("load file '{}' ({} row{}) ends at t = {} s, so it sets no run length: "
+                                     "give --duration SECONDS",
+                                     o.loadFile, s.table->size(), s.table->size() == 1 ? "" : "s", s.table->endTime()));
     s.duration = o.duration ? *o.duration : (s.table ? s.table->endTime() : 3600.0);
     if (!(s.duration > 0.0) || !std::isfinite(s.duration))
         throw UsageError(fmt::format("--duration must be a positive number of seconds, got {}", s.duration));

@@ -269,9 +269,13 @@ namespace {
 FatigueBranch classify(const FatigueParameters& p, double MA, double MF, double TL) {
     if (MA > TL) return FatigueBranch::Relax;
     if (MA == TL && !(p.F * MA > 0.0)) return FatigueBranch::Relax;  // M_A' = -F M_A = 0: stays
-    const double RC = 1.0 - MF;
-    if (RC > TL) return FatigueBranch::Recruit;
-    if (RC < TL) return FatigueBranch::Exhausted;
+    // RC > TL <=> M_F < 1 - TL, compared against the same rounded 1 - TL that advance() puts a
+    // state on when it reaches this boundary (1 - (1 - TL) need not round back to TL: the state
+    // was then classified "recruit" on the boundary, re-exited at once, 64 times, and the rest of
+    // the step integrated in the wrong branch, leaving M_R < 0; tests/hardening/test_numbers.cpp).
+    const double MFboundary = 1.0 - TL;
+    if (MF < MFboundary) return FatigueBranch::Recruit;
+    if (MF > MFboundary) return FatigueBranch::Exhausted;
     return (p.F * MA - p.R * MF > 0.0) ? FatigueBranch::Exhausted : FatigueBranch::Recruit;
 }
 }  // namespace

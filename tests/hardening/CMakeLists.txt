@@ -1,0 +1,12 @@
+# Hardening (issue 9): bad inputs reach the user as clear messages, interrupted and failing runs
+# keep valid results, fatigue states stay valid over long runs, memory stays flat.
+fsim_add_test(NAME test_hardening_inputs LABEL validation SOURCES test_bad_inputs.cpp
+              LIBS fsim_model fsim_cli_support)
+add_dependencies(test_hardening_inputs fatiguesim)
+fsim_add_test(NAME test_hardening_faults LABEL validation SOURCES test_faults.cpp
+              LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_hardening_faults fatiguesim)
+fsim_add_test(NAME test_hardening_numbers LABEL validation SOURCES test_numbers.cpp LIBS fsim_muscle)
+fsim_add_test(NAME test_hardening_long_run LABEL validation SOURCES test_long_run.cpp
+              LIBS nlohmann_json::nlohmann_json TIMEOUT 1200)
+add_dependencies(test_hardening_long_run fatiguesim)
