@@ -191,3 +191,15 @@ TEST(BadLoadFile, EmptyAndNonNumeric) {
             << e.what();
     }
 }
+
+TEST(BadModel, MotionTableWithUnsortedOrRepeatedTimes) {
+    // A driver's motion table (spline times/values) must have strictly increasing times.
+    const std::string fourBar = readFile(sourceDir() + "/validation/models/four_bar.yaml");
+    const std::string table = "times: [0, 10], values_deg: [90, 1890]";
+    expectModelRejected("unsorted_motion.yaml",
+                        replaced(fourBar, table, "times: [0, 10, 5], values_deg: [90, 1890, 100]"),
+                        "drivers[0].angle.times: spline times must be strictly increasing (times[2] <= times[1])");
+    expectModelRejected("repeated_motion.yaml",
+                        replaced(fourBar, table, "times: [0, 5, 5, 10], values_deg: [90, 100, 120, 1890]"),
+                        "drivers[0].angle.times: spline times must be strictly increasing (times[2] <= times[1])");
+}
