@@ -124,6 +124,11 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     so.tolerance = opt.solver.tolerance;
     so.maxIterations = opt.solver.maxIterations;
     so.printLevel = opt.solver.printLevel;
+    if (opt.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
+        so.warmStart = false;
+        so.activeSetFastPath = false;
+        so.polish = false;
+    }
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actVars;
