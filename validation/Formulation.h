@@ -100,7 +100,8 @@ struct IdaOptions {
     double costPower = 2.0;
     model::SolverOptions solver;
     /// The reference baseline of the benchmarks: every frame one cold Ipopt solve (no warm start,
-    /// no active-set fast path, no polish). Same answers to the solver tolerance, much slower.
+    /// no active-set fast path; the KKT polish of Ipopt's answer stays on, so that degenerate
+    /// frames are exact too). Same answers, much slower.
     bool referenceSolver = false;
     /// Options from a model's analysis section.
     static IdaOptions fromAnalysis(const model::Analysis& a);

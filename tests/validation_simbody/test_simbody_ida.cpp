@@ -345,7 +345,7 @@ TEST(SimbodyIda, OtherCostsSplitAsTheirClosedForms) {
     }
 }
 
-// IdaOptions::referenceSolver (cold Ipopt every frame, no fast path, no polish) gives the same
+// IdaOptions::referenceSolver (cold Ipopt every frame, no fast path, polished) gives the same
 // activations as the default path to Ipopt's accuracy on this non-degenerate problem (1e-6),
 // and every frame really calls Ipopt.
 TEST(SimbodyIda, ReferenceSolverAgreesWithTheDefault) {

@@ -127,7 +127,10 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     if (opt.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
         so.warmStart = false;
         so.activeSetFastPath = false;
-        so.polish = false;
+        // The KKT polish stays on: where sum sigma^3 is degenerate at a = 0, Ipopt alone leaves
+        // unneeded muscles at ~mu^(1/3) (1e-4..1e-3 in arm6); the polish makes the answer exact
+        // at the cost of one small Newton solve, still one cold Ipopt solve per frame.
+        so.polish = true;
     }
     ida::StaticOptimizer optimizer(structure, so);
 
