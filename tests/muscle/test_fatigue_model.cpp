@@ -1,6 +1,7 @@
 // The three-compartment fatigue model (Eq. 21-26) and its exact integrator, against closed forms,
 // steady states, an independent Runge-Kutta integration and conservation.
 #include "muscle/FatigueModel.h"
+#include "ClosedForm.h"
 
 #include <gtest/gtest.h>
 
@@ -46,23 +47,7 @@ FatigueState rk4(const FatigueParameters& p, FatigueState s, double TL, double T
     return {x[0], x[1], x[2]};
 }
 
-/// M_F(t) from rest under a held load while RC > TL ("recruit" branch), by variation of constants:
-/// M_A = M_A* (1 - e^{-kt}), k = L_D + F, M_A* = L_D TL / k;
-/// M_F = F M_A* [ (1 - e^{-Rt}) / R - (e^{-kt} - e^{-Rt}) / (R - k) ].
-double MFfromRest(const FatigueParameters& p, double TL, double t) {
-    const double k = p.LD + p.F, MAs = p.LD * TL / k;
-    return p.F * MAs * ((1 - std::exp(-p.R * t)) / p.R - (std::exp(-k * t) - std::exp(-p.R * t)) / (p.R - k));
-}
-
-/// Endurance time from rest: 1 - M_F(t) = TL, solved by bisection on the closed form.
-double closedFormEndurance(const FatigueParameters& p, double TL) {
-    double lo = 0, hi = 1e5;
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (1 - MFfromRest(p, TL, mid) < TL ? hi : lo) = mid;
-    }
-    return hi;
-}
+using fsim::test::closedFormEndurance;
 
 /// First time RC < TL found by stepping `advance` with dt and bisecting inside the step.
 double steppedEndurance(const FatigueModel& m, double TL, double dt) {

@@ -1,5 +1,7 @@
 // `fatiguesim xia` end to end: runs the built tool and checks its JSON, CSV and errors against the
 // closed-form held-load solution of Eq. 23-26 and the documented interface.
+#include "ClosedForm.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -54,18 +56,8 @@ int lineCount(const std::string& s) {
     return n;
 }
 
-// Closed-form endurance from rest (see test_fatigue_model.cpp for the derivation).
 double closedFormEndurance(double F, double R, double LD, double TL) {
-    const double k = LD + F, MAs = LD * TL / k;
-    auto MF = [&](double t) {
-        return F * MAs * ((1 - std::exp(-R * t)) / R - (std::exp(-k * t) - std::exp(-R * t)) / (R - k));
-    };
-    double lo = 0, hi = 1e5;
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (1 - MF(mid) < TL ? hi : lo) = mid;
-    }
-    return hi;
+    return fsim::test::closedFormEndurance(fsim::FatigueParameters{F, R, LD, LD}, TL);
 }
 
 TEST(XiaCommand, JsonForThePaperPreset) {
