@@ -423,8 +423,12 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
         return finish();
     }
 
+    // Fault injection (SolverOptions::injectIterationLimitAtSolve): this solve is Ipopt, cold,
+    // with no iteration allowed.
+    const bool inject = solveCount_++ == options_.injectIterationLimitAtSolve;
+
     // 1. Fast path: the previous frame's active set, Newton, KKT test. No Ipopt call.
-    if (!crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive) {
+    if (!inject && !crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive) {
         std::copy(I.px.begin(), I.px.end(), I.wx.begin());
         std::copy(I.pActive.begin(), I.pActive.end(), I.wActive.begin());
         const double r = T.objectiveScale() / I.pScale;  // multipliers scale with the cost
@@ -444,7 +448,7 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     }
 
     // 2. Ipopt, warm from the last iterate when there is one.
-    const bool warm = options_.warmStart && T.hasWarmIterate();
+    const bool warm = !inject && options_.warmStart && T.hasWarmIterate();
     if (warm) {
         T.setWarmStart();
     } else {
@@ -458,8 +462,10 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     R.warmStarted = warm;
     R.method = SolveMethod::Ipopt;
 
+    if (inject) I.app->Options()->SetIntegerValue("max_iter", 0);
     const Ipopt::ApplicationReturnStatus st =
         crossed ? Ipopt::Infeasible_Problem_Detected : runIpopt(*I.app, I.tnlp);
+    if (inject) I.app->Options()->SetIntegerValue("max_iter", options_.maxIterations);
     R.ipoptStatus = crossed ? "Crossed_Bounds" : statusName(st);
     R.iterations = T.lastIteration();
     std::copy(T.solutionX().begin(), T.solutionX().end(), R.x.begin());

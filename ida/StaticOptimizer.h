@@ -168,6 +168,10 @@ struct SolverOptions {
     /// verifies (needs warmStart). The frame's answer is the same KKT point either way.
     bool activeSetFastPath = true;
     double infeasibilityThreshold = 1e-6;  ///< on max_j |(A x - b)_j|, units of b
+    /// Fault injection for tests (issue 9): the solve() call with this 0-based index skips the
+    /// fast path and runs Ipopt cold with max_iter = 0, a real Ipopt failure
+    /// (Maximum_Iterations_Exceeded) on a feasible frame, so the frame ends Failed. -1: never.
+    long injectIterationLimitAtSolve = -1;
 };
 
 class FrameTNLP;
@@ -202,6 +206,7 @@ private:
     ProblemStructure structure_;
     SolverOptions options_;
     FrameResult result_;
+    long solveCount_ = 0;  ///< solve() calls so far (for injectIterationLimitAtSolve)
     std::unique_ptr<Impl> impl_;
 };
 

@@ -103,6 +103,10 @@ struct IdaOptions {
     /// no active-set fast path; the KKT polish of Ipopt's answer stays on, so that degenerate
     /// frames are exact too). Same answers, much slower.
     bool referenceSolver = false;
+    /// Fault injection for tests (issue 9): frame k (0-based) gets a real Ipopt failure (a cold
+    /// solve allowed no iteration: Maximum_Iterations_Exceeded), so the run stops there with
+    /// status "failed". -1: never. Maps to ida::SolverOptions::injectIterationLimitAtSolve.
+    long injectSolverFailureAtFrame = -1;
     /// Options from a model's analysis section.
     static IdaOptions fromAnalysis(const model::Analysis& a);
     /// Joint-load penalties (model file `analysis.reaction_penalty`): the cost gains

@@ -156,5 +156,49 @@ TEST(FatigueLoop, SolverFailureStopsTheLoopAndIsReported) {
     EXPECT_EQ(loop.states()[0].MR, 1.0);
 }
 
+// SolverOptions::injectIterationLimitAtSolve: a real Ipopt failure in the middle of a run. The
+// frames before it are solved (most by the fast path, which the injection must bypass), the
+// injected frame is Failed with Ipopt's own status, and the loop stops there without advancing
+// the fatigue state past the last solved frame.
+TEST(FatigueLoop, InjectedMidRunFailureStopsAtThatFrame) {
+    JointProblem jp;
+    jp.momentArm = {0.03};
+    jp.maxForce = {1000.0};
+    jp.passiveForce = {0.0};
+    jp.pcsa = {1000.0 / 0.6e6};
+    jp.eps = {0.0};
+    jp.torque = {12.0};
+    ProblemStructure s = jp.structure();
+    SolverOptions o;
+    o.injectIterationLimitAtSolve = 7;
+    StaticOptimizer opt(s, o);
+    FatigueLoop loop(opt, {jp.activation(0)}, {FatigueModel()});
+    std::vector<FrameStatus> statuses;
+    std::vector<SolveMethod> methods;
+    FatigueState before;
+    const auto summary = loop.run(
+        0.0, 0.1, 50,
+        [&](int, double, const std::vector<double>& rc, FrameProblem& f) { jp.fill(rc, f); },
+        [&](int k, double, const FrameResult& r, const std::vector<FatigueState>& st) {
+            statuses.push_back(r.status);
+            methods.push_back(r.method);
+            if (k == 6) before = st[0];
+            if (k == 7) {
+                EXPECT_EQ(st[0].MF, before.MF);  // not advanced by the failed frame
+            }
+            return true;
+        });
+    ASSERT_EQ(statuses.size(), 8u);
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(statuses[k], FrameStatus::Solved) << "frame " << k;
+    EXPECT_EQ(methods[6], SolveMethod::ActiveSet);  // the fast path was in use before it
+    EXPECT_EQ(statuses[7], FrameStatus::Failed);
+    EXPECT_EQ(summary.framesRun, 8);
+    EXPECT_EQ(summary.framesSolved, 7);
+    EXPECT_EQ(summary.lastStatus, FrameStatus::Failed);
+    EXPECT_STREQ(summary.lastIpoptStatus, "Maximum_Iterations_Exceeded");
+    EXPECT_NEAR(summary.lastSolvedTime, 0.6, 1e-12);
+    EXPECT_GT(before.MF, 0.0);
+}
+
 }  // namespace
 }  // namespace fsim::ida

@@ -132,6 +132,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         // at the cost of one small Newton solve, still one cold Ipopt solve per frame.
         so.polish = true;
     }
+    so.injectIterationLimitAtSolve = opt.injectSolverFailureAtFrame;
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actVars;

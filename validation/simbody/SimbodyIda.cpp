@@ -91,6 +91,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
         // at the cost of one small Newton solve, still one cold Ipopt solve per frame.
         so.polish = true;
     }
+    so.injectIterationLimitAtSolve = options.injectSolverFailureAtFrame;
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actIndex;
