@@ -26,6 +26,7 @@ struct IdaCommandOptions {
     std::optional<double> rate;
     std::string out;
     bool json = false;
+    std::optional<long> injectFailureAtFrame;
 };
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
@@ -44,6 +45,12 @@ int runIdaCommand(const IdaCommandOptions& o) {
         options.endTime = options.startTime + *o.duration;
     }
     options.untilFailure = o.untilFailure;
+    if (o.injectFailureAtFrame) {
+        if (*o.injectFailureAtFrame < 0)
+            throw UsageError(fmt::format("--inject-solver-failure-at-frame must be a frame number >= 0, got {}",
+                                         *o.injectFailureAtFrame));
+        options.injectSolverFailureAtFrame = *o.injectFailureAtFrame;
+    }
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/ida/" + desc.name : o.out);
 
     std::unique_ptr<validation::Formulation> f;
@@ -71,6 +78,12 @@ int runIdaCommand(const IdaCommandOptions& o) {
     s["last_feasible_time_s"] = std::isfinite(r.summary.lastFeasibleTime) ? nlohmann::json(r.summary.lastFeasibleTime)
                                                                           : nlohmann::json(nullptr);
     s["reason"] = r.summary.reason;
+    const bool failed = r.summary.status == "failed";
+    if (failed && r.lastFrame.index >= 0)
+        s["failure"] = {{"frame", r.lastFrame.index},
+                        {"time_s", r.lastFrame.time},
+                        {"solver_status", r.lastFrame.solverStatus},
+                        {"iterations", r.lastFrame.iterations}};
     s["peak_activation"] = r.peakActivation;
     s["frames_per_second"] = r.framesPerSecond;
     nlohmann::json finals = nlohmann::json::object();
@@ -88,6 +101,8 @@ int runIdaCommand(const IdaCommandOptions& o) {
         j["frames"] = r.summary.frames;
         j["status"] = r.summary.status;
         j["endurance_time_s"] = s["endurance_time_s"];
+        j["interrupted"] = r.interrupted;
+        j["reason"] = r.summary.reason;
         j["outputs"] = s["outputs"];
         std::cout << j.dump() << std::endl;
     } else {
@@ -97,7 +112,17 @@ int runIdaCommand(const IdaCommandOptions& o) {
         else if (!r.summary.reason.empty()) fmt::print("{}\n", r.summary.reason);
         fmt::print("wrote {}, {}, {}\n", r.csvPath, r.stoPath, summaryPath);
     }
-    return r.summary.status == "failed" ? kExitFailure : kExitOk;
+    // A solver failure is not a result (unlike an infeasible frame): say where and why on stderr,
+    // whatever the output mode, and exit with its own status.
+    if (failed)
+        std::fprintf(stderr,
+                     "fatiguesim: ida[%s]: the solver failed at frame %d (t = %.6g s): Ipopt status %s after %d "
+                     "iterations; the results end at that frame (exit status %d)\n",
+                     formulation.c_str(), r.lastFrame.index, r.lastFrame.time, r.lastFrame.solverStatus.c_str(),
+                     r.lastFrame.iterations, kExitSolverFailed);
+    // Interrupted: the shell convention 128 + signal, so that `fatiguesim ida ... && next` stops.
+    if (r.interrupted) return exitStatusForSignal(interruptSignal());
+    return failed ? kExitSolverFailed : kExitOk;
 }
 
 }  // namespace
@@ -105,6 +130,11 @@ int runIdaCommand(const IdaCommandOptions& o) {
 void addIdaCommand(CLI::App& app, CommandAction& run) {
     auto o = std::make_shared<IdaCommandOptions>();
     CLI::App* cmd = app.add_subcommand("ida", "Static-optimization inverse dynamics with muscle fatigue, frame by frame");
+    cmd->footer(
+        "Exit status: 0 the run ended (completed, or an infeasible frame: the endurance time); 2 bad input "
+        "(nothing run); 3 the solver failed on a frame (summary.json status \"failed\", the files end at that "
+        "frame); 128 + signal when stopped by a signal at the end of a frame (130 SIGINT, 143 SIGTERM; the files "
+        "are valid and summary.json says \"interrupted\": true); 1 any other error.");
     cmd->add_option("model", o->model, "Model file (YAML)")->required();
     cmd->add_option("--formulation", o->formulation, "natural (the paper's method) or simbody")
         ->check(CLI::IsMember({"natural", "simbody"}));
@@ -114,6 +144,9 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--rate", o->rate, "Frames per second [Hz] (default: the model's frame_rate)");
     cmd->add_option("--out", o->out, "Output folder (default results/ida/<model name>)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
+    cmd->add_option("--inject-solver-failure-at-frame", o->injectFailureAtFrame,
+                    "Testing aid (fault injection): give frame N (0-based) a real Ipopt failure (no iteration "
+                    "allowed: Maximum_Iterations_Exceeded), so the run stops there as a failed run (exit 3)");
     cmd->callback([o, &run] { run = [o] { return runIdaCommand(*o); }; });
 }
 

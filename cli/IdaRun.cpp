@@ -28,6 +28,7 @@ IdaRunResult runIdaToFiles(validation::Formulation& f, const validation::IdaOpti
         idaRow(desc, frame, row);
         table.append(row);
         ++frames;
+        out.lastFrame = {frame.index, frame.time, frame.status, frame.solverStatus, frame.iterations};
         if (onFrame) onFrame(frame);
         if (frame.status == "solved")
             for (const auto& m : frame.muscles) out.peakActivation = std::max(out.peakActivation, m.activation);

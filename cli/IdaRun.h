@@ -17,6 +17,14 @@ struct IdaRunResult {
     double framesPerSecond = 0.0;
     double peakActivation = 0.0;  ///< over solved frames, all muscles
     bool interrupted = false;     ///< stopped by SIGINT/SIGTERM at the end of a frame
+    /// The last frame written (index -1 if none): which frame a failed run stopped at, and why.
+    struct LastFrame {
+        int index = -1;
+        double time = 0.0;
+        std::string status;        ///< "solved" | "infeasible" | "failed"
+        std::string solverStatus;  ///< Ipopt's status name
+        int iterations = 0;
+    } lastFrame;
 };
 
 /// Runs `f.runStaticOptimization(options)` writing `<dir>/<stem>.csv` and `.sto` row by row.

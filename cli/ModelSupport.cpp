@@ -84,20 +84,29 @@ void appendN(std::vector<double>& row, const V& v, std::size_t n) {
 
 void idaRow(const model::ModelDescription& desc, const validation::IdaFrame& f, std::vector<double>& row) {
     row.clear();
+    // A failed frame (the solver stopped without an answer, e.g. at its iteration limit) has no
+    // solution: its row keeps what does not depend on the solver (time, the driven coordinates,
+    // F_PE, the fatigue state in effect, status 2, iterations) and writes nan for activation,
+    // F_CE, stress, TL, driver efforts and reactions, rather than the solver's unconverged iterate.
+    const bool failed = f.status == "failed";
+    const double nan = validation::kNaN;
+    const std::vector<double> none;
     row.push_back(f.time);
     appendN(row, f.q, static_cast<std::size_t>(desc.coordinateCount()));
     for (std::size_t m = 0; m < desc.muscles.size(); ++m) {
         if (m < f.muscles.size()) {
             const auto& x = f.muscles[m];
-            row.insert(row.end(), {x.activation, x.contractileForce, x.passiveForce, x.stress, x.targetLoad,
-                                   x.fatigue.MA, x.fatigue.MR, x.fatigue.MF, x.residualCapacity()});
+            row.insert(row.end(), {failed ? nan : x.activation, failed ? nan : x.contractileForce, x.passiveForce,
+                                   failed ? nan : x.stress, failed ? nan : x.targetLoad, x.fatigue.MA, x.fatigue.MR,
+                                   x.fatigue.MF, x.residualCapacity()});
         } else {
-            row.insert(row.end(), 9, validation::kNaN);
+            row.insert(row.end(), 9, nan);
         }
     }
-    appendN(row, f.driverEfforts, desc.drivers.size());
-    for (std::size_t j = 0; j < desc.joints.size(); ++j) appendN(row, j < f.reactions.size() ? f.reactions[j].force : model::Vec3{validation::kNaN, validation::kNaN, validation::kNaN}, 3);
-    for (std::size_t j = 0; j < desc.joints.size(); ++j) appendN(row, j < f.reactions.size() ? f.reactions[j].moment : model::Vec3{validation::kNaN, validation::kNaN, validation::kNaN}, 3);
+    appendN(row, failed ? none : f.driverEfforts, desc.drivers.size());
+    const model::Vec3 nan3{nan, nan, nan};
+    for (std::size_t j = 0; j < desc.joints.size(); ++j) appendN(row, !failed && j < f.reactions.size() ? f.reactions[j].force : nan3, 3);
+    for (std::size_t j = 0; j < desc.joints.size(); ++j) appendN(row, !failed && j < f.reactions.size() ? f.reactions[j].moment : nan3, 3);
     row.push_back(statusCode(f.status));
     row.push_back(f.iterations);
 }

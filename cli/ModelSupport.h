@@ -27,7 +27,9 @@ bool interruptRequested();
 /// The signal that set the flag (0 if none).
 int interruptSignal();
 
-/// Result-table columns and rows for a static-optimization IDA frame (see IdaCommand.cpp).
+/// Result-table columns and rows for a static-optimization IDA frame (see IdaCommand.cpp). The row
+/// of a "failed" frame has nan for what only the solver gives (activation, F_CE, stress, TL,
+/// driver efforts, reactions) and keeps time, q, F_PE, the fatigue state, status and iterations.
 std::vector<validation::ResultColumn> idaColumns(const model::ModelDescription& desc);
 void idaRow(const model::ModelDescription& desc, const validation::IdaFrame& f, std::vector<double>& row);
 /// Numeric frame status used in tables: 0 solved, 1 infeasible, 2 failed.
