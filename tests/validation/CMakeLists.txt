@@ -8,3 +8,12 @@ if(TARGET fsim_model)
 endif()
 
 fsim_add_test(NAME test_result_table LABEL validation SOURCES test_result_table.cpp LIBS fsim::model)
+
+# The Simbody IDA frame builder's sparse moment arms against the plugin's calcMomentArm (issue 8).
+if(TARGET fsim_validation_simbody)
+  fsim_add_test(NAME test_ida_moment_arms LABEL validation SOURCES test_ida_moment_arms.cpp
+    LIBS fsim_validation_simbody)
+  target_compile_definitions(test_ida_moment_arms PRIVATE
+    FSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/validation/models")
+  target_compile_options(test_ida_moment_arms PRIVATE -UNDEBUG)
+endif()
