@@ -33,6 +33,7 @@
 #include "muscle/HillMuscle.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -120,6 +121,15 @@ struct JointFrame {
     Vec3 reference{1, 0, 0};  ///< x axis, unit, orthogonal to axis
 };
 
+/// A joint coordinate's range of motion [rad] (model file `range_deg`), lo < hi. Not enforced by
+/// the formulations (no limit forces): the loader checks that every driver of the coordinate
+/// stays inside it (validation/README.md says how each kind of time function is checked).
+struct CoordinateRange {
+    double lo = 0.0;  ///< [rad]
+    double hi = 0.0;  ///< [rad]
+    int line = 0;     ///< 1-based line of the range in the model file
+};
+
 struct Joint {
     std::string name;
     JointType type = JointType::Revolute;
@@ -129,6 +139,8 @@ struct Joint {
     JointFrame inParent, inChild;
     std::vector<double> initialAngles;  ///< [rad], coordinateCount(type) entries
     std::vector<double> initialRates;   ///< [rad/s], coordinateCount(type) entries
+    /// Per coordinate (coordinateCount(type) entries): its range, or nullopt for none (default).
+    std::vector<std::optional<CoordinateRange>> ranges;
     int line = 0;
 };
 

@@ -755,6 +755,52 @@ private:
         return v;
     }
 
+    /// One coordinate's `[lo, hi]` in degrees: finite, lo < hi; stored in radians.
+    CoordinateRange coordinateRange(const YAML::Node& n, const std::string& field) {
+        if (!n.IsSequence() || n.size() != 2 || n[0].IsSequence() || n[1].IsSequence())
+            src_.fail(n, field,
+                      "expected a range [lo, hi] of 2 numbers (deg), got " +
+                          (n.IsSequence() ? "a list of " + std::to_string(n.size()) : describe(n)));
+        const double lo = number(src_, n[0], item(field, 0));
+        const double hi = number(src_, n[1], item(field, 1));
+        if (!(lo < hi))
+            src_.fail(n, field,
+                      "the lower end of a range must be below its upper end, got [" + fmt(lo) + ", " +
+                          fmt(hi) + "] deg");
+        return {lo * kDeg, hi * kDeg, lineOf(n)};
+    }
+
+    /// `range_deg`: `[lo, hi]` for a one-coordinate joint, else one `[lo, hi]` (or `~`, no range)
+    /// per coordinate; `[[lo, hi]]` is accepted for one coordinate too.
+    std::vector<std::optional<CoordinateRange>> coordinateRanges(const YAML::Node& n,
+                                                                 const std::string& field, int nq,
+                                                                 JointType type) {
+        if (nq == 0)
+            src_.fail(n, field, std::string("a ") + toString(type) + " joint has no coordinates");
+        std::vector<std::optional<CoordinateRange>> out(static_cast<std::size_t>(nq));
+        if (nq == 1 && !(n.IsSequence() && n.size() == 1 && (n[0].IsSequence() || n[0].IsNull()))) {
+            out[0] = coordinateRange(n, field);
+            return out;
+        }
+        const std::string shape = nq == 1 ? "[lo, hi]" : "a list of " + std::to_string(nq) +
+                                                            " ranges [[lo, hi], ...] (one per "
+                                                            "coordinate, ~ for one without a range)";
+        if (!n.IsSequence() || static_cast<int>(n.size()) != nq)
+            src_.fail(n, field,
+                      "this joint has " + std::to_string(nq) + " coordinates, so range_deg needs " +
+                          shape + ", got " +
+                          (n.IsSequence() ? "a list of " + std::to_string(n.size()) : describe(n)));
+        for (std::size_t c = 0; c < n.size(); ++c) {
+            if (n[c].IsNull()) continue;
+            if (!n[c].IsSequence())
+                src_.fail(n, field,
+                          "this joint has " + std::to_string(nq) + " coordinates, so range_deg needs " +
+                              shape + ", got a list of numbers");
+            out[c] = coordinateRange(n[c], item(field, c));
+        }
+        return out;
+    }
+
     void readJoints(const YAML::Node& n) {
         sequence(n, "joints", true);
         for (std::size_t i = 0; i < n.size(); ++i) {
@@ -801,6 +847,9 @@ private:
                 (isAngle ? j.initialAngles : j.initialRates) =
                     angles(m.get(key), m.field(key), nq, isAngle ? "angles" : "speeds");
             }
+            j.ranges.assign(static_cast<std::size_t>(nq), std::nullopt);
+            if (m.has("range_deg"))
+                j.ranges = coordinateRanges(m.get("range_deg"), m.field("range_deg"), nq, j.type);
             m.finish();
             m_.joints.push_back(std::move(j));
         }
@@ -1044,6 +1093,8 @@ private:
                     src_.fail(m.has("name") ? lineOf(m.get("name")) : m.line(), m.field("name"),
                               "duplicate driver name '" + d.name + "'");
             d.angle = timeFunction(src_, m.need("angle"), m.field("angle"), kAngleDeg, m_.analysis);
+            if (const auto& r = j.ranges[static_cast<std::size_t>(d.coordinate)])
+                checkDriverInRange(d, j, *r, m.get("angle"), m.field("angle"));
             d.spannedByMuscle = spannedByMuscle(d.jointIndex);
             d.boundedEffort = d.spannedByMuscle;
             if (m.has("bounded_effort")) {
@@ -1062,6 +1113,130 @@ private:
             }
             m.finish();
             m_.drivers.push_back(std::move(d));
+        }
+    }
+
+    /// Every driver of a coordinate with a range stays inside it (1e-9 rad of round-off allowed):
+    /// a constant exactly; a sinusoid over its whole swing, mean +- |amplitude| (a run may go past
+    /// end_time: `ida --until-failure`, `--duration`); a spline over its whole table, at every knot
+    /// and between knots (a natural cubic spline overshoots its knots), at the exact extremes of
+    /// each cubic piece (roots of its quadratic derivative) and at 64 samples per piece. The error
+    /// names the field that puts the driver outside, the time and the value reached.
+    void checkDriverInRange(const Driver& d, const Joint& j, const CoordinateRange& r,
+                            const YAML::Node& angleNode, const std::string& angleField) const {
+        constexpr double kTol = 1e-9;  // rad
+        auto deg = [](double rad) {
+            std::ostringstream os;
+            os.precision(10);
+            os << rad / kDeg;
+            return os.str();
+        };
+        auto sec = [](double t) {
+            std::ostringstream os;
+            os.precision(10);
+            os << t;
+            return os.str();
+        };
+        const int nq = coordinateCount(j.type);
+        const std::string who = nq == 1 ? "the " + j.name + " angle"
+                                        : "the " + j.name + "_" + std::to_string(d.coordinate) + " angle";
+        const std::string rangeText = std::string("range_deg") +
+                                      (nq == 1 ? "" : "[" + std::to_string(d.coordinate) + "]") + " [" +
+                                      deg(r.lo) + ", " + deg(r.hi) + "] of joint '" + j.name + "'";
+        auto outside = [&](double v) { return v > r.hi + kTol || v < r.lo - kTol; };
+        auto fieldNode = [&](const std::string& key) { return angleNode[key]; };
+        const TimeFunction& f = d.angle;
+        const double t0 = m_.analysis.startTime;
+        switch (f.type) {
+            case TimeFunction::Type::Constant:
+                if (outside(f.value))
+                    src_.fail(fieldNode("value_deg"), child(angleField, "value_deg"),
+                              who + " is " + deg(f.value) + " deg at all times, outside " + rangeText);
+                return;
+            case TimeFunction::Type::Sinusoid: {
+                // The field to blame: the mean when it is outside on its own, else the amplitude.
+                const bool meanOutside = outside(f.mean);
+                const std::string key = meanOutside ? "mean_deg" : "amplitude_deg";
+                const YAML::Node kn = fieldNode(key);
+                const int line = kn.IsDefined() ? lineOf(kn) : lineOf(angleNode);
+                const std::string field = kn.IsDefined() ? child(angleField, key) : angleField;
+                if (f.frequency == 0.0 || f.amplitude == 0.0) {
+                    const double v = f.evaluate(t0);
+                    if (outside(v))
+                        src_.fail(line, field, who + " is " + deg(v) + " deg at all times, outside " + rangeText);
+                    return;
+                }
+                const double w = 2.0 * kPi * f.frequency;
+                // First time t >= t0 at which the sine's argument is theta (mod 2 pi).
+                auto firstTime = [&](double theta) {
+                    const double k = std::ceil((w * t0 + f.phase - theta) / (2.0 * kPi) - 1e-12);
+                    return (theta + 2.0 * kPi * k - f.phase) / w;
+                };
+                const double top = f.mean + std::fabs(f.amplitude), bottom = f.mean - std::fabs(f.amplitude);
+                const double up = f.amplitude > 0 ? kPi / 2 : -kPi / 2;  // argument of the maximum
+                std::optional<std::pair<double, double>> hit;             // (time, value)
+                if (top > r.hi + kTol) hit = std::make_pair(firstTime(up), top);
+                if (bottom < r.lo - kTol) {
+                    const double t = firstTime(up + kPi);
+                    if (!hit || t < hit->first) hit = std::make_pair(t, bottom);
+                }
+                if (hit)
+                    src_.fail(line, field,
+                              who + " reaches " + deg(hit->second) + " deg at t = " + sec(hit->first) +
+                                  " s, outside " + rangeText + " (the sinusoid " + deg(f.mean) + " +- " +
+                                  deg(std::fabs(f.amplitude)) + " deg swings over [" + deg(bottom) + ", " +
+                                  deg(top) + "] deg)");
+                return;
+            }
+            case TimeFunction::Type::Spline: {
+                const YAML::Node vn = fieldNode("values_deg");
+                const std::string vf = child(angleField, "values_deg");
+                const std::size_t n = f.times.size();
+                // Knots first (a knot outside is the mistake to point at, even if the curve
+                // leaves the range a little earlier on its way there), then between knots.
+                for (std::size_t i = 0; i < n; ++i)
+                    if (outside(f.values[i]))
+                        src_.fail(vn[i], item(vf, i),
+                                  who + " reaches " + deg(f.values[i]) + " deg at t = " + sec(f.times[i]) +
+                                      " s (knot " + std::to_string(i) + "), outside " + rangeText);
+                for (std::size_t i = 0; i + 1 < n; ++i) {
+                    // Between knots i and i + 1: f' is quadratic in B = (t - t_i) / h,
+                    // c0 + c1 B + c2 B^2 with the spline's second derivatives Mi, Mj.
+                    const double a = f.times[i], b = f.times[i + 1], h = b - a;
+                    const double Mi = f.secondDerivatives[i], Mj = f.secondDerivatives[i + 1];
+                    const double c0 = (f.values[i + 1] - f.values[i]) / h - h * Mi / 3.0 - h * Mj / 6.0;
+                    const double c1 = h * Mi, c2 = h * (Mj - Mi) / 2.0;
+                    std::vector<double> Bs;
+                    if (std::fabs(c2) > 1e-300) {
+                        const double disc = c1 * c1 - 4.0 * c2 * c0;
+                        if (disc >= 0) {
+                            const double sq = std::sqrt(disc);
+                            // Numerically stable pair of roots.
+                            const double q = -0.5 * (c1 + (c1 >= 0 ? sq : -sq));
+                            Bs.push_back(q / c2);
+                            if (q != 0.0) Bs.push_back(c0 / q);
+                        }
+                    } else if (std::fabs(c1) > 1e-300) {
+                        Bs.push_back(-c0 / c1);
+                    }
+                    constexpr int kSamples = 64;
+                    for (int k = 1; k < kSamples; ++k) Bs.push_back(static_cast<double>(k) / kSamples);
+                    double worst = 0.0, worstT = a, worstV = f.values[i];
+                    for (double B : Bs) {
+                        if (!(B > 0.0 && B < 1.0)) continue;
+                        const double t = a + B * h, v = f.evaluate(t);
+                        const double excess = std::max(v - r.hi, r.lo - v);
+                        if (excess > worst) worst = excess, worstT = t, worstV = v;
+                    }
+                    if (worst > kTol)
+                        src_.fail(vn, vf,
+                                  who + " reaches " + deg(worstV) + " deg at t = " + sec(worstT) +
+                                      " s, between knots " + std::to_string(i) + " and " +
+                                      std::to_string(i + 1) + " (t = " + sec(a) + " and " + sec(b) +
+                                      " s; the cubic spline overshoots its knots), outside " + rangeText);
+                }
+                return;
+            }
         }
     }
 

@@ -3,6 +3,7 @@
 fsim_add_test(NAME test_hardening_inputs LABEL validation SOURCES test_bad_inputs.cpp
               LIBS fsim_model fsim_cli_support)
 add_dependencies(test_hardening_inputs fatiguesim)
+fsim_add_test(NAME test_hardening_joint_ranges LABEL validation SOURCES test_joint_ranges.cpp LIBS fsim_model)
 fsim_add_test(NAME test_hardening_faults LABEL validation SOURCES test_faults.cpp
               LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_hardening_faults fatiguesim)

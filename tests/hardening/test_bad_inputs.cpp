@@ -130,17 +130,29 @@ TEST(BadModel, JointLoopThatCannotBeAssembled) {
     }
 }
 
-TEST(BadModel, JointRangesAreNotPartOfTheFormat) {
-    // The model format has no joint ranges (validation/README.md), so "a driver that leaves the joint
-    // range" cannot be written; a range key is rejected as unknown instead of silently ignored.
-    const std::string text = replaced(elbowText(), "    initial_angle_deg: 90\n",
-                                      "    initial_angle_deg: 90\n    range_deg: [0, 150]\n");
-    try {
-        fsim::model::parseModel(text, "range.yaml");
-        ADD_FAILURE() << "range_deg accepted";
-    } catch (const fsim::model::ModelError& e) {
-        EXPECT_NE(std::string(e.what()).find("range_deg"), std::string::npos) << e.what();
-    }
+TEST(BadModel, DriverLeavingTheJointRange) {
+    // elbow.yaml's elbow has range_deg [0, 130] (arm26's r_elbow_flex); its driver swings 60..120.
+    // 90 +- 45 deg reaches 135 deg at the first maximum, t = 1 s at 0.25 Hz: rejected before any work,
+    // naming the amplitude's line and field (test_joint_ranges.cpp has every kind of driver).
+    const std::string e = elbowText();
+    ASSERT_NE(e.find("range_deg: [0, 130]"), std::string::npos);
+    std::size_t line = 1;
+    const std::size_t at = e.find("amplitude_deg: 30");
+    ASSERT_NE(at, std::string::npos);
+    for (std::size_t i = 0; i < at; ++i) line += e[i] == '\n';
+    const std::string path = model("leaves_range.yaml", replaced(e, "amplitude_deg: 30", "amplitude_deg: 45"));
+    const ToolRun r = run("ida " + path + " --duration 0.1 --out " + (scratch() / "out_leaves_range").string());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("fatiguesim: error: " + path + ":" + std::to_string(line) +
+                         ": drivers[1].angle.amplitude_deg: the elbow angle reaches 135 deg at t = 1 s, outside "
+                         "range_deg [0, 130] of joint 'elbow'"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(scratch() / "out_leaves_range"));
+    // The model as shipped respects its ranges.
+    const ToolRun ok = run("ida " + sourceDir() + "/examples/elbow/elbow.yaml --duration 0.1 --out " +
+                           (scratch() / "out_in_range").string());
+    EXPECT_EQ(ok.status, 0) << ok.err;
 }
 
 TEST(BadLoadFile, UnsortedTimes) {

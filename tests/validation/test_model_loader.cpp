@@ -164,6 +164,16 @@ TEST(BundledModels, ElbowModelMatchesThePaperSetup) {
     EXPECT_TRUE(m.drivers[1].spannedByMuscle);
     EXPECT_TRUE(m.drivers[1].boundedEffort);
     EXPECT_NEAR(m.drivers[1].angle.evaluate(1.0), 120 * kDeg, 1e-12);  // quarter period: peak
+    // arm26's ranges of motion (range_deg), in radians; the drivers (0 and 60..120 deg) respect them.
+    const Joint& shoulder = m.joints[static_cast<std::size_t>(m.findJoint("shoulder"))];
+    const Joint& elbow = m.joints[static_cast<std::size_t>(m.findJoint("elbow"))];
+    ASSERT_EQ(shoulder.ranges.size(), 1u);
+    ASSERT_TRUE(shoulder.ranges[0] && elbow.ranges.size() == 1 && elbow.ranges[0]);
+    EXPECT_NEAR(shoulder.ranges[0]->lo, -90 * kDeg, 1e-15);
+    EXPECT_NEAR(shoulder.ranges[0]->hi, 180 * kDeg, 1e-15);
+    EXPECT_EQ(elbow.ranges[0]->lo, 0.0);
+    EXPECT_NEAR(elbow.ranges[0]->hi, 130 * kDeg, 1e-15);
+    EXPECT_TRUE(m.joints[static_cast<std::size_t>(m.findJoint("torso_fixed"))].ranges.empty());
 }
 
 TEST(BundledModels, BiarticularMuscleSpansShoulderAndElbow) {
@@ -377,6 +387,8 @@ TEST(Loader, DefaultsOfAMinimalModel) {
     EXPECT_EQ(m.bodies[0].centerOfMass, (Vec3{0, 0, 0}));
     EXPECT_EQ(m.joints[0].inParent.axis, (Vec3{0, 0, 1}));
     EXPECT_EQ(m.joints[0].initialAngles, std::vector<double>{0.0});
+    ASSERT_EQ(m.joints[0].ranges.size(), 1u);  // one entry per coordinate, no range by default
+    EXPECT_FALSE(m.joints[0].ranges[0].has_value());
     EXPECT_EQ(m.analysis.formulation, Formulation::Natural);
     EXPECT_EQ(m.analysis.cost, Cost::Sigma3);
     EXPECT_TRUE(m.drivers.empty());
