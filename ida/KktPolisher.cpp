@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fsim::ida {
 
@@ -85,6 +86,7 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
     const auto& hr = s_.hessianRows();
     const auto& hc = s_.hessianCols();
     const int N = n_ + m_;
+    double lastStep = std::numeric_limits<double>::infinity();
     for (int it = 0;; ++it) {
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
@@ -103,10 +105,11 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         for (int j = 0; j < m_; ++j) pmax = maxAbs(pmax, r_[j]);
         if (!std::isfinite(smax) || !std::isfinite(pmax)) return NewtonResult::Failed;
         if (it > 0 && pmax > 0.01 * st.constraintTolerance) return NewtonResult::PrimalInfeasible;
-        if (smax <= st.stationarityTolerance * std::max(1.0, gmax) &&
-            pmax <= 0.01 * st.constraintTolerance)
-            return NewtonResult::Converged;
-        if (it >= st.maxNewtonIterations) return NewtonResult::Failed;
+        const bool withinTolerance = smax <= st.stationarityTolerance * std::max(1.0, gmax) &&
+                                     pmax <= 0.01 * st.constraintTolerance;
+        if (withinTolerance && lastStep <= st.stepTolerance) return NewtonResult::Converged;
+        if (it >= st.maxNewtonIterations)
+            return withinTolerance ? NewtonResult::Converged : NewtonResult::Failed;
 
         // KKT matrix in delta form for [dx; dlambda].
         hessian(x);
@@ -140,8 +143,12 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         sol_.noalias() = lu_.solve(rhs_);
         for (int k = 0; k < N; ++k)
             if (!std::isfinite(sol_[k])) return NewtonResult::Failed;
+        lastStep = 0;
         for (int i = 0; i < n_; ++i)
-            if (active[i] == 0) x[i] += sol_[i];
+            if (active[i] == 0) {
+                x[i] += sol_[i];
+                lastStep = maxAbs(lastStep, sol_[i] / (1.0 + std::fabs(x[i])));
+            }
         for (int j = 0; j < m_; ++j) lambda[j] += sol_[n_ + j];
         ++iterations;
     }
@@ -197,7 +204,7 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
         // Bound multipliers z_i = df/dx_i + (A^T lambda)_i (g_ and atl_ are at the final x).
         double gmax = 0;
         for (int i = 0; i < n_; ++i) gmax = std::max(gmax, std::fabs(g_[i]));
-        const double dualTol = st.stationarityTolerance * std::max(1.0, gmax);
+        const double dualTol = st.multiplierTolerance * std::max(1.0, gmax);
         const int worst = worstMultiplier(active, dualTol);
         if (worst >= 0) {
             active[worst] = 0;  // release the variable that most wants to leave its bound

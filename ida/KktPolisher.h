@@ -46,6 +46,15 @@ public:
     struct Settings {
         double constraintTolerance = 1e-8;    ///< on max |A x - b| (units of b)
         double stationarityTolerance = 1e-9;  ///< on the scaled gradient of the Lagrangian
+        /// Newton continues after the residual tests pass until its last step moved no free
+        /// variable by more than this (relative to 1 + |x|): the residual tests alone stop
+        /// where the cubic cost is flat (a near 0) with x off by ~sqrt(tolerance).
+        double stepTolerance = 1e-10;
+        /// A bound multiplier of the wrong sign is accepted only below this (relative to
+        /// max(1, max |df/dx|), scaled cost). Newton leaves the multipliers at round-off, so
+        /// this is far below stationarityTolerance: where the cost is flat, a multiplier of the
+        /// wrong sign of only ~1e-9 already moves activations by ~1e-4 (arm6, a driver bound).
+        double multiplierTolerance = 1e-12;
         int maxNewtonIterations = 30;
         int maxActiveSetChanges = 8;
     };

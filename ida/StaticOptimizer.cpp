@@ -408,7 +408,9 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return R;
     };
-    const KktPolisher::Settings ps{options_.constraintTolerance, options_.tolerance, 30, 8};
+    KktPolisher::Settings ps;
+    ps.constraintTolerance = options_.constraintTolerance;
+    ps.stationarityTolerance = options_.tolerance;
 
     if (!finite) {
         T.clearWarmIterate();

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace vn_test;
@@ -267,4 +269,43 @@ TEST(NaturalIda, FrameEffortsAndReactionsEqualInverseDynamicsAtTheSolvedActivati
         EXPECT_EQ(n, 11);
         EXPECT_EQ(sum.status, "completed");
     }
+}
+
+// Degenerate frames (issue 8): on the redundant arm (bench/models/arm6.yaml, six muscles, two
+// bounded drivers) muscles switch on and off, and at each switch some activations are ~0 where
+// sum sigma^3 has zero gradient and curvature. There the answer depends on tolerances like
+// sqrt(tolerance): a driver-bound multiplier of the wrong sign by only 2e-9 (accepted by a
+// 1e-8 dual tolerance) moved TRImed by 9e-5 at frame 10. The fast path (previous active set,
+// Newton, KKT test) and the reference (cold Ipopt + polish each frame) must give the same
+// activations within the benchmark's 1e-6 over the first 6 s (300 frames, switches at frames
+// 10, 90, 210, 290). Measured after the fix: 6e-8 (frame 10, where Newton converges linearly
+// in an exactly degenerate direction and stops at its iteration cap).
+TEST(NaturalIda, FastPathMatchesTheColdReferenceOnDegenerateFrames) {
+    const ModelDescription desc =
+        fsim::model::loadModelFile(std::string(FSIM_MODELS_DIR) + "/../../bench/models/arm6.yaml");
+    auto f = makeNaturalFormulation(desc);
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    o.untilFailure = false;
+    o.startTime = 0.0;
+    o.endTime = 6.0;
+    std::vector<std::vector<double>> act[2];
+    for (int ref = 0; ref < 2; ++ref) {
+        o.referenceSolver = ref == 1;
+        f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+            EXPECT_EQ(fr.status, "solved") << fr.index;
+            std::vector<double> a;
+            for (const auto& m : fr.muscles) a.push_back(m.activation);
+            act[ref].push_back(a);
+            return true;
+        });
+    }
+    ASSERT_EQ(act[0].size(), 301u);
+    ASSERT_EQ(act[1].size(), 301u);
+    double worst = 0;
+    for (size_t k = 0; k < act[0].size(); ++k)
+        for (size_t j = 0; j < act[0][k].size(); ++j) {
+            EXPECT_NEAR(act[0][k][j], act[1][k][j], 1e-6) << "frame " << k << " muscle " << j;
+            worst = std::max(worst, std::fabs(act[0][k][j] - act[1][k][j]));
+        }
+    std::printf("arm6, 301 frames: max |a_fast - a_reference| = %.3g\n", worst);
 }
