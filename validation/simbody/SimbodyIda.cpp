@@ -10,6 +10,12 @@
 // moment arm (generalised force per unit tension), e_d the unit vector of the driven mobility.
 // With closure constraints G u = 0 (enabled equations only) the rows are premultiplied by an
 // orthonormal basis N^T of the null space of G, which removes the closure multipliers exactly.
+//
+// Cost per frame on a tree (issue 8, benchmark 3: O(N) on a chain): r_m only over the mobilities
+// on the tree paths between the muscle's path-point bodies (IdaMomentArms.h), A declared sparse
+// ((u, m) where m spans u, (u, d) on d's own mobility), udot from the drivers when every
+// mobility is driven once (no constrained acceleration solve, which is dense in the drivers), and
+// no allocation in the builder. With closure constraints N^T mixes the rows: A stays dense.
 // Unknowns x = [tau (driver order); a (muscle order)], |tau_d| <= eps for bounded drivers
 // (Eq. 17), free otherwise, 0 <= a <= 1 (Eq. 18); cost sum w |a|^p from IdaOptions::cost.
 // After a solved frame the muscles are set to the solved activations and the frame's fatigue
@@ -18,6 +24,7 @@
 
 #include "ida/FatigueLoop.h"
 #include "ida/StaticOptimizer.h"
+#include "validation/simbody/IdaMomentArms.h"
 #include "validation/simbody/SimbodyFormulation.h"
 
 #include <cmath>
@@ -70,12 +77,53 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
         throw std::runtime_error("ida: the optimizer needs a cost exponent >= 2 (cost_power = " +
                                  std::to_string(p) + ")");
 
+    // Moment arms over only the mobilities each muscle spans (IdaMomentArms.h).
+    IdaMomentArms arms(m, s);
+    std::vector<int> driverU(nd);
+    for (int d = 0; d < nd; ++d) driverU[d] = m.coordinates[m.driverCoordinate[d]].uIndex;
+
+    // The pattern of A, row by row. On a tree the rows are the mobilities themselves: (u, muscle
+    // j) only where j spans u, (u, driver d) only on d's own mobility. With closure constraints
+    // the rows N^T mix the mobilities: dense (small).
+    const bool tree = closureRows.empty();
+    // No loops and every mobility driven exactly once: the motion fixes udot.
+    bool prescribedUDot = m.closure.empty();
+    {
+        std::vector<int> drivenTimes(nu, 0);
+        for (int d = 0; d < nd; ++d) ++drivenTimes[driverU[d]];
+        for (int i = 0; i < nu; ++i) prescribedUDot = prescribedUDot && drivenTimes[i] == 1;
+    }
     std::vector<int> rows, cols;
-    for (int i = 0; i < neq; ++i)
-        for (int j = 0; j < n; ++j) {
-            rows.push_back(i);
-            cols.push_back(j);
+    std::vector<int> driverSlot(nd, -1);       // tree: A-value index of (driverU[d], d)
+    std::vector<std::vector<int>> muscleSlot(nm);  // tree: parallel to arms.spannedU(j)
+    if (tree) {
+        std::vector<std::vector<int>> rowDrivers(nu);
+        std::vector<std::vector<std::pair<int, int>>> rowMuscles(nu);  // (muscle, local index)
+        for (int d = 0; d < nd; ++d) rowDrivers[driverU[d]].push_back(d);
+        for (int j = 0; j < nm; ++j) {
+            const std::vector<int>& U = arms.spannedU(j);
+            muscleSlot[j].assign(U.size(), -1);
+            for (size_t l = 0; l < U.size(); ++l) rowMuscles[U[l]].emplace_back(j, int(l));
         }
+        for (int i = 0; i < nu; ++i) {
+            for (int d : rowDrivers[i]) {
+                driverSlot[d] = int(rows.size());
+                rows.push_back(i);
+                cols.push_back(d);
+            }
+            for (const auto& jl : rowMuscles[i]) {
+                muscleSlot[jl.first][jl.second] = int(rows.size());
+                rows.push_back(i);
+                cols.push_back(nd + jl.first);
+            }
+        }
+    } else {
+        for (int i = 0; i < neq; ++i)
+            for (int j = 0; j < n; ++j) {
+                rows.push_back(i);
+                cols.push_back(j);
+            }
+    }
     std::vector<double> exponents(n, 2.0);
     for (int i = 0; i < nm; ++i) exponents[nd + i] = p;
     ida::ProblemStructure structure(n, neq, rows, cols, exponents);
@@ -115,52 +163,71 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
         F0[i] = desc_.muscles[i].parameters.maxIsometricForce;
     }
 
+    // Everything the builder writes per frame is allocated here, once.
     FrameData fd;
-    SimTK::Vector R0, udot;
-    std::vector<std::vector<double>> N;   // null-space basis of the closure rows (rows of N^T)
-    std::vector<std::vector<double>> r(nm, std::vector<double>(nu, 0.0));  // moment arms per u
+    fd.length.resize(nm);
+    fd.speed.resize(nm);
+    fd.passive.resize(nm);
+    fd.maxForce.resize(nm);
+    fd.udot.assign(m.coordinates.size(), kNaN);
+    SimTK::Vector R0(nu), udot(nu);
+    const SimTK::Vector noMultipliers;
+    const std::vector<double> noActivations;  // setMuscleInputs: every activation 0
+    // Loops only: N^T (neq x nu, row-major), the closure rows G and the moment arms r (nm x nu,
+    // row-major; zero outside the spanned mobilities).
+    std::vector<double> Nt, r;
+    std::vector<std::vector<double>> G;
+    if (!tree) {
+        Nt.assign(size_t(neq) * nu, 0.0);
+        r.assign(size_t(nm) * nu, 0.0);
+        G.assign(closureRows.size(), std::vector<double>(nu, 0.0));
+    }
 
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         placeDriven(t);
         fd.fatigue = loop.states();
-        setMuscleInputs(m, s, {}, fd.fatigue);
-        m.system.realize(s, SimTK::Stage::Acceleration);
-        udot = s.getUDot();
+        setMuscleInputs(m, s, noActivations, fd.fatigue);
+        if (prescribedUDot) {
+            // Every mobility is driven: udot is the drivers' second derivative, and Simbody's
+            // constrained acceleration solve (dense in the number of drivers) is not needed.
+            m.system.realize(s, SimTK::Stage::Dynamics);
+            for (int d = 0; d < nd; ++d) udot[driverU[d]] = desc_.drivers[d].angle.evaluate(t, 2);
+        } else {
+            m.system.realize(s, SimTK::Stage::Acceleration);
+            udot = s.getUDot();
+        }
         m.matter.calcResidualForce(s, m.system.getMobilityForces(s, SimTK::Stage::Dynamics),
                                    m.system.getRigidBodyForces(s, SimTK::Stage::Dynamics), udot,
-                                   SimTK::Vector(), R0);
+                                   noMultipliers, R0);
         layoutQU(m, s, fd.q, fd.u);
-        fd.udot = layoutUDot(m, s);
-        fd.length.resize(nm);
-        fd.speed.resize(nm);
-        fd.passive.resize(nm);
-        fd.maxForce.resize(nm);
+        if (m.closure.empty()) {  // every coordinate is a mobility: no allocation
+            for (size_t k = 0; k < m.coordinates.size(); ++k) fd.udot[k] = udot[m.coordinates[k].uIndex];
+        } else {
+            fd.udot = layoutUDot(m, s);
+        }
         for (int i = 0; i < nm; ++i) {
             fd.length[i] = m.muscles.getPathLength(s, i);
             fd.speed[i] = m.muscles.getLengtheningSpeed(s, i);
             fd.passive[i] = m.muscles.getPassiveForce(s, i);
             fd.maxForce[i] = m.muscles.getMaxContractileForce(s, i);
-            for (const CoordinateMap& c : m.coordinates)
-                if (!c.closure)
-                    r[i][c.uIndex] = m.muscles.calcMomentArm(s, i, m.matter.getMobilizedBody(c.mobod),
-                                                             SimTK::MobilizerUIndex(c.coordinate));
         }
-        // Rows: the identity on a tree, else an orthonormal basis of the null space of G.
-        N.clear();
-        if (closureRows.empty()) {
-            for (int i = 0; i < nu; ++i) {
-                std::vector<double> e(nu, 0.0);
-                e[i] = 1.0;
-                N.push_back(e);
+        arms.update(s);
+        if (tree) {
+            // Rows: the identity.
+            for (int i = 0; i < nu; ++i) f.rhs[i] = R0[i];
+            for (int d = 0; d < nd; ++d) f.jacobianValues[driverSlot[d]] = 1.0;
+            for (int j = 0; j < nm; ++j) {
+                const double* rj = arms.values(j);
+                const std::vector<int>& slot = muscleSlot[j];
+                for (size_t l = 0; l < slot.size(); ++l)
+                    f.jacobianValues[slot[l]] = rj[l] * RC[j] * fd.maxForce[j];
             }
         } else {
-            std::vector<std::vector<double>> G;
-            for (int ci : closureRows) {
-                const SimTK::Matrix P =
-                    m.matter.getConstraint(m.closure[ci].constraint).calcPositionConstraintMatrixP(s);
-                std::vector<double> row(nu);
-                for (int k = 0; k < nu; ++k) row[k] = P(0, k);
-                G.push_back(row);
+            // Rows: an orthonormal basis of the null space of G.
+            for (size_t c = 0; c < closureRows.size(); ++c) {
+                const SimTK::Matrix P = m.matter.getConstraint(m.closure[closureRows[c]].constraint)
+                                            .calcPositionConstraintMatrixP(s);
+                for (int k = 0; k < nu; ++k) G[c][k] = P(0, k);
             }
             std::vector<std::vector<double>> V = orthonormalBasis(G, 1e-9, nullptr);
             const size_t rank = V.size();
@@ -171,22 +238,27 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
             }
             std::vector<int> keep;
             const auto B = orthonormalBasis(V, 1e-9, &keep);
-            for (size_t b = 0; b < B.size(); ++b)
-                if (b >= rank) N.push_back(B[b]);
-            if (int(N.size()) != neq)
+            if (B.size() < rank || int(B.size() - rank) != neq)
                 throw std::runtime_error("ida: the closure constraints changed rank along the motion");
-        }
-        int nz = 0;
-        for (int i = 0; i < neq; ++i) {
-            double b = 0;
-            for (int k = 0; k < nu; ++k) b += N[i][k] * R0[k];
-            f.rhs[i] = b;
-            for (int d = 0; d < nd; ++d)
-                f.jacobianValues[nz++] = N[i][m.coordinates[m.driverCoordinate[d]].uIndex];
+            for (int i = 0; i < neq; ++i)
+                for (int k = 0; k < nu; ++k) Nt[size_t(i) * nu + k] = B[rank + i][k];
             for (int j = 0; j < nm; ++j) {
-                double v = 0;
-                for (int k = 0; k < nu; ++k) v += N[i][k] * r[j][k];
-                f.jacobianValues[nz++] = v * RC[j] * fd.maxForce[j];
+                const std::vector<int>& U = arms.spannedU(j);
+                for (size_t l = 0; l < U.size(); ++l) r[size_t(j) * nu + U[l]] = arms.values(j)[l];
+            }
+            int nz = 0;
+            for (int i = 0; i < neq; ++i) {
+                const double* Ni = &Nt[size_t(i) * nu];
+                double b = 0;
+                for (int k = 0; k < nu; ++k) b += Ni[k] * R0[k];
+                f.rhs[i] = b;
+                for (int d = 0; d < nd; ++d) f.jacobianValues[nz++] = Ni[driverU[d]];
+                for (int j = 0; j < nm; ++j) {
+                    const double* rj = &r[size_t(j) * nu];
+                    double v = 0;
+                    for (int k = 0; k < nu; ++k) v += Ni[k] * rj[k];
+                    f.jacobianValues[nz++] = v * RC[j] * fd.maxForce[j];
+                }
             }
         }
         for (int d = 0; d < nd; ++d) {
@@ -212,6 +284,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
 
     IdaSummary summary;
     bool stoppedByUser = false;
+    std::vector<double> solvedA(nm);
     auto loopObserver = [&](int k, double t, const ida::FrameResult& res,
                             const std::vector<FatigueState>&) {
         IdaFrame fr;
@@ -226,7 +299,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
         fr.solverStatus = res.ipoptStatus;
         fr.iterations = res.iterations;
         fr.objective = res.objective;
-        std::vector<double> a(nm);
+        std::vector<double>& a = solvedA;
         for (int d = 0; d < nd; ++d) fr.driverEfforts.push_back(res.x[d]);
         for (int j = 0; j < nm; ++j) {
             a[j] = std::min(1.0, std::max(0.0, res.x[nd + j]));
