@@ -6,8 +6,10 @@
 // planar chain like the scaling benchmark's. Every (muscle, coordinate) pair is compared; a pair
 // outside the spanned set must be zero in the reference too. Tolerance: round-off (1e-13 m on
 // moment arms of centimetres to decimetres).
+#include "validation/Formulation.h"
 #include "validation/ModelLoader.h"
 #include "validation/simbody/IdaMomentArms.h"
+#include "validation/simbody/IdaReactions.h"
 #include "validation/simbody/SimbodyBuilder.h"
 
 #include <gtest/gtest.h>
@@ -186,6 +188,102 @@ TEST(IdaMomentArms, ChainMusclesSpanOnlyTheirJoints) {
     for (int j = 0; j < 2 * N; ++j) EXPECT_EQ(arms.spannedU(j).size(), 1u) << j;
     for (int j = 2 * N; j < 4 * N - 2; ++j) EXPECT_EQ(arms.spannedU(j).size(), 2u) << j;
     EXPECT_EQ(arms.spannedU(4 * N - 2).size(), size_t(N));
+}
+
+// TreeReactions (Newton-Euler from the known udot, no constrained solve) against Simbody's
+// calcMobilizerReactionForces at the same state realized to Acceleration (with the IDA system's
+// driver constraints solved by Simbody), on random configurations, speeds and activations of
+// every tree model. Tolerance 1e-9 relative to the largest reaction: round-off.
+void compareReactions(const std::string& yaml, const std::string& name, bool withMuscles) {
+    SCOPED_TRACE(name + (withMuscles ? "" : " (no muscles)"));
+    model::ModelDescription desc = model::parseModel(yaml, name);
+    // Random configurations stretch some muscles far beyond their fibre length, and their
+    // exponential passive force then dwarfs inertia and gravity: also compare without muscles.
+    if (!withMuscles) desc.muscles.clear();
+    SimbodyModel::Options opt;
+    opt.drivers = true;
+    const auto m = buildSimbodyModel(desc, opt);
+    ASSERT_TRUE(m->closure.empty());
+    SimTK::State s = m->state;
+    TreeReactions tree(*m);
+    std::mt19937 rng(777);
+    std::uniform_real_distribution<double> angle(-1.4, 1.4), rate(-3.0, 3.0), act(0.0, 1.0);
+    SimTK::Vector_<SimTK::SpatialVec> ref, got;
+    double largest = 0.0, worst = 0.0;
+    for (int trial = 0; trial < 10; ++trial) {
+        s.setTime(0.1 * trial);
+        for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] = angle(rng);
+        for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = rate(rng);
+        for (int j = 0; j < m->muscles.getNumMuscles(); ++j) m->muscles.setActivation(s, j, act(rng));
+        m->system.realize(s, SimTK::Stage::Acceleration);
+        m->matter.calcMobilizerReactionForces(s, ref);
+        const SimTK::Vector udot = s.getUDot();
+        tree.calc(s, udot, got);
+        ASSERT_EQ(got.size(), ref.size());
+        double scale = 1.0;
+        for (int b = 1; b < ref.size(); ++b) scale = std::max({scale, ref[b][0].norm(), ref[b][1].norm()});
+        for (int b = 1; b < ref.size(); ++b)
+            for (int k = 0; k < 2; ++k)
+                for (int c = 0; c < 3; ++c) {
+                    EXPECT_NEAR(got[b][k][c], ref[b][k][c], 1e-9 * scale)
+                        << "body " << b << (k ? " force " : " moment ") << c << ", trial " << trial;
+                    worst = std::max(worst, std::abs(got[b][k][c] - ref[b][k][c]) / scale);
+                }
+        largest = std::max(largest, scale);
+    }
+    EXPECT_GT(largest, 1.0);
+    std::printf("%s%s: largest reaction %.3g, largest relative difference %.3g\n", name.c_str(),
+                withMuscles ? "" : " (no muscles)", largest, worst);
+}
+
+TEST(TreeReactions, MatchSimbodyOnEveryTreeModel) {
+    for (bool withMuscles : {true, false}) {
+        compareReactions(readModel("elbow.yaml"), "elbow.yaml", withMuscles);
+        compareReactions(readModel("example.yaml"), "example.yaml", withMuscles);
+        compareReactions(readModel("shoulder_elbow.yaml"), "shoulder_elbow.yaml", withMuscles);
+        compareReactions(doublePendulumWithMuscles(), "double_pendulum_3d+muscles", withMuscles);
+        compareReactions(reversedJointWithMuscles(), "reversed+muscles", withMuscles);
+        compareReactions(chainYaml(5), "chain", withMuscles);
+    }
+}
+
+// End to end: the reactions of IDA frames (TreeReactions, every mobility driven) against
+// calcInverseDynamics at the same time with the same contractile forces (activation a RC with
+// fresh muscles: F_CE = a RC F^ either way), which realizes Simbody's constrained solve and
+// calcMobilizerReactionForces. 1e-9 relative to the largest reaction: round-off.
+TEST(TreeReactions, IdaFramesMatchInverseDynamics) {
+    for (const char* name : {"elbow.yaml", "example.yaml", "shoulder_elbow.yaml"}) {
+        SCOPED_TRACE(name);
+        const model::ModelDescription desc = model::parseModel(readModel(name), name);
+        auto f = makeSimbodyFormulation(desc);
+        IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
+        opt.endTime = opt.startTime + 0.5;
+        opt.untilFailure = false;
+        std::vector<IdaFrame> frames;
+        f->runStaticOptimization(opt, [&](const IdaFrame& fr) {
+            frames.push_back(fr);
+            return true;
+        });
+        ASSERT_GT(frames.size(), 5u);
+        int compared = 0;
+        for (const IdaFrame& fr : frames) {
+            if (fr.status != "solved") continue;
+            std::vector<double> a;
+            for (const MuscleSample& ms : fr.muscles) a.push_back(ms.targetLoad);
+            const InverseDynamicsSample id = f->calcInverseDynamics(fr.time, a);
+            ASSERT_EQ(id.reactions.size(), fr.reactions.size());
+            double scale = 1.0;
+            for (const JointReaction& r : id.reactions)
+                for (int i = 0; i < 3; ++i) scale = std::max({scale, std::abs(r.force[i]), std::abs(r.moment[i])});
+            for (size_t j = 0; j < id.reactions.size(); ++j)
+                for (int i = 0; i < 3; ++i) {
+                    EXPECT_NEAR(fr.reactions[j].force[i], id.reactions[j].force[i], 1e-9 * scale) << "joint " << j;
+                    EXPECT_NEAR(fr.reactions[j].moment[i], id.reactions[j].moment[i], 1e-9 * scale) << "joint " << j;
+                }
+            ++compared;
+        }
+        EXPECT_GT(compared, 5);
+    }
 }
 
 }  // namespace

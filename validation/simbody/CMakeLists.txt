@@ -8,7 +8,8 @@ add_library(fsim_validation_simbody STATIC
   SimbodyBuilder.cpp
   SimbodyFormulation.cpp
   SimbodyIda.cpp
-  IdaMomentArms.cpp)
+  IdaMomentArms.cpp
+  IdaReactions.cpp)
 target_include_directories(fsim_validation_simbody PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_validation_simbody PUBLIC fsim_model fsim_plugin fsim_ida SimTKsimbody)
 # NOTES.md: nothing that includes Simbody may see NDEBUG.

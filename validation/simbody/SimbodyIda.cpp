@@ -14,8 +14,9 @@
 // Cost per frame on a tree (issue 8, benchmark 3: O(N) on a chain): r_m only over the mobilities
 // on the tree paths between the muscle's path-point bodies (IdaMomentArms.h), A declared sparse
 // ((u, m) where m spans u, (u, d) on d's own mobility), udot from the drivers when every
-// mobility is driven once (no constrained acceleration solve, which is dense in the drivers), and
-// no allocation in the builder. With closure constraints N^T mixes the rows: A stays dense.
+// mobility is driven once (no constrained acceleration solve, which is dense in the drivers:
+// neither for R0 nor for the reactions, IdaReactions.h), and no allocation in the builder. With
+// closure constraints N^T mixes the rows: A stays dense.
 // Unknowns x = [tau (driver order); a (muscle order)], |tau_d| <= eps for bounded drivers
 // (Eq. 17), free otherwise, 0 <= a <= 1 (Eq. 18); cost sum w |a|^p from IdaOptions::cost.
 // After a solved frame the muscles are set to the solved activations and the frame's fatigue
@@ -25,6 +26,7 @@
 #include "ida/FatigueLoop.h"
 #include "ida/StaticOptimizer.h"
 #include "validation/simbody/IdaMomentArms.h"
+#include "validation/simbody/IdaReactions.h"
 #include "validation/simbody/SimbodyFormulation.h"
 
 #include <cmath>
@@ -282,6 +284,49 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
         }
     };
 
+    // Joint reactions when every mobility is driven (no loops): the mobilizer reactions from
+    // Newton-Euler with the motion's udot (IdaReactions.h, O(N)) instead of realizing the
+    // driver constraints' dense multiplier solve; then as calcReactions (SimbodyFormulation.cpp,
+    // tree joints): the reaction on the child at the child joint-frame origin, the workless part
+    // (the components along the joint's rotation axes removed).
+    TreeReactions treeReactions(m);
+    SimTK::Vector_<SimTK::SpatialVec> atM;
+    auto treeJointReactions = [&]() {
+        treeReactions.calc(s, udot, atM);
+        std::vector<JointReaction> out(desc_.joints.size());
+        for (int j = 0; j < int(desc_.joints.size()); ++j) {
+            const model::Joint& J = desc_.joints[j];
+            const SimTK::Rotation R_GP = m.jointFrameRotationInGround(s, J.parentIndex, J.inParent);
+            const SimTK::Rotation R_GC = m.jointFrameRotationInGround(s, J.childIndex, J.inChild);
+            SimTK::SpatialVec r = atM[m.jointMobod[j]];
+            if (m.reversed[j]) r = -r;
+            SimTK::Vec3 M = r[0];
+            const SimTK::Vec3 F = r[1];
+            std::vector<std::vector<double>> H;
+            auto axis = [&](const SimTK::Vec3& e) { H.push_back({e[0], e[1], e[2]}); };
+            switch (J.type) {
+            case model::JointType::Revolute: axis(R_GP.z()); break;
+            case model::JointType::Universal: axis(R_GP.x()); axis(R_GC.y()); break;
+            case model::JointType::Spherical: {
+                const int k = findCoordinate(layout_, j, 0);
+                const double q0 = s.getQ()[m.coordinates[k].qIndex];
+                axis(R_GP.x());
+                axis(R_GP * SimTK::Rotation(q0, SimTK::XAxis) * SimTK::Vec3(0, 1, 0));
+                axis(R_GC.z());
+                break;
+            }
+            default: break;
+            }
+            for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
+                const SimTK::Vec3 ev(e[0], e[1], e[2]);
+                M -= (~M * ev) * ev;
+            }
+            out[j].force = fromVec3(F);
+            out[j].moment = fromVec3(M);
+        }
+        return out;
+    };
+
     IdaSummary summary;
     bool stoppedByUser = false;
     std::vector<double> solvedA(nm);
@@ -318,8 +363,13 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
         }
         if (res.status == ida::FrameStatus::Solved) {
             setMuscleInputs(m, s, a, fd.fatigue);
-            m.system.realize(s, SimTK::Stage::Acceleration);
-            fr.reactions = calcReactions(m, s);
+            if (prescribedUDot) {
+                m.system.realize(s, SimTK::Stage::Dynamics);
+                fr.reactions = treeJointReactions();
+            } else {
+                m.system.realize(s, SimTK::Stage::Acceleration);
+                fr.reactions = calcReactions(m, s);
+            }
         } else {
             fr.reactions.assign(desc_.joints.size(), JointReaction());
         }
