@@ -29,6 +29,7 @@
 #include "validation/simbody/IdaReactions.h"
 #include "validation/simbody/SimbodyFormulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +37,38 @@
 namespace fsim::validation::simbody {
 
 namespace {
+
+// orthonormalBasis (SimbodyBuilder.h) on row-major buffers, without allocation: the same
+// arithmetic in the same order (Gram-Schmidt, two passes; a vector is dependent when its
+// remainder is below tol times max(1, its norm)). `in` holds `count` vectors of size n; the basis
+// goes to `out` (room for `count` vectors); `v` is scratch of size n. Returns the basis size.
+int orthonormalBasisInto(const double* in, int count, int n, double tol, double* out, double* v) {
+    int size = 0;
+    for (int i = 0; i < count; ++i) {
+        const double* x = in + size_t(i) * n;
+        double n0 = 0;
+        for (int k = 0; k < n; ++k) {
+            v[k] = x[k];
+            n0 += v[k] * v[k];
+        }
+        n0 = std::sqrt(n0);
+        for (int pass = 0; pass < 2; ++pass)
+            for (int b = 0; b < size; ++b) {
+                const double* e = out + size_t(b) * n;
+                double d = 0;
+                for (int k = 0; k < n; ++k) d += v[k] * e[k];
+                for (int k = 0; k < n; ++k) v[k] -= d * e[k];
+            }
+        double norm = 0;
+        for (int k = 0; k < n; ++k) norm += v[k] * v[k];
+        norm = std::sqrt(norm);
+        if (norm <= tol * std::max(1.0, n0)) continue;
+        double* o = out + size_t(size) * n;
+        for (int k = 0; k < n; ++k) o[k] = v[k] / norm;
+        ++size;
+    }
+    return size;
+}
 
 struct FrameData {
     std::vector<double> q, u, udot;
@@ -177,12 +210,17 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
     const std::vector<double> noActivations;  // setMuscleInputs: every activation 0
     // Loops only: N^T (neq x nu, row-major), the closure rows G and the moment arms r (nm x nu,
     // row-major; zero outside the spanned mobilities).
-    std::vector<double> Nt, r;
-    std::vector<std::vector<double>> G;
+    // The Gram-Schmidt buffers: G's span V, [V; identity] VI, its basis B, scratch.
+    std::vector<double> Nt, r, G, V, VI, B, work;
     if (!tree) {
+        const size_t nc = closureRows.size();
         Nt.assign(size_t(neq) * nu, 0.0);
         r.assign(size_t(nm) * nu, 0.0);
-        G.assign(closureRows.size(), std::vector<double>(nu, 0.0));
+        G.assign(nc * nu, 0.0);
+        V.assign(nc * nu, 0.0);
+        VI.assign((nc + nu) * nu, 0.0);
+        B.assign((nc + nu) * nu, 0.0);
+        work.assign(nu, 0.0);
     }
 
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
@@ -229,21 +267,19 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
             for (size_t c = 0; c < closureRows.size(); ++c) {
                 const SimTK::Matrix P = m.matter.getConstraint(m.closure[closureRows[c]].constraint)
                                             .calcPositionConstraintMatrixP(s);
-                for (int k = 0; k < nu; ++k) G[c][k] = P(0, k);
+                for (int k = 0; k < nu; ++k) G[c * nu + k] = P(0, k);
             }
-            std::vector<std::vector<double>> V = orthonormalBasis(G, 1e-9, nullptr);
-            const size_t rank = V.size();
-            for (int i = 0; i < nu; ++i) {
-                std::vector<double> e(nu, 0.0);
-                e[i] = 1.0;
-                V.push_back(e);
-            }
-            std::vector<int> keep;
-            const auto B = orthonormalBasis(V, 1e-9, &keep);
-            if (B.size() < rank || int(B.size() - rank) != neq)
+            // The span of G's rows, then that basis completed by the unit vectors: the vectors
+            // after the first `rank` span the null space.
+            const int nc = int(closureRows.size());
+            const int rank = orthonormalBasisInto(G.data(), nc, nu, 1e-9, V.data(), work.data());
+            std::copy(V.begin(), V.begin() + size_t(rank) * nu, VI.begin());
+            std::fill(VI.begin() + size_t(rank) * nu, VI.end(), 0.0);
+            for (int i = 0; i < nu; ++i) VI[size_t(rank + i) * nu + i] = 1.0;
+            const int nb = orthonormalBasisInto(VI.data(), rank + nu, nu, 1e-9, B.data(), work.data());
+            if (nb < rank || nb - rank != neq)
                 throw std::runtime_error("ida: the closure constraints changed rank along the motion");
-            for (int i = 0; i < neq; ++i)
-                for (int k = 0; k < nu; ++k) Nt[size_t(i) * nu + k] = B[rank + i][k];
+            std::copy(B.begin() + size_t(rank) * nu, B.begin() + size_t(rank + neq) * nu, Nt.begin());
             for (int j = 0; j < nm; ++j) {
                 const std::vector<int>& U = arms.spannedU(j);
                 for (size_t l = 0; l < U.size(); ++l) r[size_t(j) * nu + U[l]] = arms.values(j)[l];
