@@ -4,6 +4,10 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# KLU (SuiteSparse, Debian libsuitesparse-dev; no CMake or pkg-config file there): the sparse LU
+# of the active-set KKT systems (KktPolisher.h).
+find_path(KLU_INCLUDE_DIR suitesparse/klu.h REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
 
 add_library(fsim_ida STATIC
   StaticOptimizer.cpp
@@ -12,5 +16,7 @@ add_library(fsim_ida STATIC
   FatigueLoop.cpp)
 target_include_directories(fsim_ida PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_ida PUBLIC fsim_muscle PkgConfig::IPOPT Eigen3::Eigen)
+target_include_directories(fsim_ida SYSTEM PRIVATE ${KLU_INCLUDE_DIR})
+target_link_libraries(fsim_ida PRIVATE ${KLU_LIBRARY})
 fsim_warnings(fsim_ida)
 add_library(fsim::ida ALIAS fsim_ida)

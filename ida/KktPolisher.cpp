@@ -2,9 +2,12 @@
 
 #include "ida/FrameTnlp.h"
 
+#include <suitesparse/klu.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace fsim::ida {
 
@@ -17,19 +20,175 @@ inline double maxAbs(double m, double v) {
 }
 }  // namespace
 
-KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp)
+struct KktPolisher::Klu {
+    klu_common common;
+    klu_symbolic* symbolic = nullptr;
+    klu_numeric* numeric = nullptr;
+    bool unchecked = false;  ///< the numeric object came from klu_refactor: check the solve
+    Klu() { klu_defaults(&common); }
+    ~Klu() {
+        if (numeric) klu_free_numeric(&numeric, &common);
+        if (symbolic) klu_free_symbolic(&symbolic, &common);
+    }
+    /// Full factorisation with fresh pivoting.
+    bool factor(Eigen::SparseMatrix<double>& K) {
+        if (numeric) klu_free_numeric(&numeric, &common);
+        numeric = klu_factor(K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(), symbolic, &common);
+        unchecked = false;
+        return numeric != nullptr;
+    }
+    /// The previous pivot sequence with new values (or a full factorisation if there is none).
+    bool refactor(Eigen::SparseMatrix<double>& K) {
+        if (!numeric) return factor(K);
+        if (klu_refactor(K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(), symbolic, numeric,
+                         &common) != 1)
+            return factor(K);
+        unchecked = true;
+        return true;
+    }
+};
+
+KktPolisher::~KktPolisher() = default;
+
+KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgebra algebra)
     : s_(s),
       t_(tnlp),
       n_(s.numVariables()),
       m_(s.numEqualities()),
-      K_(n_ + m_, n_ + m_),
+      algebra_(algebra != LinearAlgebra::Auto   ? algebra
+               : n_ + m_ > kSparseAbove         ? LinearAlgebra::Sparse
+                                                : LinearAlgebra::Dense),
       rhs_(n_ + m_),
       sol_(n_ + m_),
-      lu_(n_ + m_),
       g_(n_),
       hv_(s.numHessianNonzeros()),
       r_(m_),
-      atl_(n_) {}
+      atl_(n_),
+      sliding_(n_, 0),
+      costed_(n_, 0) {
+    for (const QuadraticGroup& g : s.groups())
+        for (int v : g.variables) costed_[v] = 1;
+    const int N = n_ + m_;
+    if (algebra_ == LinearAlgebra::Dense) {
+        K_.resize(N, N);
+        lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(N);
+        return;
+    }
+    // The fixed pattern: the whole diagonal, both triangles of the Hessian's off-diagonal
+    // entries, A and A^T.
+    const auto& hr = s_.hessianRows();
+    const auto& hc = s_.hessianCols();
+    const auto& jr = s_.jacobianRows();
+    const auto& jc = s_.jacobianCols();
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(N + 2 * hr.size() + 2 * jr.size());
+    for (int i = 0; i < N; ++i) t.emplace_back(i, i, 1.0);
+    for (std::size_t e = 0; e < hr.size(); ++e)
+        if (hr[e] != hc[e]) {
+            t.emplace_back(hr[e], hc[e], 1.0);
+            t.emplace_back(hc[e], hr[e], 1.0);
+        }
+    for (std::size_t e = 0; e < jr.size(); ++e) {
+        t.emplace_back(n_ + jr[e], jc[e], 1.0);
+        t.emplace_back(jc[e], n_ + jr[e], 1.0);
+    }
+    Ks_.resize(N, N);
+    Ks_.setFromTriplets(t.begin(), t.end());
+    Ks_.makeCompressed();
+    const double* base = Ks_.valuePtr();
+    auto pos = [&](int r, int c) { return static_cast<int>(&Ks_.coeffRef(r, c) - base); };
+    posDiag_.resize(N);
+    for (int i = 0; i < N; ++i) posDiag_[i] = pos(i, i);
+    posHessLo_.assign(hr.size(), -1);
+    posHessUp_.assign(hr.size(), -1);
+    for (std::size_t e = 0; e < hr.size(); ++e)
+        if (hr[e] != hc[e]) {
+            posHessLo_[e] = pos(hr[e], hc[e]);
+            posHessUp_[e] = pos(hc[e], hr[e]);
+        }
+    posJacRow_.resize(jr.size());
+    posJacCol_.resize(jr.size());
+    for (std::size_t e = 0; e < jr.size(); ++e) {
+        posJacRow_[e] = pos(n_ + jr[e], jc[e]);
+        posJacCol_[e] = pos(jc[e], n_ + jr[e]);
+    }
+    check_.resize(N);
+    klu_ = std::make_unique<Klu>();
+    klu_->symbolic = klu_analyze(N, Ks_.outerIndexPtr(), Ks_.innerIndexPtr(), &klu_->common);
+    if (!klu_->symbolic) throw std::runtime_error("fsim::ida::KktPolisher: KLU could not order the KKT pattern");
+}
+
+bool KktPolisher::solveSystem() {
+    if (algebra_ == LinearAlgebra::Dense) {
+        sol_.noalias() = lu_.solve(rhs_);
+        return true;
+    }
+    const int N = n_ + m_;
+    sol_ = rhs_;
+    if (klu_solve(klu_->symbolic, klu_->numeric, N, 1, sol_.data(), &klu_->common) != 1) return false;
+    if (klu_->unchecked) {
+        // A refactorisation with stale pivots can be inaccurate: compare its residual with
+        // the right-hand side and redo the factorisation with pivoting if it is not small.
+        check_.noalias() = Ks_ * sol_;
+        check_ -= rhs_;
+        const double scale = rhs_.lpNorm<Eigen::Infinity>();
+        if (!(check_.lpNorm<Eigen::Infinity>() <= 1e-9 * scale)) {
+            if (!klu_->factor(Ks_)) return false;
+            sol_ = rhs_;
+            if (klu_solve(klu_->symbolic, klu_->numeric, N, 1, sol_.data(), &klu_->common) != 1)
+                return false;
+        }
+        klu_->unchecked = false;
+    }
+    return true;
+}
+
+bool KktPolisher::assembleAndFactorize(const ActiveSet& active) {
+    const FrameProblem& f = *t_.frame();
+    const auto& jr = s_.jacobianRows();
+    const auto& jc = s_.jacobianCols();
+    const auto& hr = s_.hessianRows();
+    const auto& hc = s_.hessianCols();
+    if (algebra_ == LinearAlgebra::Dense) {
+        K_.setZero();
+        for (int i = 0; i < n_; ++i) K_(i, i) = active[i] != 0 ? 1.0 : kRegularization;
+        for (std::size_t e = 0; e < hr.size(); ++e) {
+            const int a = hr[e], b = hc[e];
+            if (active[a] != 0 || active[b] != 0) continue;
+            K_(a, b) += hv_[e];
+            if (a != b) K_(b, a) += hv_[e];
+        }
+        for (std::size_t e = 0; e < jr.size(); ++e) {
+            const int i = jc[e];
+            if (active[i] != 0) continue;
+            K_(n_ + jr[e], i) += f.jacobianValues[e];
+            K_(i, n_ + jr[e]) += f.jacobianValues[e];
+        }
+        for (int j = 0; j < m_; ++j) K_(n_ + j, n_ + j) = -kRegularization;
+        lu_.compute(K_);
+        return true;
+    }
+    double* v = Ks_.valuePtr();
+    std::fill(v, v + Ks_.nonZeros(), 0.0);
+    for (int i = 0; i < n_; ++i) v[posDiag_[i]] = active[i] != 0 ? 1.0 : kRegularization;
+    for (std::size_t e = 0; e < hr.size(); ++e) {
+        const int a = hr[e], b = hc[e];
+        if (active[a] != 0 || active[b] != 0) continue;
+        if (a == b) {
+            v[posDiag_[a]] += hv_[e];
+        } else {
+            v[posHessLo_[e]] += hv_[e];
+            v[posHessUp_[e]] += hv_[e];
+        }
+    }
+    for (std::size_t e = 0; e < jr.size(); ++e) {
+        if (active[jc[e]] != 0) continue;
+        v[posJacRow_[e]] = f.jacobianValues[e];
+        v[posJacCol_[e]] = f.jacobianValues[e];
+    }
+    for (int j = 0; j < m_; ++j) v[posDiag_[n_ + j]] = -kRegularization;
+    return klu_->refactor(Ks_);
+}
 
 void KktPolisher::gradient(const std::vector<double>& x) {
     t_.eval_grad_f(n_, x.data(), true, g_.data());
@@ -83,10 +242,10 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
     const FrameProblem& f = *t_.frame();
     const auto& jr = s_.jacobianRows();
     const auto& jc = s_.jacobianCols();
-    const auto& hr = s_.hessianRows();
-    const auto& hc = s_.hessianCols();
     const int N = n_ + m_;
     double lastStep = std::numeric_limits<double>::infinity();
+    double prevStep = std::numeric_limits<double>::infinity();
+    bool factored = false, lastWasNewton = false;
     for (int it = 0;; ++it) {
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
@@ -108,46 +267,50 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         const bool withinTolerance = smax <= st.stationarityTolerance * std::max(1.0, gmax) &&
                                      pmax <= 0.01 * st.constraintTolerance;
         if (withinTolerance && lastStep <= st.stepTolerance) return NewtonResult::Converged;
+        if (withinTolerance && it > 0 && lastWasNewton) {
+            // Where the cost is flat at a bound (a -> 0 under sum sigma^3), Newton only halves
+            // the distance each step (x' = x/2 for w x^3): a variable whose last step covered
+            // about half the way to its bound or more is heading there; fix it at the bound
+            // (the KKT test then decides).
+            bool any = false;
+            for (int i = 0; i < n_; ++i) {
+                sliding_[i] = 0;
+                if (active[i] != 0) continue;
+                const double dx = sol_[i];
+                if (std::fabs(dx) <= st.stepTolerance * (1.0 + std::fabs(x[i]))) continue;
+                if (dx < 0 && std::isfinite(f.lower[i]) && x[i] - f.lower[i] <= 1.05 * -dx) sliding_[i] = -1;
+                if (dx > 0 && std::isfinite(f.upper[i]) && f.upper[i] - x[i] <= 1.05 * dx) sliding_[i] = +1;
+                any = any || sliding_[i] != 0;
+            }
+            if (any) return NewtonResult::SlidingToBound;
+            // Round-off floor: a fresh Newton step that did not shrink the last one.
+            if (it > 1 && !(lastStep < 0.9 * prevStep)) return NewtonResult::Converged;
+        }
         if (it >= st.maxNewtonIterations)
             return withinTolerance ? NewtonResult::Converged : NewtonResult::Failed;
 
-        // KKT matrix in delta form for [dx; dlambda].
-        hessian(x);
-        K_.setZero();
-        for (int i = 0; i < n_; ++i) {
-            if (active[i] != 0) {
-                K_(i, i) = 1.0;
-                rhs_[i] = 0.0;
-            } else {
-                K_(i, i) = kRegularization;
-                rhs_[i] = -(g_[i] + atl_[i]);
-            }
+        // KKT matrix in delta form for [dx; dlambda]. Within one call A and the active set are
+        // fixed and only the Hessian moves, so a factorisation is reused (a chord step) while
+        // the steps shrink at least tenfold per iteration; otherwise (and first) it is rebuilt
+        // at the current x (a Newton step). The A rows are exact either way, so A x = b holds
+        // after the first step.
+        for (int i = 0; i < n_; ++i) rhs_[i] = active[i] != 0 ? 0.0 : -(g_[i] + atl_[i]);
+        for (int j = 0; j < m_; ++j) rhs_[n_ + j] = -r_[j];
+        lastWasNewton = !factored || !(lastStep <= 0.1 * prevStep);
+        if (lastWasNewton) {
+            hessian(x);
+            if (!assembleAndFactorize(active)) return NewtonResult::Failed;
+            factored = true;
         }
-        for (std::size_t e = 0; e < hr.size(); ++e) {
-            const int a = hr[e], b = hc[e];
-            if (active[a] != 0 || active[b] != 0) continue;
-            K_(a, b) += hv_[e];
-            if (a != b) K_(b, a) += hv_[e];
-        }
-        for (std::size_t e = 0; e < jr.size(); ++e) {
-            const int i = jc[e];
-            if (active[i] != 0) continue;
-            K_(n_ + jr[e], i) += f.jacobianValues[e];
-            K_(i, n_ + jr[e]) += f.jacobianValues[e];
-        }
-        for (int j = 0; j < m_; ++j) {
-            K_(n_ + j, n_ + j) = -kRegularization;
-            rhs_[n_ + j] = -r_[j];
-        }
-        lu_.compute(K_);
-        sol_.noalias() = lu_.solve(rhs_);
+        if (!solveSystem()) return NewtonResult::Failed;
         for (int k = 0; k < N; ++k)
             if (!std::isfinite(sol_[k])) return NewtonResult::Failed;
+        prevStep = lastStep;
         lastStep = 0;
         for (int i = 0; i < n_; ++i)
             if (active[i] == 0) {
                 x[i] += sol_[i];
-                lastStep = maxAbs(lastStep, sol_[i] / (1.0 + std::fabs(x[i])));
+                if (costed_[i] || f.weights[i] > 0) lastStep = maxAbs(lastStep, sol_[i] / (1.0 + std::fabs(x[i])));
             }
         for (int j = 0; j < m_; ++j) lambda[j] += sol_[n_ + j];
         ++iterations;
@@ -172,6 +335,12 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
         }
         const NewtonResult nr = newton(x, active, lambda, st, out.newtonIterations);
         if (nr == NewtonResult::Failed) return out;
+        if (nr == NewtonResult::SlidingToBound) {
+            for (int i = 0; i < n_; ++i)
+                if (sliding_[i] != 0) active[i] = sliding_[i];
+            if (++out.activeSetChanges > st.maxActiveSetChanges) return out;
+            continue;
+        }
         if (nr == NewtonResult::PrimalInfeasible) {
             // Too many bounds active to meet A x = b. The regularised step's multipliers point
             // at the bound that blocks most: release it.

@@ -21,17 +21,31 @@
 /// The same solve is StaticOptimizer's fast path: from the previous frame's active set and x,
 /// a frame usually verifies after 2-4 Newton steps, and Ipopt is not called at all.
 ///
-/// Linear algebra: the (n + m) KKT matrix [H_FF + dI, A_F^T; A_F, -dI] is dense (Eigen,
-/// partial-pivot LU, preallocated), with d = 1e-12 so that redundant rows of A or free
-/// variables without cost do not make it singular; Newton is applied to the unregularised
-/// residual, so d changes the path, not the answer. Dense is right for the joint-space and
-/// small natural-coordinate models this project has (n + m up to ~150); larger models would want
-/// a sparse factorisation with the fixed pattern analysed once.
+/// Linear algebra: the (n + m) KKT matrix [H_FF + dI, A_F^T; A_F, -dI], with d = 1e-12 so that
+/// redundant rows of A or free variables without cost do not make it singular; Newton is applied
+/// to the unregularised residual, so d changes the path, not the answer. Two factorisations of
+/// the same matrix (LinearAlgebra): dense partial-pivot LU (Eigen::PartialPivLU, preallocated),
+/// cheapest for small systems; and sparse LU (SuiteSparse KLU) on a pattern fixed at
+/// construction — every Hessian and Jacobian entry of the structure, whichever variables are
+/// active (an active variable's row and column are zeroed and its diagonal set to 1 in the
+/// values only) — ordered (AMD) once. Each factorisation first tries klu_refactor (the previous
+/// pivot sequence, values only, ~2.5x cheaper) and falls back to a full klu_factor when the
+/// solve's residual shows the old pivots no longer suit. On chains the KKT matrix is banded, so
+/// the sparse cost grows about linearly with the model, where the dense one grows with its
+/// cube (measured: N = 64 bodies, 1790 unknowns, 3 ms vs 305 ms per factorisation). KLU
+/// measured 1.8x faster than Eigen::SparseLU on these matrices. Auto picks sparse above
+/// kSparseAbove unknowns.
+///
+/// Newton within one call reuses a factorisation while its steps shrink tenfold or more per
+/// iteration (chord steps: A and the active set are fixed there and only the cost's Hessian
+/// moves), so a frame usually needs one factorisation.
 
 #include "ida/StaticOptimizer.h"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 
+#include <memory>
 #include <vector>
 
 namespace fsim::ida {
@@ -47,7 +61,8 @@ public:
         double constraintTolerance = 1e-8;    ///< on max |A x - b| (units of b)
         double stationarityTolerance = 1e-9;  ///< on the scaled gradient of the Lagrangian
         /// Newton continues after the residual tests pass until its last step moved no free
-        /// variable by more than this (relative to 1 + |x|): the residual tests alone stop
+        /// variable with a cost by more than this (relative to 1 + |x|), or until a Newton
+        /// step no longer halves the previous one (round-off): the residual tests alone stop
         /// where the cubic cost is flat (a near 0) with x off by ~sqrt(tolerance).
         double stepTolerance = 1e-10;
         /// A bound multiplier of the wrong sign is accepted only below this (relative to
@@ -64,8 +79,19 @@ public:
         int activeSetChanges = 0;
     };
 
+    enum class LinearAlgebra { Auto, Dense, Sparse };
+    /// Auto: Dense up to this many KKT unknowns (n + m), Sparse above (measured on the
+    /// benchmark chains: dense is faster at 54 unknowns, the two equal near 110).
+    static constexpr int kSparseAbove = 100;
+
     /// `tnlp` supplies the frame, the objective scale and the (tested) derivatives.
-    KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp);
+    KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp,
+                LinearAlgebra algebra = LinearAlgebra::Auto);
+    ~KktPolisher();
+    KktPolisher(const KktPolisher&) = delete;
+    KktPolisher& operator=(const KktPolisher&) = delete;
+    /// The factorisation in use (Auto resolved).
+    LinearAlgebra linearAlgebra() const { return algebra_; }
 
     /// Guess the active set from an interior-point solution: a variable is active at a bound if
     /// its distance to it is below its bound multiplier or below 1e-4 of the bound range (or of
@@ -80,9 +106,11 @@ public:
                   std::vector<double>& zL, std::vector<double>& zU, const Settings& settings);
 
 private:
-    enum class NewtonResult { Converged, PrimalInfeasible, Failed };
+    enum class NewtonResult { Converged, PrimalInfeasible, SlidingToBound, Failed };
     /// Newton on the free variables. PrimalInfeasible: after a step, A x = b still fails (the
     /// constraints are linear, so one step satisfies them when the active set allows it).
+    /// SlidingToBound: the residual tests pass but some variables converge only linearly to a
+    /// bound (sliding_ says which); the caller fixes them there.
     NewtonResult newton(std::vector<double>& x, const ActiveSet& active,
                         std::vector<double>& lambda, const Settings& st, int& iterations);
     /// The active (non-fixed) variable whose multiplier has the most wrong sign, or -1.
@@ -90,13 +118,34 @@ private:
     void gradient(const std::vector<double>& x);   // g_ = scaled grad f
     void hessian(const std::vector<double>& x);    // hv_ = scaled Hessian values (pattern)
 
+    /// Fill the KKT matrix for this active set (x rows 0..n-1, then the m rows of A) and
+    /// factorise it; false if the factorisation failed.
+    bool assembleAndFactorize(const ActiveSet& active);
+    /// sol_ = K^{-1} rhs_ with the current factorisation; false if it failed.
+    bool solveSystem();
+
     const ProblemStructure& s_;
     FrameTNLP& t_;
     int n_, m_;
-    Eigen::MatrixXd K_;
+    LinearAlgebra algebra_;
     Eigen::VectorXd rhs_, sol_;
+    // Dense.
+    Eigen::MatrixXd K_;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+    // Sparse: the matrix with its fixed pattern, and where each structural entry's value lives.
+    Eigen::SparseMatrix<double> Ks_;
+    struct Klu;                 ///< KLU's symbolic and numeric objects (KktPolisher.cpp)
+    std::unique_ptr<Klu> klu_;
+    Eigen::VectorXd check_;     ///< K sol - rhs after a refactorisation
+    std::vector<int> posDiag_;              ///< (i, i), i < n + m
+    std::vector<int> posHessLo_, posHessUp_;  ///< Hessian entry e at (a, b) and (b, a); -1 on the diagonal
+    std::vector<int> posJacRow_, posJacCol_;  ///< Jacobian entry e at (n + row, col) and (col, n + row)
     std::vector<double> g_, hv_, r_, atl_;
+    ActiveSet sliding_;  ///< SlidingToBound: the variables heading to a bound (-1, +1)
+    /// Variables in a quadratic group; with weight > 0 in the frame also costed (the step test
+    /// is on these: variables without cost, e.g. constraint multipliers, only need the
+    /// residual tests, and on long chains their steps stall at round-off ~1e-8).
+    std::vector<char> costed_;
 };
 
 }  // namespace fsim::ida

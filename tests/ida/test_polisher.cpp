@@ -24,14 +24,17 @@ struct PolishSetup {
     KktPolisher p;
     std::vector<double> x, lambda, zL, zU;
     KktPolisher::ActiveSet active;
-    explicit PolishSetup(const JointProblem& j)
-        : jp(j), s(jp.structure()), f(makeFrame(s)), t(new FrameTNLP(s)), p(s, *t),
+    explicit PolishSetup(const JointProblem& j,
+                         KktPolisher::LinearAlgebra la = KktPolisher::LinearAlgebra::Auto)
+        : jp(j), s(jp.structure()), f(makeFrame(s)), t(new FrameTNLP(s)), p(s, *t, la),
           x(s.numVariables(), 0.5), lambda(s.numEqualities(), 0.0), zL(s.numVariables(), 0.0),
           zU(s.numVariables(), 0.0), active(s.numVariables(), 0) {
         jp.fill(f);
         t->setFrame(&f);
     }
-    KktPolisher::Outcome solve() { return p.solve(x, active, lambda, zL, zU, {}); }
+    KktPolisher::Outcome solve(KktPolisher::Settings st = {}) {
+        return p.solve(x, active, lambda, zL, zU, st);
+    }
 };
 
 JointProblem twoMuscles() {
@@ -46,8 +49,15 @@ JointProblem twoMuscles() {
     return jp;
 }
 
-TEST(KktPolisher, CorrectsAWrongActiveSetToTheClosedForm) {
-    PolishSetup S(twoMuscles());
+// Every closed-form test runs with both factorisations of the KKT matrix (dense LU, KLU).
+class KktPolisherAlgebra : public ::testing::TestWithParam<KktPolisher::LinearAlgebra> {};
+INSTANTIATE_TEST_SUITE_P(DenseAndSparse, KktPolisherAlgebra,
+                         ::testing::Values(KktPolisher::LinearAlgebra::Dense,
+                                           KktPolisher::LinearAlgebra::Sparse));
+
+TEST_P(KktPolisherAlgebra, CorrectsAWrongActiveSetToTheClosedForm) {
+    PolishSetup S(twoMuscles(), GetParam());
+    ASSERT_EQ(S.p.linearAlgebra(), GetParam());
     // Wrong guess: both muscles off (at a = 0). Their multipliers have the wrong sign, so the
     // solver must release them and find the sigma^3 split F_i ~ PCSA_i^1.5.
     S.active = {-1, -1, -1};
@@ -63,7 +73,7 @@ TEST(KktPolisher, CorrectsAWrongActiveSetToTheClosedForm) {
     EXPECT_EQ(S.x[0], 0.0);  // the fixed driver stays exactly at its bound
 }
 
-TEST(KktPolisher, FreeVariableLeavingItsBoundBecomesActive) {
+TEST_P(KktPolisherAlgebra, FreeVariableLeavingItsBoundBecomesActive) {
     // Driver |tau| <= 2 costs nothing; all free at the start, Newton wants the driver to carry
     // everything; it must end at +2 (active) with the muscle carrying the rest.
     JointProblem jp;
@@ -73,7 +83,7 @@ TEST(KktPolisher, FreeVariableLeavingItsBoundBecomesActive) {
     jp.pcsa = {1000.0 / 0.6e6};
     jp.eps = {2.0};
     jp.torque = {9.5};
-    PolishSetup S(jp);
+    PolishSetup S(jp, GetParam());
     const auto out = S.solve();
     ASSERT_TRUE(out.verified);
     EXPECT_EQ(S.active[0], +1);
@@ -82,10 +92,10 @@ TEST(KktPolisher, FreeVariableLeavingItsBoundBecomesActive) {
     EXPECT_GT(S.zU[0], 0.0);  // a strictly positive multiplier on the active driver bound
 }
 
-TEST(KktPolisher, InfeasibleFrameIsNeverVerified) {
+TEST_P(KktPolisherAlgebra, InfeasibleFrameIsNeverVerified) {
     JointProblem jp = twoMuscles();
     jp.torque = {0.03 * (1200.0 + 500.0) * 1.05};  // 5% beyond both muscles at a = 1
-    PolishSetup S(jp);
+    PolishSetup S(jp, GetParam());
     S.active = {-1, +1, +1};
     const auto out = S.solve();
     EXPECT_FALSE(out.verified);
@@ -98,6 +108,73 @@ TEST(KktPolisher, IdentifyUsesDistanceAndMultipliers) {
     EXPECT_EQ(S.active[0], -1);  // fixed variable
     EXPECT_EQ(S.active[1], -1);  // 2e-5 from its bound, below 1e-4 of the range
     EXPECT_EQ(S.active[2], 0);
+}
+
+// A chain-like problem big enough for Auto to choose the sparse factorisation: J joints, a
+// flexor and an extensor on each, two biarticular muscles over each pair of neighbours, bounded
+// drivers, torques of both signs (so that about half the muscles are at a = 0). The dense and
+// the sparse factorisation solve the same Newton systems, so from the same (wrong: all free)
+// start both must verify the same KKT point (and the same number of steps); they differ only by round-off, amplified near
+// a = 0 where sigma^3 is flat, hence 1e-9 on activations (a in [0, 1]).
+JointProblem chain(int J) {
+    JointProblem jp;
+    jp.joints = J;
+    jp.muscles = 2 * J + 2 * (J - 1);
+    jp.momentArm.assign(static_cast<std::size_t>(jp.muscles * J), 0.0);
+    int m = 0;
+    auto setArm = [&](int mu, int j, double r) { jp.momentArm[static_cast<std::size_t>(mu * J + j)] = r; };
+    for (int j = 0; j < J; ++j) {
+        setArm(m++, j, 0.03 + 0.001 * j);
+        setArm(m++, j, -0.025);
+    }
+    for (int j = 0; j + 1 < J; ++j) {
+        setArm(m, j, 0.02);
+        setArm(m++, j + 1, 0.015);
+        setArm(m, j, -0.018);
+        setArm(m++, j + 1, -0.02);
+    }
+    for (int k = 0; k < jp.muscles; ++k) {
+        jp.maxForce.push_back(600.0 + 37.0 * (k % 7));
+        jp.passiveForce.push_back(k % 3 == 0 ? 5.0 : 0.0);
+        jp.pcsa.push_back(jp.maxForce.back() / 0.6e6);
+    }
+    for (int j = 0; j < J; ++j) {
+        jp.eps.push_back(0.5);
+        jp.torque.push_back(12.0 * std::sin(0.7 * j + 0.3));
+    }
+    return jp;
+}
+
+TEST(KktPolisher, DenseAndSparseFactorisationsAgreeOnAChain) {
+    const JointProblem jp = chain(40);
+    PolishSetup D(jp, KktPolisher::LinearAlgebra::Dense);
+    PolishSetup S(jp);  // Auto
+    ASSERT_GT(S.s.numVariables() + S.s.numEqualities(), KktPolisher::kSparseAbove);
+    ASSERT_EQ(S.p.linearAlgebra(), KktPolisher::LinearAlgebra::Sparse);
+    KktPolisher::Settings st;
+    st.maxActiveSetChanges = 500;  // from "all free" the bounds are found one by one
+    const auto od = D.solve(st);
+    const auto os = S.solve(st);
+    ASSERT_TRUE(od.verified);
+    ASSERT_TRUE(os.verified);
+    EXPECT_EQ(od.activeSetChanges, os.activeSetChanges);
+    int atZero = 0;
+    for (int k = 0; k < jp.muscles; ++k) {
+        const int i = jp.activation(k);
+        EXPECT_NEAR(D.x[static_cast<std::size_t>(i)], S.x[static_cast<std::size_t>(i)], 1e-9) << "muscle " << k;
+        EXPECT_EQ(D.active[static_cast<std::size_t>(i)], S.active[static_cast<std::size_t>(i)]) << "muscle " << k;
+        atZero += S.active[static_cast<std::size_t>(i)] < 0;
+    }
+    EXPECT_GT(atZero, 10);  // the case exercises active bounds, not only free variables
+    // Torque balance holds at the sparse answer (the KKT test's 1e-8 N m).
+    for (int j = 0; j < jp.joints; ++j) {
+        double tau = S.x[static_cast<std::size_t>(jp.driver(j))];
+        for (int k = 0; k < jp.muscles; ++k)
+            tau += jp.momentArm[static_cast<std::size_t>(k * jp.joints + j)] *
+                   (jp.maxForce[static_cast<std::size_t>(k)] * S.x[static_cast<std::size_t>(jp.activation(k))] +
+                    jp.passiveForce[static_cast<std::size_t>(k)]);
+        EXPECT_NEAR(tau, jp.torque[static_cast<std::size_t>(j)], 1e-8) << "joint " << j;
+    }
 }
 
 }  // namespace
