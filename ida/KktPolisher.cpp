@@ -65,7 +65,8 @@ KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgeb
       r_(m_),
       atl_(n_),
       sliding_(n_, 0),
-      costed_(n_, 0) {
+      costed_(n_, 0),
+      factorActive_(n_, 0) {
     for (const QuadraticGroup& g : s.groups())
         for (int v : g.variables) costed_[v] = 1;
     const int N = n_ + m_;
@@ -245,7 +246,12 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
     const int N = n_ + m_;
     double lastStep = std::numeric_limits<double>::infinity();
     double prevStep = std::numeric_limits<double>::infinity();
-    bool factored = false, lastWasNewton = false;
+    // A factorisation left by the previous call (usually the previous frame) with the same
+    // active set is used for the first steps: a chord step with last frame's A and Hessian.
+    // Its steps do not meet A x = b exactly, so the infeasibility test waits for a step with
+    // this frame's own factorisation (exactA).
+    bool factored = haveFactor_ && factorActive_ == active;
+    bool exactA = false, lastWasNewton = false;
     for (int it = 0;; ++it) {
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
@@ -263,7 +269,8 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         }
         for (int j = 0; j < m_; ++j) pmax = maxAbs(pmax, r_[j]);
         if (!std::isfinite(smax) || !std::isfinite(pmax)) return NewtonResult::Failed;
-        if (it > 0 && pmax > 0.01 * st.constraintTolerance) return NewtonResult::PrimalInfeasible;
+        if (it > 0 && exactA && pmax > 0.01 * st.constraintTolerance)
+            return NewtonResult::PrimalInfeasible;
         const bool withinTolerance = smax <= st.stationarityTolerance * std::max(1.0, gmax) &&
                                      pmax <= 0.01 * st.constraintTolerance;
         if (withinTolerance && lastStep <= st.stepTolerance) return NewtonResult::Converged;
@@ -291,16 +298,18 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
 
         // KKT matrix in delta form for [dx; dlambda]. Within one call A and the active set are
         // fixed and only the Hessian moves, so a factorisation is reused (a chord step) while
-        // the steps shrink at least tenfold per iteration; otherwise (and first) it is rebuilt
-        // at the current x (a Newton step). The A rows are exact either way, so A x = b holds
-        // after the first step.
+        // the steps shrink at least tenfold per iteration; otherwise it is rebuilt at the
+        // current x (a Newton step). With this frame's factorisation the A rows are exact, so
+        // A x = b holds after one step.
         for (int i = 0; i < n_; ++i) rhs_[i] = active[i] != 0 ? 0.0 : -(g_[i] + atl_[i]);
         for (int j = 0; j < m_; ++j) rhs_[n_ + j] = -r_[j];
         lastWasNewton = !factored || !(lastStep <= 0.1 * prevStep);
         if (lastWasNewton) {
             hessian(x);
+            haveFactor_ = false;
             if (!assembleAndFactorize(active)) return NewtonResult::Failed;
-            factored = true;
+            factored = exactA = haveFactor_ = true;
+            factorActive_ = active;
         }
         if (!solveSystem()) return NewtonResult::Failed;
         for (int k = 0; k < N; ++k)

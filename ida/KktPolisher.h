@@ -36,9 +36,11 @@
 /// measured 1.8x faster than Eigen::SparseLU on these matrices. Auto picks sparse above
 /// kSparseAbove unknowns.
 ///
-/// Newton within one call reuses a factorisation while its steps shrink tenfold or more per
-/// iteration (chord steps: A and the active set are fixed there and only the cost's Hessian
-/// moves), so a frame usually needs one factorisation.
+/// Newton reuses a factorisation while its steps shrink tenfold or more per iteration (chord
+/// steps): within a call A and the active set are fixed and only the cost's Hessian moves, and
+/// the next frame starts from the last factorisation when its active set is the same (its A
+/// differs by one frame of motion). A frame then often needs no factorisation at all; the
+/// answer is still Newton's, since every test is on the true residuals.
 
 #include "ida/StaticOptimizer.h"
 
@@ -146,6 +148,8 @@ private:
     /// is on these: variables without cost, e.g. constraint multipliers, only need the
     /// residual tests, and on long chains their steps stall at round-off ~1e-8).
     std::vector<char> costed_;
+    bool haveFactor_ = false;    ///< a factorisation (of some earlier frame) is in lu_ / klu_
+    ActiveSet factorActive_;     ///< the active set it was made for
 };
 
 }  // namespace fsim::ida
