@@ -243,6 +243,7 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
     const FrameProblem& f = *t_.frame();
     const auto& jr = s_.jacobianRows();
     const auto& jc = s_.jacobianCols();
+    const auto& exponents = s_.exponents();
     const int N = n_ + m_;
     double lastStep = std::numeric_limits<double>::infinity();
     double prevStep = std::numeric_limits<double>::infinity();
@@ -278,15 +279,25 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
             // Where the cost is flat at a bound (a -> 0 under sum sigma^3), Newton only halves
             // the distance each step (x' = x/2 for w x^3): a variable whose last step covered
             // about half the way to its bound or more is heading there; fix it at the bound
-            // (the KKT test then decides).
+            // (the KKT test then decides). Only variables whose own cost term w |x|^p (p > 2)
+            // is flat at that bound (the bound is x = 0): a costless variable moving towards a
+            // bound is carried there by the others (e.g. a driver taking over the load of
+            // muscles that are switching off) and must stay free.
+            // First, a free variable already outside its bounds means a wrong active set of
+            // another kind (e.g. drivers asked to carry what the muscles are dropping): hand
+            // back to solve(), which fixes it at its bound, before anything is called sliding.
+            for (int i = 0; i < n_; ++i)
+                if (active[i] == 0 && (x[i] < f.lower[i] - 1e-12 * (1 + std::fabs(f.lower[i])) ||
+                                       x[i] > f.upper[i] + 1e-12 * (1 + std::fabs(f.upper[i]))))
+                    return NewtonResult::Converged;
             bool any = false;
             for (int i = 0; i < n_; ++i) {
                 sliding_[i] = 0;
-                if (active[i] != 0) continue;
+                if (active[i] != 0 || !(f.weights[i] > 0) || !(exponents[i] > 2)) continue;
                 const double dx = sol_[i];
                 if (std::fabs(dx) <= st.stepTolerance * (1.0 + std::fabs(x[i]))) continue;
-                if (dx < 0 && std::isfinite(f.lower[i]) && x[i] - f.lower[i] <= 1.05 * -dx) sliding_[i] = -1;
-                if (dx > 0 && std::isfinite(f.upper[i]) && f.upper[i] - x[i] <= 1.05 * dx) sliding_[i] = +1;
+                if (dx < 0 && f.lower[i] == 0.0 && x[i] <= 1.05 * -dx) sliding_[i] = -1;
+                if (dx > 0 && f.upper[i] == 0.0 && -x[i] <= 1.05 * dx) sliding_[i] = +1;
                 any = any || sliding_[i] != 0;
             }
             if (any) return NewtonResult::SlidingToBound;

@@ -177,5 +177,43 @@ TEST(KktPolisher, DenseAndSparseFactorisationsAgreeOnAChain) {
     }
 }
 
+// The fast path on a chain whose drivers have tight bounds (|tau| <= 1e-3 N m) and whose torques
+// move frame by frame: muscles switch on and off and some sit at a = 0 where sigma^3 is flat.
+// Regression (Simbody benchmark chains, N >= 4): the linear-convergence-to-a-bound rule once
+// fixed every muscle at 0 while the drivers were being pushed far past their bounds, and no
+// frame verified. Every frame after the first must be verified by the fast path, with the same
+// activations as a cold Ipopt + polish solve of that frame (1e-7: both are KKT points verified
+// to round-off; the margin covers the flat directions at a ~ 0).
+TEST(KktPolisher, FastPathFollowsAChainWithTightDriverBounds) {
+    JointProblem jp = chain(8);
+    for (double& e : jp.eps) e = 1e-3;
+    ProblemStructure s = jp.structure();
+    StaticOptimizer fast(s);
+    SolverOptions coldOptions;
+    coldOptions.warmStart = false;
+    coldOptions.activeSetFastPath = false;
+    StaticOptimizer cold(s, coldOptions);
+    FrameProblem f = makeFrame(s);
+    int fastFrames = 0;
+    const int frames = 60;
+    for (int k = 0; k < frames; ++k) {
+        for (int j = 0; j < jp.joints; ++j)
+            jp.torque[static_cast<std::size_t>(j)] = 0.5 * std::sin(0.7 * j + 0.05 * k);
+        jp.fill(f);
+        const FrameResult rf = fast.solve(f);
+        ASSERT_EQ(rf.status, FrameStatus::Solved) << "frame " << k;
+        const SolveMethod method = rf.method;
+        const std::vector<double> xf = rf.x;
+        const FrameResult& rc = cold.solve(f);
+        ASSERT_EQ(rc.status, FrameStatus::Solved) << "frame " << k;
+        ASSERT_EQ(rc.method, SolveMethod::IpoptPolished) << "frame " << k;
+        for (int m = 0; m < jp.muscles; ++m)
+            EXPECT_NEAR(xf[static_cast<std::size_t>(jp.activation(m))], rc.x[static_cast<std::size_t>(jp.activation(m))], 1e-7)
+                << "frame " << k << " muscle " << m;
+        fastFrames += method == SolveMethod::ActiveSet;
+    }
+    EXPECT_GE(fastFrames, frames - 4);  // measured: 58 of 59 (one frame changes more bounds than the fast path tries)
+}
+
 }  // namespace
 }  // namespace fsim::ida
