@@ -24,12 +24,12 @@ void prepareMinimumNorm(Data& D) {
     D.minNormQ = D.q;
 }
 
-int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x) {
+int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x, int maxSteps) {
     prepareMinimumNorm(D);
     // r = rhs - Phi_q x; x += (eps I + G)^{-1} Phi_q^T r, repeated until r stops shrinking.
     double prev = INFINITY;
     int k = 0;
-    for (; k < 12; ++k) {
+    for (; k < maxSteps; ++k) {
         applyJacobian(D, x, D.wm1);
         D.wm1 = rhs - D.wm1;
         const double res = D.wm1.lpNorm<Eigen::Infinity>();
@@ -55,7 +55,7 @@ int assemblePositions(const Model& model, Data& D, double t, const KinematicsOpt
         if (!std::isfinite(res) || it == opt.maxIterations) break;
         D.wn3.setZero();
         D.wm2 = -D.phi;
-        minimumNormCorrection(D, D.wm2, D.wn3);
+        minimumNormCorrection(D, D.wm2, D.wn3, opt.correctionSteps);
         D.q += D.wn3;
     }
     int worst = 0;

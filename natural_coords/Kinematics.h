@@ -32,6 +32,12 @@ private:
 struct KinematicsOptions {
     double tolerance = 1e-11;  ///< on |Phi|_inf [m or 1]
     int maxIterations = 50;
+    /// Refinement steps of each Newton-Raphson correction (minimumNormCorrection). Where the
+    /// constraints determine q uniquely (a fully driven model, e.g. the IDA) one step is enough:
+    /// it is the Newton step up to the 1e-8 regularisation, and the iteration converges to the
+    /// same q. Where they do not (forward dynamics) the refined steps keep the correction
+    /// minimum-norm.
+    int correctionSteps = 12;
 };
 
 /// Newton-Raphson from data.q at time t (sets data.t). Returns the iterations used; throws
@@ -54,7 +60,7 @@ int solveKinematics(const Model& model, Data& data, double t, const KinematicsOp
 /// (evaluateConstraints at data.t, data.q).
 void prepareMinimumNorm(Data& data);
 /// x <- x + pinv(Phi_q) (rhs - Phi_q x) (calls prepareMinimumNorm). Returns refinement steps.
-int minimumNormCorrection(Data& data, const VecX& rhs, VecX& x);
+int minimumNormCorrection(Data& data, const VecX& rhs, VecX& x, int maxSteps = 12);
 
 /// |Phi|_inf and |Phi_q q' + Phi_t|_inf at the state in data (evaluates the constraints).
 double positionViolation(const Model& model, Data& data);

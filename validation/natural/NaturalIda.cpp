@@ -174,6 +174,8 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     std::vector<FatigueState> frameStates = init;  // in effect during the current frame
     std::vector<double> fhat(static_cast<std::size_t>(nm), 0.0);
     bool first = true;
+    nc::KinematicsOptions drivenKinematics;  // fully driven: q is unique, see KinematicsOptions
+    drivenKinematics.correctionSteps = 1;
 
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         frameStates = loop.states();
@@ -182,7 +184,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
             first = false;
         } else {
             nc::predictState(d, t);
-            nc::solveKinematics(M, d, t);
+            nc::solveKinematics(M, d, t, drivenKinematics);
         }
         nc::evaluateConstraints(M, d);
         nc::computeForces(M, d);
