@@ -130,10 +130,12 @@ bool KktPolisher::solveSystem() {
     if (klu_->unchecked) {
         // A refactorisation with stale pivots can be inaccurate: compare its residual with
         // the right-hand side and redo the factorisation with pivoting if it is not small.
+        // 1e-6: fresh factorisations of these KKT matrices (d = 1e-12 on the diagonal) leave
+        // ~1e-7 relative; Newton on the true residual absorbs that, not a pivot breakdown.
         check_.noalias() = Ks_ * sol_;
         check_ -= rhs_;
         const double scale = rhs_.lpNorm<Eigen::Infinity>();
-        if (!(check_.lpNorm<Eigen::Infinity>() <= 1e-9 * scale)) {
+        if (!(check_.lpNorm<Eigen::Infinity>() <= 1e-6 * scale)) {
             if (!klu_->factor(Ks_)) return false;
             sol_ = rhs_;
             if (klu_solve(klu_->symbolic, klu_->numeric, N, 1, sol_.data(), &klu_->common) != 1)

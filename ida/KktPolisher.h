@@ -83,8 +83,8 @@ public:
 
     enum class LinearAlgebra { Auto, Dense, Sparse };
     /// Auto: Dense up to this many KKT unknowns (n + m), Sparse above (measured on the
-    /// benchmark chains: dense is faster at 54 unknowns, the two equal near 110).
-    static constexpr int kSparseAbove = 100;
+    /// benchmark chains: dense is faster at 54 unknowns, KLU at 94 and above).
+    static constexpr int kSparseAbove = 60;
 
     /// `tnlp` supplies the frame, the objective scale and the (tested) derivatives.
     KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp,

@@ -411,6 +411,9 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     KktPolisher::Settings ps;
     ps.constraintTolerance = options_.constraintTolerance;
     ps.stationarityTolerance = options_.tolerance;
+    // Large models change more bounds per frame (muscles switching on and off along a chain);
+    // each change costs one factorisation, far less than the Ipopt solve a failure falls back to.
+    ps.maxActiveSetChanges = 8 + n / 16;
 
     if (!finite) {
         T.clearWarmIterate();
