@@ -50,6 +50,7 @@ joints:
     parent_frame: {location: [-0.017545, -0.007, 0.17], axis: [-0.05889802, 0.0023, 0.99826136]}
     child_frame: {location: [0, 0, 0], axis: [-0.05889802, 0.0023, 0.99826136]}
     initial_angle_deg: -30
+    range_deg: [-90, 180]            # arm26 r_shoulder_elev range; the driver (-40..-20) is checked against it
   - name: elbow                      # arm26 r_elbow, coordinate r_elbow_flex
     type: revolute
     parent: arm
@@ -57,6 +58,7 @@ joints:
     parent_frame: {location: elbow_center, axis: [0.0494, 0.0366, 0.99810825]}
     child_frame: {location: [0, 0, 0], axis: [0.0494, 0.0366, 0.99810825]}
     initial_angle_deg: 90
+    range_deg: [0, 130]              # arm26 r_elbow_flex range; the driver (60..120) is checked against it
 
 drivers:
   - joint: shoulder
