@@ -180,12 +180,18 @@ int runElbowCommand(const ElbowOptions& o) {
     summary["max_abs_activation_diff"] = std::isnan(maxDiff) ? nlohmann::json(nullptr) : nlohmann::json(maxDiff);
     summary["model"] = o.model;
     summary["figures"] = figures;
+    // An interrupted run keeps its files valid but is not a success (exit 128 + signal, as ida).
+    bool interrupted = false;
+    for (const ElbowRun& x : runs) interrupted = interrupted || x.result.interrupted;
+    summary["interrupted"] = interrupted;
+    if (interrupted) summary["signal"] = interruptSignal();
+    const int status = interrupted ? exitStatusForSignal(interruptSignal()) : kExitOk;
     const std::string summaryPath = dir + "/summary.json";
     std::ofstream(summaryPath) << summary.dump(2) << "\n";
 
     if (o.json) {
         std::cout << summary.dump() << std::endl;
-        return kExitOk;
+        return status;
     }
     const ElbowRun& r = runs.front();
     const auto& s = r.result.summary;
@@ -208,7 +214,8 @@ int runElbowCommand(const ElbowOptions& o) {
         fmt::print("\nThe motion stayed feasible for the whole run ({}).\n", s.reason);
     }
     fmt::print("\nFigures: {}\nSummary: {}\n", dir + "/fatigue.png (paper Fig. 5), elbow_angle.png, capacity_vs_demand.png", summaryPath);
-    return kExitOk;
+    if (interrupted) fmt::print(stderr, "elbow: interrupted by signal {}; the files above end at the last finished frame\n", interruptSignal());
+    return status;
 }
 
 }  // namespace
@@ -216,6 +223,10 @@ int runElbowCommand(const ElbowOptions& o) {
 void addElbowCommand(CLI::App& app, CommandAction& run) {
     auto o = std::make_shared<ElbowOptions>();
     CLI::App* cmd = app.add_subcommand("elbow", "The paper's elbow case: IDA with fatigue until the motion fails");
+    cmd->footer(
+        "Exit status: 0 the runs ended (each to its endurance time or its time limit); 2 bad input; "
+        "128 + signal when stopped by a signal (130 SIGINT, 143 SIGTERM; the files written so far are valid and "
+        "summary.json says \"interrupted\": true); 1 any other error.");
     cmd->add_option("--model", o->model, "Model file (default examples/elbow/elbow.yaml)");
     cmd->add_option("--out", o->out, "Output folder (default results/elbow)");
     cmd->add_option("--formulation", o->formulation, "natural, simbody or both (default both)")

@@ -109,7 +109,8 @@ int runSimulateCommand(const SimulateOptions& o) {
                    formulation, table.rows(), tEnd, wall, interrupted ? " (interrupted)" : "", maxConstraint, maxDrift);
         fmt::print("wrote {}.csv, {}.sto\n", stem, stem);
     }
-    return kExitOk;
+    // Interrupted: the files are valid up to the last sample, but the run is not a success.
+    return interrupted ? exitStatusForSignal(interruptSignal()) : kExitOk;
 }
 
 }  // namespace
@@ -117,6 +118,9 @@ int runSimulateCommand(const SimulateOptions& o) {
 void addSimulateCommand(CLI::App& app, CommandAction& run) {
     auto o = std::make_shared<SimulateOptions>();
     CLI::App* cmd = app.add_subcommand("simulate", "Forward dynamics of a model file with fatiguing muscles");
+    cmd->footer(
+        "Exit status: 0 the simulation reached its end; 2 bad input; 128 + signal when stopped by a signal "
+        "(130 SIGINT, 143 SIGTERM; the CSV and .sto end at the last sample); 1 any other error.");
     cmd->add_option("model", o->model, "Model file (YAML)")->required();
     cmd->add_option("--formulation", o->formulation, "simbody or natural (default: the model's, else natural)")
         ->check(CLI::IsMember({"natural", "simbody"}));

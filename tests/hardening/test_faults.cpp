@@ -53,15 +53,18 @@ std::string lightElbow() {
 
 /// Starts `fatiguesim ida LIGHT_ELBOW --until-failure --out OUT`, sends `sig` after 0.5 s, returns
 /// the status (SIGKILL and -1 if it has not stopped 30 s after the signal).
-int interruptedRun(int sig, const fs::path& out) {
+int interruptedRun(int sig, const fs::path& out, std::vector<std::string> args = {}) {
     const std::string model = lightElbow();
     const std::string bin = tool();
+    if (args.empty()) args = {"ida", model, "--until-failure", "--out", out.string()};
+    std::vector<char*> argv{const_cast<char*>(bin.c_str())};
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
     const pid_t pid = fork();
     if (pid == 0) {
         std::freopen("/dev/null", "w", stdout);
         std::freopen((out.string() + ".stderr").c_str(), "w", stderr);
-        execl(bin.c_str(), bin.c_str(), "ida", model.c_str(), "--until-failure", "--out", out.c_str(),
-              static_cast<char*>(nullptr));
+        execv(bin.c_str(), argv.data());
         _exit(127);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -238,6 +241,29 @@ TEST(SolverFailure, InjectionFlagIsCheckedAndDocumented) {
 
 TEST(Interrupted, SigintLeavesValidFiles) { checkInterruptedOutputs(SIGINT, "sigint"); }
 TEST(Interrupted, SigtermLeavesValidFiles) { checkInterruptedOutputs(SIGTERM, "sigterm"); }
+
+// `fatiguesim elbow` and `fatiguesim simulate` follow the same convention: stopped by a signal,
+// they exit 128 + signal, not 0, so a script does not take a partial run for a finished one.
+TEST(Interrupted, ElbowExitsWithTheSignalStatus) {
+    const fs::path out = scratch() / "elbow_sigint";
+    fs::remove_all(out);
+    const int st = interruptedRun(SIGINT, out, {"elbow", "--model", lightElbow(), "--formulation", "natural",
+                                                "--out", out.string()});
+    ASSERT_TRUE(st != -1 && WIFEXITED(st)) << readFile(out.string() + ".stderr");
+    EXPECT_EQ(WEXITSTATUS(st), 128 + SIGINT) << readFile(out.string() + ".stderr");
+    const nlohmann::json s = nlohmann::json::parse(readFile(out / "summary.json"));
+    EXPECT_EQ(s.at("interrupted"), true) << s.dump();
+    EXPECT_EQ(s.at("signal"), SIGINT) << s.dump();
+    EXPECT_EQ(s.at("formulations").at("natural").at("endurance_time_s"), nullptr) << s.dump();
+}
+
+TEST(Interrupted, SimulateExitsWithTheSignalStatus) {
+    const fs::path out = scratch() / "simulate_sigterm";
+    fs::remove_all(out);
+    const int st = interruptedRun(SIGTERM, out, {"simulate", lightElbow(), "--duration", "3000", "--out", out.string()});
+    ASSERT_TRUE(st != -1 && WIFEXITED(st)) << readFile(out.string() + ".stderr");
+    EXPECT_EQ(WEXITSTATUS(st), 128 + SIGTERM) << readFile(out.string() + ".stderr");
+}
 
 TEST(OutputFolder, UnwritableIsReportedBeforeAnyWork) {
     const std::string model = sourceDir() + "/examples/elbow/elbow.yaml";
