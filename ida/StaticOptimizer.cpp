@@ -413,7 +413,7 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     ps.stationarityTolerance = options_.tolerance;
     // Large models change more bounds per frame (muscles switching on and off along a chain);
     // each change costs one factorisation, far less than the Ipopt solve a failure falls back to.
-    ps.maxActiveSetChanges = 8 + n / 16;
+    ps.maxActiveSetChanges = 8 + n / 8;
 
     if (!finite) {
         T.clearWarmIterate();
