@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -209,6 +210,25 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApp(const SolverOptions& o, bool qu
     ok &= opt->SetNumericValue("warm_start_slack_bound_frac", o.warmStartBoundPush);
     ok &= opt->SetNumericValue("warm_start_mult_bound_push", o.warmStartBoundPush);
     if (!ok) throw std::runtime_error("fsim::ida::StaticOptimizer: an Ipopt option was rejected");
+    if (!opt->SetStringValue("linear_solver", o.linearSolver))
+        throw std::invalid_argument("fsim::ida::StaticOptimizer: Ipopt rejected linear_solver '" +
+                                    o.linearSolver + "' (this Ipopt has mumps)");
+    // The user's options, after ours so that they win: the value's type is tried as written
+    // (integer, then real, then keyword), since Ipopt rejects a value of the wrong type.
+    for (const auto& [name, value] : o.ipoptOptions) {
+        char* end = nullptr;
+        const long iv = std::strtol(value.c_str(), &end, 10);
+        const bool isInt = !value.empty() && *end == '\0';
+        const double dv = std::strtod(value.c_str(), &end);
+        const bool isReal = !value.empty() && *end == '\0';
+        bool set = false;
+        if (isInt) set = opt->SetIntegerValue(name, static_cast<Ipopt::Index>(iv));
+        if (!set && isReal) set = opt->SetNumericValue(name, dv);
+        if (!set) set = opt->SetStringValue(name, value);
+        if (!set)
+            throw std::invalid_argument("fsim::ida::StaticOptimizer: Ipopt rejected option '" + name +
+                                        "' = '" + value + "' (unknown name, or a value of the wrong type or range)");
+    }
     if (app->Initialize("") != Ipopt::Solve_Succeeded)
         throw std::runtime_error("fsim::ida::StaticOptimizer: Ipopt initialisation failed");
     return app;

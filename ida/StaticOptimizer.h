@@ -29,6 +29,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fsim::ida {
@@ -155,6 +156,12 @@ struct SolverOptions {
     /// to 1e-4 where the solution is degenerate (see README), so monotone is the default.
     std::string warmMuStrategy = "monotone";
     int printLevel = 0;                   ///< Ipopt "print_level"
+    std::string linearSolver = "mumps";   ///< Ipopt "linear_solver"
+    /// Further Ipopt options (name, value as written), set after the ones above (so they win),
+    /// except those set per solve: warm_start_init_point, mu_init, mu_strategy,
+    /// fixed_variable_treatment. An unknown name or a value Ipopt rejects throws
+    /// std::invalid_argument from the constructor, naming it.
+    std::vector<std::pair<std::string, std::string>> ipoptOptions;
     /// When the main solve does not converge, decide whether the frame is infeasible by solving
     /// the feasibility problem min ||A x - b||^2 s.t. l <= x <= u (a convex QP, always feasible).
     /// The frame is Infeasible when its optimum residual exceeds infeasibilityThreshold.
@@ -180,7 +187,8 @@ class FrameTNLP;
 /// per thread. Never throws from solve() for numerical reasons: every outcome is a FrameStatus.
 class StaticOptimizer {
 public:
-    /// Throws std::runtime_error if Ipopt cannot be initialised.
+    /// Throws std::runtime_error if Ipopt cannot be initialised, std::invalid_argument if it
+    /// rejects SolverOptions::linearSolver or one of SolverOptions::ipoptOptions (named).
     explicit StaticOptimizer(const ProblemStructure& structure,
                              const SolverOptions& options = SolverOptions());
     ~StaticOptimizer();

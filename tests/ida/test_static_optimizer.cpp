@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <limits>
 
 namespace fsim::ida {
@@ -240,6 +242,49 @@ TEST(StaticOptimizer, OtherFailuresAreReportedWithIpoptStatus) {
     EXPECT_EQ(r.status, FrameStatus::Failed);
     EXPECT_STREQ(r.ipoptStatus, "Maximum_Iterations_Exceeded");
     EXPECT_EQ(r.iterations, 1);
+}
+
+// SolverOptions::ipoptOptions reach Ipopt and win over the optimizer's own settings: with
+// max_iter = 0 given as a user option (maxIterations itself says 200) a cold solve cannot
+// converge; a real option typed as written ("1e-7", "adaptive") is accepted; an unknown name, a
+// value of the wrong type and an unknown linear solver are errors that name the option.
+TEST(StaticOptimizer, IpoptOptionsArePassedThroughAndCheckedByName) {
+    OneMuscle M;
+    JointProblem jp = M.problem(12.0, 0.5);
+    ProblemStructure s = jp.structure();
+    FrameProblem f = makeFrame(s);
+    jp.fill(f);
+    {
+        SolverOptions o;
+        o.ipoptOptions = {{"max_iter", "0"}, {"bound_relax_factor", "1e-7"}, {"nlp_scaling_method", "none"}};
+        StaticOptimizer opt(s, o);
+        const FrameResult& r = opt.solve(f);
+        EXPECT_EQ(r.status, FrameStatus::Failed);
+        EXPECT_STREQ(r.ipoptStatus, "Maximum_Iterations_Exceeded");
+    }
+    {
+        SolverOptions o;
+        o.ipoptOptions = {{"mu_strategy", "adaptive"}};
+        StaticOptimizer opt(s, o);
+        EXPECT_EQ(opt.solve(f).status, FrameStatus::Solved);
+    }
+    auto message = [&](const SolverOptions& o) {
+        try {
+            StaticOptimizer opt(s, o);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    SolverOptions unknown;
+    unknown.ipoptOptions = {{"no_such_option", "3"}};
+    EXPECT_NE(message(unknown).find("'no_such_option' = '3'"), std::string::npos) << message(unknown);
+    SolverOptions wrongType;
+    wrongType.ipoptOptions = {{"max_iter", "many"}};
+    EXPECT_NE(message(wrongType).find("'max_iter' = 'many'"), std::string::npos) << message(wrongType);
+    SolverOptions solver;
+    solver.linearSolver = "no_such_solver";
+    EXPECT_NE(message(solver).find("linear_solver 'no_such_solver'"), std::string::npos) << message(solver);
 }
 
 TEST(StaticOptimizer, QuadraticGroupTermClosedForm) {

@@ -166,6 +166,8 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
     so.tolerance = std::min(so.tolerance, options.solver.tolerance);
     so.maxIterations = options.solver.maxIterations;
     so.printLevel = options.solver.printLevel;
+    so.linearSolver = options.solver.linearSolver;
+    so.ipoptOptions = options.solver.extra;
     if (options.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
         so.warmStart = false;
         so.activeSetFastPath = false;
