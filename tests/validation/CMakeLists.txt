@@ -17,3 +17,10 @@ if(TARGET fsim_validation_simbody)
     FSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/validation/models")
   target_compile_options(test_ida_moment_arms PRIVATE -UNDEBUG)
 endif()
+
+# Fast path against the cold reference on arm6's degenerate frames, both formulations (issue 8).
+if(TARGET fsim_formulations)
+  fsim_add_test(NAME test_fast_path_reference LABEL validation SOURCES test_fast_path_reference.cpp
+    LIBS fsim_formulations)
+  target_compile_definitions(test_fast_path_reference PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -368,38 +368,3 @@ TEST(SimbodyIda, ReferenceSolverAgreesWithTheDefault) {
     ASSERT_EQ(fast.size(), ref.size());
     for (size_t k = 0; k < fast.size(); ++k) EXPECT_NEAR(fast[k], ref[k], 1e-6) << k;
 }
-
-// Degenerate frames (issue 8): the redundant arm (bench/models/arm6.yaml) switches muscles on
-// and off; at a switch some activations are ~0, where sum sigma^3 is flat and the answer moves
-// like sqrt(tolerance) with any slack in the KKT test. The fast path and the cold reference must
-// agree within the benchmark's 1e-6 over the first 6 s (301 frames, switches at frames 10, 90,
-// 210, 290). Measured: 5e-11.
-TEST(SimbodyIda, FastPathMatchesTheColdReferenceOnDegenerateFrames) {
-    const auto desc =
-        model::loadModelFile(std::string(FSIM_MODELS_DIR) + "/../../bench/models/arm6.yaml");
-    auto f = makeSimbodyFormulation(desc);
-    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
-    o.untilFailure = false;
-    o.startTime = 0.0;
-    o.endTime = 6.0;
-    std::vector<std::vector<double>> act[2];
-    for (int ref = 0; ref < 2; ++ref) {
-        o.referenceSolver = ref == 1;
-        f->runStaticOptimization(o, [&](const IdaFrame& fr) {
-            EXPECT_EQ(fr.status, "solved") << fr.index;
-            std::vector<double> a;
-            for (const auto& m : fr.muscles) a.push_back(m.activation);
-            act[ref].push_back(a);
-            return true;
-        });
-    }
-    ASSERT_EQ(act[0].size(), 301u);
-    ASSERT_EQ(act[1].size(), 301u);
-    double worst = 0;
-    for (size_t k = 0; k < act[0].size(); ++k)
-        for (size_t j = 0; j < act[0][k].size(); ++j) {
-            EXPECT_NEAR(act[0][k][j], act[1][k][j], 1e-6) << "frame " << k << " muscle " << j;
-            worst = std::max(worst, std::fabs(act[0][k][j] - act[1][k][j]));
-        }
-    std::printf("arm6, 301 frames: max |a_fast - a_reference| = %.3g\n", worst);
-}

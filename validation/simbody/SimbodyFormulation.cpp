@@ -225,45 +225,55 @@ void SimbodyFormulation::setMuscleInputs(const SimbodyModel& m, SimTK::State& s,
     }
 }
 
+JointReaction SimbodyFormulation::treeJointReaction(const SimbodyModel& m, const SimTK::State& s, int j,
+                                                    const SimTK::Vector_<SimTK::SpatialVec>& atM) const {
+    const model::Joint& J = desc_.joints[j];
+    const SimTK::Rotation R_GP = m.jointFrameRotationInGround(s, J.parentIndex, J.inParent);
+    const SimTK::Rotation R_GC = m.jointFrameRotationInGround(s, J.childIndex, J.inChild);
+    // The reaction on the mobilizer's outboard body at M (which coincides with the child
+    // joint-frame origin); for a reversed joint that body is the parent.
+    SimTK::SpatialVec r = atM[m.jointMobod[j]];
+    if (m.reversed[j]) r = -r;
+    SimTK::Vec3 M = r[0];
+    const SimTK::Vec3 F = r[1];
+    std::vector<std::vector<double>> H;
+    auto axis = [&](const SimTK::Vec3& a) { H.push_back({a[0], a[1], a[2]}); };
+    switch (J.type) {
+    case model::JointType::Revolute: axis(R_GP.z()); break;
+    case model::JointType::Universal: axis(R_GP.x()); axis(R_GC.y()); break;
+    case model::JointType::Spherical: {
+        const int k = findCoordinate(layout_, j, 0);
+        const double q0 = s.getQ()[m.coordinates[k].qIndex];
+        axis(R_GP.x());
+        axis(R_GP * SimTK::Rotation(q0, SimTK::XAxis) * SimTK::Vec3(0, 1, 0));
+        axis(R_GC.z());
+        break;
+    }
+    default: break;
+    }
+    for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
+        const SimTK::Vec3 ev(e[0], e[1], e[2]);
+        M -= (~M * ev) * ev;
+    }
+    JointReaction out;
+    out.force = fromVec3(F);
+    out.moment = fromVec3(M);
+    return out;
+}
+
 std::vector<JointReaction> SimbodyFormulation::calcReactions(const SimbodyModel& m,
                                                              const SimTK::State& s) const {
     std::vector<JointReaction> out(desc_.joints.size());
     SimTK::Vector_<SimTK::SpatialVec> atM;
     m.matter.calcMobilizerReactionForces(s, atM);
     for (int j = 0; j < int(desc_.joints.size()); ++j) {
+        if (m.jointMobod[j].isValid()) {
+            out[j] = treeJointReaction(m, s, j, atM);
+            continue;
+        }
         const model::Joint& J = desc_.joints[j];
         SimTK::Vec3 M(0), F(0);
-        const SimTK::Rotation R_GP = m.jointFrameRotationInGround(s, J.parentIndex, J.inParent);
-        const SimTK::Rotation R_GC = m.jointFrameRotationInGround(s, J.childIndex, J.inChild);
-        if (m.jointMobod[j].isValid()) {
-            // The reaction on the mobilizer's outboard body at M (which coincides with the
-            // child joint-frame origin); for a reversed joint that body is the parent.
-            SimTK::SpatialVec r = atM[m.jointMobod[j]];
-            if (m.reversed[j]) r = -r;
-            M = r[0];
-            F = r[1];
-            // Simbody includes the mobility forces (the drivers' efforts) in the moment; the
-            // joint's own reaction is workless: remove the part along the joint's rotation axes.
-            std::vector<std::vector<double>> H;
-            auto axis = [&](const SimTK::Vec3& a) { H.push_back({a[0], a[1], a[2]}); };
-            switch (J.type) {
-            case model::JointType::Revolute: axis(R_GP.z()); break;
-            case model::JointType::Universal: axis(R_GP.x()); axis(R_GC.y()); break;
-            case model::JointType::Spherical: {
-                const int k = findCoordinate(layout_, j, 0);
-                const double q0 = s.getQ()[m.coordinates[k].qIndex];
-                axis(R_GP.x());
-                axis(R_GP * SimTK::Rotation(q0, SimTK::XAxis) * SimTK::Vec3(0, 1, 0));
-                axis(R_GC.z());
-                break;
-            }
-            default: break;
-            }
-            for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
-                const SimTK::Vec3 ev(e[0], e[1], e[2]);
-                M -= (~M * ev) * ev;
-            }
-        } else {
+        {
             // Closure joint: the constraint forces on the child body (at its origin; Simbody
             // reports constraint forces with the sign opposite to applied forces).
             const SimTK::MobilizedBody& C = m.body(J.childIndex);

@@ -62,6 +62,12 @@ private:
                          const std::vector<FatigueState>& fatigue) const;
     // Joint reactions at a state realized to Acceleration (Formulation.h convention).
     std::vector<JointReaction> calcReactions(const SimbodyModel& m, const SimTK::State& s) const;
+    /// A tree joint's reaction (force, moment on the child at its joint-frame origin) from the
+    /// mobilizer reaction atM (per mobilized body), with the moment's components along the
+    /// joint's rotation axes removed: Simbody includes the mobility forces (the drivers' efforts)
+    /// there; an ideal joint's own reaction is workless.
+    JointReaction treeJointReaction(const SimbodyModel& m, const SimTK::State& s, int joint,
+                                    const SimTK::Vector_<SimTK::SpatialVec>& atM) const;
     MuscleSample muscleSample(const SimbodyModel& m, const SimTK::State& s, int muscle,
                               bool dynamics) const;
     void checkState(const std::vector<double>& v, const char* what) const;

@@ -332,36 +332,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
     auto treeJointReactions = [&]() {
         treeReactions.calc(s, udot, atM);
         std::vector<JointReaction> out(desc_.joints.size());
-        for (int j = 0; j < int(desc_.joints.size()); ++j) {
-            const model::Joint& J = desc_.joints[j];
-            const SimTK::Rotation R_GP = m.jointFrameRotationInGround(s, J.parentIndex, J.inParent);
-            const SimTK::Rotation R_GC = m.jointFrameRotationInGround(s, J.childIndex, J.inChild);
-            SimTK::SpatialVec r = atM[m.jointMobod[j]];
-            if (m.reversed[j]) r = -r;
-            SimTK::Vec3 M = r[0];
-            const SimTK::Vec3 F = r[1];
-            std::vector<std::vector<double>> H;
-            auto axis = [&](const SimTK::Vec3& e) { H.push_back({e[0], e[1], e[2]}); };
-            switch (J.type) {
-            case model::JointType::Revolute: axis(R_GP.z()); break;
-            case model::JointType::Universal: axis(R_GP.x()); axis(R_GC.y()); break;
-            case model::JointType::Spherical: {
-                const int k = findCoordinate(layout_, j, 0);
-                const double q0 = s.getQ()[m.coordinates[k].qIndex];
-                axis(R_GP.x());
-                axis(R_GP * SimTK::Rotation(q0, SimTK::XAxis) * SimTK::Vec3(0, 1, 0));
-                axis(R_GC.z());
-                break;
-            }
-            default: break;
-            }
-            for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
-                const SimTK::Vec3 ev(e[0], e[1], e[2]);
-                M -= (~M * ev) * ev;
-            }
-            out[j].force = fromVec3(F);
-            out[j].moment = fromVec3(M);
-        }
+        for (int j = 0; j < int(desc_.joints.size()); ++j) out[j] = treeJointReaction(m, s, j, atM);
         return out;
     };
 
