@@ -31,6 +31,27 @@ Data::Data(const Model& model) {
     g = VecX::Zero(n);
     unitTension = Eigen::MatrixXd::Zero(nm, n);
     chi = Eigen::MatrixXd::Zero(nm, n);
+    muscleBodyStart.assign(1, 0);
+    pathPointStart.assign(1, 0);
+    for (const Muscle& mu : model.muscles()) {
+        const int first = static_cast<int>(muscleBodies.size());
+        std::vector<int> bodies;
+        for (const PathPoint& p : mu.path)
+            if (p.body >= 0) bodies.push_back(p.body);
+        std::sort(bodies.begin(), bodies.end());
+        bodies.erase(std::unique(bodies.begin(), bodies.end()), bodies.end());
+        muscleBodies.insert(muscleBodies.end(), bodies.begin(), bodies.end());
+        muscleBodyStart.push_back(static_cast<int>(muscleBodies.size()));
+        for (const PathPoint& p : mu.path) {
+            int slot = -1;
+            if (p.body >= 0)
+                slot = first + static_cast<int>(std::lower_bound(bodies.begin(), bodies.end(), p.body) - bodies.begin());
+            pathPointSlot.push_back(slot);
+        }
+        pathPointStart.push_back(static_cast<int>(pathPointSlot.size()));
+    }
+    unitTensionBlocks = VecX::Zero(12 * static_cast<Eigen::Index>(muscleBodies.size()));
+    chiBlocks = VecX::Zero(12 * static_cast<Eigen::Index>(muscleBodies.size()));
     pathLength = VecX::Zero(nm);
     pathSpeed = VecX::Zero(nm);
     activation = VecX::Zero(nm);

@@ -61,6 +61,19 @@ public:
     VecX g;                  ///< total applied: gExt + sum (F_PE + a RC F^_CE) unitTension (Eq. 9)
     Eigen::MatrixXd unitTension;  ///< [nm x n] generalised force of 1 N muscle tension (Eq. 5-6)
     Eigen::MatrixXd chi;          ///< [nm x n] rows g^_CE = F^_CE unitTension (Eq. 13)
+    /// The same two rows per muscle, compact: only the 12 coordinates of each body on the
+    /// muscle's path are non-zero, so computeForces writes only those (O(path) per muscle; the
+    /// dense rows above are zero elsewhere from construction on and never touched there).
+    /// Muscle k's bodies are muscleBodies[muscleBodyStart[k] .. muscleBodyStart[k + 1]) (distinct,
+    /// ascending, ground left out); slot s = muscleBodyStart[k] + j holds that body's 12 values at
+    /// unitTensionBlocks / chiBlocks [12 s .. 12 s + 11]. Read them with muscleGradient /
+    /// muscleUnitTension (Forces.h).
+    std::vector<int> muscleBodyStart;  ///< [nm + 1]
+    std::vector<int> muscleBodies;
+    VecX unitTensionBlocks, chiBlocks;  ///< [12 muscleBodies.size()]
+    /// Per path point of every muscle (flattened in muscle order, pathPointStart[k] the first of
+    /// muscle k): its slot in the blocks above, -1 for a point on ground.
+    std::vector<int> pathPointStart, pathPointSlot;
     VecX pathLength, pathSpeed;   ///< [m], [m/s] per muscle
     VecX activation;              ///< per muscle, as used by the last computeForces
     VecX residualCapacity;        ///< RC per muscle (Eq. 21-22), 1 unless the caller sets it

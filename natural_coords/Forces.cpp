@@ -2,6 +2,7 @@
 
 #include "natural_coords/Constraints.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace fsim::nc {
@@ -18,12 +19,13 @@ inline void addPointLoad(VecX& g, int body, const Vec3& p, const Vec3d& F) {
         for (int i = 0; i < 3; ++i) gb[3 + 3 * i + k] += p[i] * F[k];
     }
 }
-template <class Row>
-inline void addPointLoadRow(Row&& g, int body, const Vec3& p, const Vec3d& F) {
-    if (body < 0) return;
+/// The 12 values of one body block (a muscle's slot in Data::unitTensionBlocks) += C_p^T F.
+inline void addPointLoadBlock(double* blocks, int slot, const Vec3& p, const Vec3d& F) {
+    if (slot < 0) return;
+    double* gb = blocks + 12 * slot;
     for (int k = 0; k < 3; ++k) {
-        g(12 * body + k) += F[k];
-        for (int i = 0; i < 3; ++i) g(12 * body + 3 + 3 * i + k) += p[i] * F[k];
+        gb[k] += F[k];
+        for (int i = 0; i < 3; ++i) gb[3 + 3 * i + k] += p[i] * F[k];
     }
 }
 }  // namespace
@@ -38,6 +40,24 @@ void multiplyMass(const Model& model, const VecX& v, VecX& out) {
             out.segment<3>(12 * b + 3 * i) = s;
         }
     }
+}
+
+int muscleSlot(const Data& D, int muscle, int body) {
+    if (body < 0 || muscle < 0 || muscle >= D.nm) return -1;
+    const auto first = D.muscleBodies.begin() + D.muscleBodyStart[muscle];
+    const auto last = D.muscleBodies.begin() + D.muscleBodyStart[muscle + 1];
+    const auto it = std::lower_bound(first, last, body);
+    return it != last && *it == body ? static_cast<int>(it - D.muscleBodies.begin()) : -1;
+}
+
+const double* muscleGradient(const Data& D, int muscle, int body) {
+    const int s = muscleSlot(D, muscle, body);
+    return s < 0 ? nullptr : D.chiBlocks.data() + 12 * s;
+}
+
+const double* muscleUnitTension(const Data& D, int muscle, int body) {
+    const int s = muscleSlot(D, muscle, body);
+    return s < 0 ? nullptr : D.unitTensionBlocks.data() + 12 * s;
 }
 
 Vec3d centreOfMass(const Model& model, const Data& data, int body) {
@@ -67,8 +87,11 @@ void computeForces(const Model& model, Data& D) {
             D.pathVel[p] = pointVelocity(D, mu.path[p].body, mu.path[p].point);
         }
         double L = 0, Ld = 0;
-        auto row = D.unitTension.row(mi);
-        row.setZero();
+        // Only the blocks of the path's bodies are non-zero (Data.h): O(path), not O(n).
+        const int s0 = D.muscleBodyStart[mi], s1 = D.muscleBodyStart[mi + 1];
+        const int* slot = D.pathPointSlot.data() + D.pathPointStart[mi];
+        double* ut = D.unitTensionBlocks.data();
+        std::fill(ut + 12 * s0, ut + 12 * s1, 0.0);
         for (std::size_t p = 0; p + 1 < k; ++p) {
             const Vec3d d = D.pathPos[p + 1] - D.pathPos[p];
             const double len = d.norm();
@@ -79,18 +102,27 @@ void computeForces(const Model& model, Data& D) {
             L += len;
             Ld += u.dot(D.pathVel[p + 1] - D.pathVel[p]);
             // +u at the segment's start point, -u at its end point.
-            addPointLoadRow(row, mu.path[p].body, mu.path[p].point, u);
-            addPointLoadRow(row, mu.path[p + 1].body, mu.path[p + 1].point, -u);
+            addPointLoadBlock(ut, slot[p], mu.path[p].point, u);
+            addPointLoadBlock(ut, slot[p + 1], mu.path[p + 1].point, -u);
         }
         D.pathLength[mi] = L;
         D.pathSpeed[mi] = Ld;
         const MuscleForceState s = mu.physics.calcForceState(L, Ld);
         D.muscleState[mi] = s;
-        D.chi.row(mi) = s.maxContractileForce * row;
-        D.gPE += s.passiveForce * row.transpose();
         D.activation[mi] = mu.activation.value(D.t);
         D.tension[mi] = HillMuscle::calcTension(s, D.activation[mi], D.residualCapacity[mi]);
-        D.g += D.tension[mi] * row.transpose();
+        double* chi = D.chiBlocks.data();
+        for (int sl = s0; sl < s1; ++sl) {
+            const int c0 = 12 * D.muscleBodies[sl];
+            for (int i = 0; i < 12; ++i) {
+                const double v = ut[12 * sl + i];
+                chi[12 * sl + i] = s.maxContractileForce * v;
+                D.gPE[c0 + i] += s.passiveForce * v;
+                D.g[c0 + i] += D.tension[mi] * v;
+                D.unitTension(mi, c0 + i) = v;  // dense copies, for their readers (Data.h)
+                D.chi(mi, c0 + i) = chi[12 * sl + i];
+            }
+        }
         // Derivatives for implicit integrators: F = F0 [fPE(l~) + a RC fL(l~) fV(v~)].
         const fsim::MuscleParameters& P = mu.physics.getParameters();
         const fsim::HillCurves& C = mu.physics.getCurves();

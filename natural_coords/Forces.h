@@ -24,6 +24,14 @@ namespace fsim::nc {
 /// zero-length segment.
 void computeForces(const Model& model, Data& data);
 
+/// Muscle `muscle`'s row of chi (resp. unitTension) restricted to the 12 coordinates of `body`,
+/// from the last computeForces (the compact blocks of Data.h); nullptr if the body is not on the
+/// muscle's path (the row is zero there).
+const double* muscleGradient(const Data& data, int muscle, int body);
+const double* muscleUnitTension(const Data& data, int muscle, int body);
+/// Slot of `body` among muscle `muscle`'s bodies (Data::muscleBodies), -1 if not on its path.
+int muscleSlot(const Data& data, int muscle, int body);
+
 /// Kinetic energy 1/2 q'^T M q' [J].
 double kineticEnergy(const Model& model, const Data& data);
 /// Gravity potential -sum m g . r_G plus the energy stored in the muscles' passive elements [J].

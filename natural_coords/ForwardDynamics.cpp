@@ -45,8 +45,8 @@ void addMuscleTangent(Data& D, double h) {
     for (int mi = 0; mi < D.nm; ++mi) {
         const double w = 0.5 * h * std::max(0.0, D.tensionRate[mi]) + 0.25 * h * h * std::max(0.0, D.tensionStiffness[mi]);
         if (w <= 0) continue;
-        D.wn4 = D.unitTension.row(mi).transpose();  // preallocated: no temporary
-        D.A.addRankOne(mi, D.wn4, w);
+        // The compact blocks (Data.h): bodies ascending, as the system matrix orders them.
+        D.A.addRankOne(mi, D.unitTensionBlocks.data() + 12 * D.muscleBodyStart[mi], w);
     }
 }
 

@@ -128,6 +128,17 @@ void SystemMatrix::addRankOne(int muscle, const Eigen::VectorXd& v, double w) {
         }
 }
 
+void SystemMatrix::addRankOne(int muscle, const double* blocks, double w) {
+    using V12 = Eigen::Matrix<double, 12, 1>;
+    const auto& bodies = muscleBodies_[muscle];
+    for (std::size_t j = 0; j < bodies.size(); ++j)
+        for (std::size_t i = 0; i < bodies.size(); ++i) {
+            if (bodies[i] < bodies[j]) continue;
+            const Eigen::Map<const V12> vi(blocks + 12 * i), vj(blocks + 12 * j);
+            blocks_[blockIndex(bodies[i], bodies[j])].noalias() += (w * vi) * vj.transpose();
+        }
+}
+
 void SystemMatrix::factorize() {
     for (int j = 0; j < nb_; ++j) {
         llt_.compute(blocks_[diag_[j]]);

@@ -39,6 +39,9 @@ public:
     /// A += w v v^T restricted to the blocks of muscle `muscle`'s bodies (v: an n-vector that is
     /// zero outside them, e.g. a muscle's unitTension). Call after assemble, before factorize.
     void addRankOne(int muscle, const Eigen::VectorXd& v, double w);
+    /// The same with v given compactly: 12 values per body of the muscle, bodies ascending
+    /// (the layout of Data::unitTensionBlocks from the muscle's first slot).
+    void addRankOne(int muscle, const double* blocks, double w);
     /// A = L L^T in place; throws std::runtime_error if A is not positive definite.
     void factorize();
     /// x = A^{-1} b (x must not alias b).

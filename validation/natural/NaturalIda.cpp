@@ -114,6 +114,15 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                 jc.push_back(m + k);
             }
     }
+    // Where the builder reads chi: muscle k's block of body b is slot muscleSlot(d, k, b) of
+    // d.chiBlocks (only the path's bodies are stored: O(path) per muscle and frame, not O(n)).
+    std::vector<int> muscleSlots;
+    for (int k = 0; k < nm; ++k)
+        for (int b : muscleBodies[static_cast<std::size_t>(k)]) {
+            const int sl = nc::muscleSlot(d, k, b);
+            if (sl < 0) throw std::logic_error("natural formulation: a path body of muscle " + std::to_string(k) + " has no chi block");
+            muscleSlots.push_back(sl);
+        }
     std::vector<double> exponents(static_cast<std::size_t>(m + nm), 2.0);
     const double pExp = opt.cost == model::Cost::Sigma3 || opt.cost == model::Cost::A3 ? 3.0
                         : opt.cost == model::Cost::A2                                 ? 2.0
@@ -194,9 +203,12 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
             const double* g = nc::rowGradient(d, b.row, b.body);
             for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = g ? g[i] : 0.0;
         }
+        std::size_t sl = 0;
         for (int k = 0; k < nm; ++k)
-            for (int b : muscleBodies[static_cast<std::size_t>(k)])
-                for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -d.chi(k, 12 * b + i) * RC[static_cast<std::size_t>(k)];
+            for (std::size_t j = 0; j < muscleBodies[static_cast<std::size_t>(k)].size(); ++j) {
+                const double* c = d.chiBlocks.data() + 12 * muscleSlots[sl++];
+                for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -c[i] * RC[static_cast<std::size_t>(k)];
+            }
         for (int i = 0; i < n; ++i) f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + d.gPE[i] - d.Mqdd[i];
         for (int k = 0; k < nm; ++k) {
             const HillMuscle& hm = M.muscles()[static_cast<std::size_t>(k)].physics;
