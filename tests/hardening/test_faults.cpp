@@ -80,6 +80,28 @@ int interruptedRun(int sig, const fs::path& out, std::vector<std::string> args =
     return -1;
 }
 
+/// Checks an OpenSim .sto file: nRows in its header equals its data rows, each with nColumns
+/// fields; returns nRows (-1 when the header is missing).
+long checkStoRows(const fs::path& path) {
+    const auto sto = splitLines(readFile(path));
+    long nRows = -1, nColumns = -1;
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < sto.size(); ++i) {
+        if (sto[i].rfind("nRows=", 0) == 0) nRows = std::stol(sto[i].substr(6));
+        if (sto[i].rfind("nColumns=", 0) == 0) nColumns = std::stol(sto[i].substr(9));
+        if (sto[i] == "endheader") {
+            end = i;
+            break;
+        }
+    }
+    EXPECT_GT(end, 0u) << path;
+    if (end == 0) return -1;
+    EXPECT_EQ(nRows, static_cast<long>(sto.size() - end - 2)) << path;  // minus the column-label line
+    for (std::size_t i = end + 2; i < sto.size(); ++i)
+        EXPECT_EQ(static_cast<long>(fields(sto[i], '\t').size()), nColumns) << path << " row " << i;
+    return nRows;
+}
+
 void checkInterruptedOutputs(int sig, const char* name) {
     const fs::path out = scratch() / (std::string("ida_") + name);
     fs::remove_all(out);
@@ -112,22 +134,7 @@ void checkInterruptedOutputs(int sig, const char* name) {
     }
 
     // .sto: nRows in the header equals the data rows, each with nColumns fields.
-    const auto sto = splitLines(readFile(out / "ida_natural.sto"));
-    long nRows = -1, nColumns = -1;
-    std::size_t end = 0;
-    for (std::size_t i = 0; i < sto.size(); ++i) {
-        if (sto[i].rfind("nRows=", 0) == 0) nRows = std::stol(sto[i].substr(6));
-        if (sto[i].rfind("nColumns=", 0) == 0) nColumns = std::stol(sto[i].substr(9));
-        if (sto[i] == "endheader") {
-            end = i;
-            break;
-        }
-    }
-    ASSERT_GT(end, 0u);
-    const long dataRows = static_cast<long>(sto.size() - end - 2);  // minus the column-label line
-    EXPECT_EQ(nRows, dataRows);
-    EXPECT_EQ(nRows, frames);
-    for (std::size_t i = end + 2; i < sto.size(); ++i) ASSERT_EQ(static_cast<long>(fields(sto[i], '\t').size()), nColumns);
+    EXPECT_EQ(checkStoRows(out / "ida_natural.sto"), frames);
 }
 
 /// `fatiguesim ida elbow.yaml --formulation F --duration 10 --inject-solver-failure-at-frame 150`:
@@ -189,21 +196,7 @@ void checkSolverFailure(const std::string& formulation) {
     }
 
     // .sto: nRows equals the data rows (151), each row with nColumns fields.
-    const auto sto = splitLines(readFile(out / ("ida_" + formulation + ".sto")));
-    long nRows = -1, nColumns = -1;
-    std::size_t end = 0;
-    for (std::size_t i = 0; i < sto.size(); ++i) {
-        if (sto[i].rfind("nRows=", 0) == 0) nRows = std::stol(sto[i].substr(6));
-        if (sto[i].rfind("nColumns=", 0) == 0) nColumns = std::stol(sto[i].substr(9));
-        if (sto[i] == "endheader") {
-            end = i;
-            break;
-        }
-    }
-    ASSERT_GT(end, 0u);
-    EXPECT_EQ(nRows, static_cast<long>(sto.size() - end - 2));
-    EXPECT_EQ(nRows, 151);
-    for (std::size_t i = end + 2; i < sto.size(); ++i) ASSERT_EQ(static_cast<long>(fields(sto[i], '\t').size()), nColumns);
+    EXPECT_EQ(checkStoRows(out / ("ida_" + formulation + ".sto")), 151);
 
     // summary.json: failed, with the reason and where.
     const nlohmann::json s = nlohmann::json::parse(readFile(out / "summary.json"));
