@@ -96,6 +96,14 @@ public:
     /// A holds eps I + Phi_q^T Phi_q factorised at (minNormT, minNormQ) (see prepareMinimumNorm).
     bool minNormValid = false;
     double minNormT = 0;
+    /// eps = minNormRegularization (1 + max diag Phi_q^T Phi_q) in the minimum-norm solves. Each
+    /// refinement step shrinks the residual by about eps / sigma_min(Phi_q)^2; sigma_min falls
+    /// with the length of a chain (at N = 64 planar links one step gains only ~1e-2 with 1e-8,
+    /// six steps per solve), so a caller whose Phi_q has full column rank (a fully driven model:
+    /// q, q', q'' unique, e.g. the IDA) may lower it; the converged answers are the same. Keep the
+    /// default where Phi_q^T Phi_q is singular (forward dynamics: eps sets the minimum norm).
+    double minNormRegularization = 1e-8;
+    double minNormUsedRegularization = 0;  ///< the value A was factorised with
     VecX minNormQ;
     VecX wn1, wn2, wn3, wn4, wn5;     ///< n-sized scratch
     VecX wm1, wm2;                    ///< m-sized scratch

@@ -8,20 +8,23 @@
 namespace fsim::nc {
 
 void prepareMinimumNorm(Data& D) {
-    if (D.minNormValid && D.minNormT == D.t && D.minNormQ == D.q) return;
-    // eps = 1e-8 (1 + max diag G), diag G_cc = sum_r (dPhi_r/dq_c)^2.
+    if (D.minNormValid && D.minNormT == D.t && D.minNormQ == D.q &&
+        D.minNormUsedRegularization == D.minNormRegularization)
+        return;
+    // eps = 1e-8 (1 + max diag G) by default (Data::minNormRegularization), diag G_cc = sum_r (dPhi_r/dq_c)^2.
     D.wn1.setZero();
     for (int r = 0; r < D.m; ++r)
         for (int k = 0; k < 2; ++k) {
             const int b = D.rowBody[r][k];
             if (b >= 0) D.wn1.segment<12>(12 * b) += D.jac.row(r).segment<12>(12 * k).transpose().cwiseAbs2();
         }
-    const double eps = 1e-8 * (1.0 + D.wn1.maxCoeff());
+    const double eps = D.minNormRegularization * (1.0 + D.wn1.maxCoeff());
     D.A.assemble(D.jac, 1.0, false, eps);
     D.A.factorize();
     D.minNormValid = true;
     D.minNormT = D.t;
     D.minNormQ = D.q;
+    D.minNormUsedRegularization = D.minNormRegularization;
 }
 
 int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x, int maxSteps) {

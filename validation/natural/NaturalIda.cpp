@@ -25,6 +25,8 @@ namespace fsim::validation::natural {
 
 namespace {
 
+constexpr double kDrivenRegularization = 1e-11;
+
 /// One ida::QuadraticGroup per penalised joint, with ||R lambda_J||^2 = |F|^2 exactly, F the
 /// reaction force on the description's child (natural_coords computeReactions: the first three
 /// components of Q = -sum over the joint's rows of (dPhi_r/dq_child)^T lambda_r). Of a joint's
@@ -185,6 +187,10 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     bool first = true;
     nc::KinematicsOptions drivenKinematics;  // fully driven: q is unique, see KinematicsOptions
     drivenKinematics.correctionSteps = 1;
+    // Fully driven: Phi_q has full column rank, so the minimum-norm solves may use a smaller
+    // Tikhonov shift (Data.h); each refinement step then gains ~1e-5 instead of ~1e-2 on a
+    // 64-link chain (velocities and accelerations 6 -> 3 steps), same converged q', q''.
+    d.minNormRegularization = kDrivenRegularization;
 
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         frameStates = loop.states();
