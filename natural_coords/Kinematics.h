@@ -34,7 +34,8 @@ struct KinematicsOptions {
     int maxIterations = 50;
     /// Refinement steps of each Newton-Raphson correction (minimumNormCorrection). Where the
     /// constraints determine q uniquely (a fully driven model, e.g. the IDA) one step is enough:
-    /// it is the Newton step up to the 1e-8 regularisation, and the iteration converges to the
+    /// it is the Newton step up to the regularisation (Data::minNormRegularization, which such a
+    /// caller may also lower), and the iteration converges to the
     /// same q. Where they do not (forward dynamics) the refined steps keep the correction
     /// minimum-norm.
     int correctionSteps = 12;

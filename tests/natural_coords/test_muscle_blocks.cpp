@@ -1,9 +1,12 @@
-// The compact per-muscle storage of unitTension and chi (Data.h: 12 values per body on the
+// The per-frame pieces of the natural IDA that must cost O(N) on chains.
+// 1. The compact per-muscle storage of unitTension and chi (Data.h: 12 values per body on the
 // muscle's path) against the dense nm x n rows, which stay filled for their readers: equal
 // entry for entry (the same products, so exactly), zero off the path, and the compact
 // rank-one update of the system matrix equal to the dense one. The models have muscles with
 // a ground point, several via points on one body, bodies out of index order along the path and
 // a body left out of every path, so that slots, duplicates and ordering are all exercised.
+// 2. The smaller Tikhonov shift of the minimum-norm solves on a fully driven chain
+// (Data::minNormRegularization, as the IDA sets it): the same q, q', q'' in fewer steps.
 #include "TestModels.h"
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Data.h"
@@ -43,7 +46,55 @@ Model chainWithMuscles() {
     return model;  // l4 is on no path
 }
 
+/// Planar chain of n driven revolute links of 0.3 m hanging from ground (the benchmark's shape).
+Model drivenChain(int n) {
+    Model model;
+    std::string parent = "ground";
+    for (int i = 0; i < n; ++i) {
+        const std::string name = "c" + std::to_string(i);
+        model.addBody(name, 1.0, {0, -0.15, 0}, test::boxInertia(1.0, 0.04, 0.3, 0.04));
+        model.addJoint("j" + name, JointType::Revolute, parent, name,
+                       {{0, parent == "ground" ? 0.0 : -0.3, 0}, {0, 0, 1}, {1, 0, 0}},
+                       {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}}, {0.1});
+        model.addDriver("j" + name, 0, TimeFunction::sinusoid(0.1, 0.2, 0.5, 0.2 * i));
+        parent = name;
+    }
+    return model;
+}
+
 }  // namespace
+
+// sigma_min(Phi_q) falls with the chain's length, and each refinement step of a minimum-norm
+// solve shrinks the residual by ~eps / sigma_min^2. Fully driven, Phi_q has full column rank, so
+// both shifts converge to the same unique q, q', q'' (seen: differences <= 1e-13, 1.5e-13 and
+// 4e-12 with |q'| ~ 10 and |q''| ~ 80 at 48 links; the bounds 1e-10, 1e-9, 1e-8 leave margin for
+// other compilers and libraries); the smaller shift needs fewer steps (seen 30 against 54).
+TEST(NcMuscleBlocks, SmallerShiftSameDrivenKinematicsFewerSteps) {
+    const Model model = drivenChain(48);
+    Data a(model), b(model);
+    b.minNormRegularization = 1e-11;
+    int stepsA = 0, stepsB = 0;
+    for (int frame = 0; frame < 5; ++frame) {
+        const double t = 0.05 * frame;
+        for (Data* d : {&a, &b}) {
+            if (frame > 0) predictState(*d, t);
+            assemblePositions(model, *d, t);
+            evaluateConstraints(model, *d);
+            d->wm2 = -d->phit;
+            (d == &a ? stepsA : stepsB) += minimumNormCorrection(*d, d->wm2, d->qd);
+            evaluateConstraints(model, *d);
+            d->wm2 = d->gamma;
+            (d == &a ? stepsA : stepsB) += minimumNormCorrection(*d, d->wm2, d->qdd);
+        }
+        EXPECT_LT((a.q - b.q).lpNorm<Eigen::Infinity>(), 1e-10) << "frame " << frame;
+        EXPECT_LT((a.qd - b.qd).lpNorm<Eigen::Infinity>(), 1e-9) << "frame " << frame;
+        EXPECT_LT((a.qdd - b.qdd).lpNorm<Eigen::Infinity>(), 1e-8) << "frame " << frame;
+        EXPECT_GT(a.qdd.lpNorm<Eigen::Infinity>(), 0.01);
+        EXPECT_LT(positionViolation(model, b), 1e-11);
+        EXPECT_LT(velocityViolation(model, b), 1e-12);
+    }
+    EXPECT_LT(stepsB, stepsA);
+}
 
 TEST(NcMuscleBlocks, CompactRowsEqualDenseRows) {
     const Model model = chainWithMuscles();
