@@ -18,9 +18,9 @@ if(TARGET fsim_validation_simbody)
   target_compile_options(test_ida_moment_arms PRIVATE -UNDEBUG)
 endif()
 
-# Fast path against the cold reference on arm6's degenerate frames, both formulations (issue 8).
+# The IDA in both formulations: fast path vs the cold reference on arm6, solver options (issue 8).
 if(TARGET fsim_formulations)
-  fsim_add_test(NAME test_fast_path_reference LABEL validation SOURCES test_fast_path_reference.cpp
+  fsim_add_test(NAME test_ida_both_formulations LABEL validation SOURCES test_ida_both_formulations.cpp
     LIBS fsim_formulations)
-  target_compile_definitions(test_fast_path_reference PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(test_ida_both_formulations PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

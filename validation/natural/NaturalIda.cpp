@@ -135,6 +135,8 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     so.tolerance = opt.solver.tolerance;
     so.maxIterations = opt.solver.maxIterations;
     so.printLevel = opt.solver.printLevel;
+    so.linearSolver = opt.solver.linearSolver;
+    so.ipoptOptions = opt.solver.extra;
     if (opt.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
         so.warmStart = false;
         so.activeSetFastPath = false;
@@ -196,12 +198,13 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         frameStates = loop.states();
         if (first) {
             solveDriven(driven, d, t);
+            nc::evaluateConstraints(M, d);
             first = false;
         } else {
             nc::predictState(d, t);
+            // Ends with solveAccelerations, which evaluates the constraints at the final (q, q').
             nc::solveKinematics(M, d, t, drivenKinematics);
         }
-        nc::evaluateConstraints(M, d);
         nc::computeForces(M, d);
         nc::multiplyMass(M, d.qdd, d.Mqdd);
         std::size_t e = 0;

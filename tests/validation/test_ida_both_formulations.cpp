@@ -1,4 +1,4 @@
-// Degenerate frames (issue 8), in both formulations: the redundant arm (bench/models/arm6.yaml,
+// The IDA in both formulations. Degenerate frames (issue 8): the redundant arm (bench/models/arm6.yaml,
 // six muscles, two bounded drivers) switches muscles on and off, and at each switch some
 // activations are ~0 where sum sigma^3 has zero gradient and curvature. There the answer moves
 // like sqrt(tolerance) with any slack in the KKT test: a driver-bound multiplier of the wrong
@@ -20,9 +20,9 @@
 using namespace fsim;
 using namespace fsim::validation;
 
-class FastPathReference : public ::testing::TestWithParam<const char*> {};
+class BothFormulations : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(FastPathReference, SameActivationsOnDegenerateFrames) {
+TEST_P(BothFormulations, FastPathMatchesTheColdReferenceOnDegenerateFrames) {
     const auto desc = model::loadModelFile(std::string(FSIM_SOURCE_DIR) + "/bench/models/arm6.yaml");
     auto f = makeFormulation(desc, GetParam());
     IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
@@ -54,4 +54,34 @@ TEST_P(FastPathReference, SameActivationsOnDegenerateFrames) {
     std::printf("%s, arm6, 301 frames: max |a_fast - a_reference| = %.3g\n", GetParam(), worst);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothFormulations, FastPathReference, ::testing::Values("natural", "simbody"));
+
+// The model file's solver section reaches Ipopt in both formulations: `options: {max_iter: 0}`
+// (overriding max_iterations) makes the first frame, which always calls Ipopt cold, fail with
+// Ipopt's own status; an option Ipopt does not know stops the run with an error naming it.
+TEST_P(BothFormulations, ModelSolverOptionsReachIpopt) {
+    auto desc = model::loadModelFile(std::string(FSIM_SOURCE_DIR) + "/examples/elbow/elbow.yaml");
+    desc.analysis.solver.extra = {{"max_iter", "0"}};
+    auto f = makeFormulation(desc, GetParam());
+    IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
+    o.untilFailure = false;
+    o.endTime = 1.0;
+    std::vector<std::string> statuses;
+    const IdaSummary s = f->runStaticOptimization(o, [&](const IdaFrame& fr) {
+        statuses.push_back(fr.solverStatus);
+        return true;
+    });
+    EXPECT_EQ(s.status, "failed");
+    ASSERT_EQ(statuses.size(), 1u);
+    EXPECT_EQ(statuses[0], "Maximum_Iterations_Exceeded");
+
+    desc.analysis.solver.extra = {{"no_such_option", "1"}};
+    auto g = makeFormulation(desc, GetParam());
+    try {
+        g->runStaticOptimization(IdaOptions::fromAnalysis(desc.analysis), {});
+        ADD_FAILURE() << "an unknown Ipopt option must be an error";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("'no_such_option'"), std::string::npos) << e.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(NaturalAndSimbody, BothFormulations, ::testing::Values("natural", "simbody"));
