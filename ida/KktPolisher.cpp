@@ -316,7 +316,9 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         // A x = b holds after one step.
         for (int i = 0; i < n_; ++i) rhs_[i] = active[i] != 0 ? 0.0 : -(g_[i] + atl_[i]);
         for (int j = 0; j < m_; ++j) rhs_[n_ + j] = -r_[j];
-        lastWasNewton = !factored || !(lastStep <= 0.1 * prevStep);
+        // Sparse: a factorisation costs ~10 solves (KLU, N = 64 chain: 650 us vs 60 us), so
+        // slower chord steps (up to 0.5 contraction) still beat a refactorisation.
+        lastWasNewton = !factored || !(lastStep <= (algebra_ == LinearAlgebra::Sparse ? 0.5 : 0.1) * prevStep);
         if (lastWasNewton) {
             hessian(x);
             haveFactor_ = false;
