@@ -114,7 +114,8 @@ TEST(KktPolisher, IdentifyUsesDistanceAndMultipliers) {
 // flexor and an extensor on each, two biarticular muscles over each pair of neighbours, bounded
 // drivers, torques of both signs (so that about half the muscles are at a = 0). The dense and
 // the sparse factorisation solve the same Newton systems, so from the same (wrong: all free)
-// start both must verify the same KKT point (and the same number of steps); they differ only by round-off, amplified near
+// start both must verify the same KKT point (by different paths: the sparse one keeps slower
+// chord steps, as a refactorisation costs more there); they differ only by round-off, amplified near
 // a = 0 where sigma^3 is flat, hence 1e-9 on activations (a in [0, 1]).
 JointProblem chain(int J) {
     JointProblem jp;
@@ -157,7 +158,6 @@ TEST(KktPolisher, DenseAndSparseFactorisationsAgreeOnAChain) {
     const auto os = S.solve(st);
     ASSERT_TRUE(od.verified);
     ASSERT_TRUE(os.verified);
-    EXPECT_EQ(od.activeSetChanges, os.activeSetChanges);
     int atZero = 0;
     for (int k = 0; k < jp.muscles; ++k) {
         const int i = jp.activation(k);
