@@ -401,6 +401,19 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
         const int worst = worstMultiplier(active, dualTol);
         if (worst >= 0) {
             active[worst] = 0;  // release the variable that most wants to leave its bound
+            if (algebra_ == LinearAlgebra::Sparse) {
+                // Large models (KLU): release with it every variable whose wrong-sign
+                // multiplier is within a factor 10 of the worst; each change costs a
+                // refactorisation there, and many muscles switch on in the same frame.
+                const double zw = g_[worst] + atl_[worst];
+                const double worstViolation = std::fabs(zw);
+                for (int i = 0; i < n_; ++i) {
+                    if (active[i] == 0 || f.lower[i] == f.upper[i]) continue;
+                    const double z = g_[i] + atl_[i];
+                    const double violation = active[i] < 0 ? -z : z;
+                    if (violation > dualTol && violation >= 0.1 * worstViolation) active[i] = 0;
+                }
+            }
             if (++out.activeSetChanges > st.maxActiveSetChanges) return out;
             continue;
         }
