@@ -9,6 +9,7 @@
 // Joint-load penalties (IdaOptions::reactionPenalties, the paper's conclusion): one quadratic
 // group W |F|^2 per penalised joint, see penaltyGroups().
 #include "validation/natural/NaturalFormulation.h"
+#include "validation/IdaSolverOptions.h"
 
 #include "ida/FatigueLoop.h"
 #include "natural_coords/Constraints.h"
@@ -131,21 +132,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                                                                                       : opt.costPower;
     for (int k = 0; k < nm; ++k) exponents[static_cast<std::size_t>(m + k)] = pExp;
     ida::ProblemStructure structure(m + nm, n, jr, jc, exponents, penaltyGroups(desc_, driven, opt.reactionPenalties));
-    ida::SolverOptions so;
-    so.tolerance = opt.solver.tolerance;
-    so.maxIterations = opt.solver.maxIterations;
-    so.printLevel = opt.solver.printLevel;
-    so.linearSolver = opt.solver.linearSolver;
-    so.ipoptOptions = opt.solver.extra;
-    if (opt.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
-        so.warmStart = false;
-        so.activeSetFastPath = false;
-        // The KKT polish stays on: where sum sigma^3 is degenerate at a = 0, Ipopt alone leaves
-        // unneeded muscles at ~mu^(1/3) (1e-4..1e-3 in arm6); the polish makes the answer exact
-        // at the cost of one small Newton solve, still one cold Ipopt solve per frame.
-        so.polish = true;
-    }
-    so.injectIterationLimitAtSolve = opt.injectSolverFailureAtFrame;
+    const ida::SolverOptions so = makeSolverOptions(opt);
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actVars;

@@ -28,6 +28,7 @@
 #include "validation/simbody/IdaMomentArms.h"
 #include "validation/simbody/IdaReactions.h"
 #include "validation/simbody/SimbodyFormulation.h"
+#include "validation/IdaSolverOptions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -162,21 +163,10 @@ IdaSummary SimbodyFormulation::runStaticOptimization(
     std::vector<double> exponents(n, 2.0);
     for (int i = 0; i < nm; ++i) exponents[nd + i] = p;
     ida::ProblemStructure structure(n, neq, rows, cols, exponents);
-    ida::SolverOptions so;
-    so.tolerance = std::min(so.tolerance, options.solver.tolerance);
-    so.maxIterations = options.solver.maxIterations;
-    so.printLevel = options.solver.printLevel;
-    so.linearSolver = options.solver.linearSolver;
-    so.ipoptOptions = options.solver.extra;
-    if (options.referenceSolver) {  // the benchmarks' baseline: one cold Ipopt solve per frame
-        so.warmStart = false;
-        so.activeSetFastPath = false;
-        // The KKT polish stays on: where sum sigma^3 is degenerate at a = 0, Ipopt alone leaves
-        // unneeded muscles at ~mu^(1/3) (1e-4..1e-3 in arm6); the polish makes the answer exact
-        // at the cost of one small Newton solve, still one cold Ipopt solve per frame.
-        so.polish = true;
-    }
-    so.injectIterationLimitAtSolve = options.injectSolverFailureAtFrame;
+    ida::SolverOptions so = makeSolverOptions(options);
+    // This formulation has always run Ipopt at tol <= the optimizer's default 1e-9 (the
+    // natural one uses the model's value, 1e-8 by default); kept, so results are unchanged.
+    so.tolerance = std::min(ida::SolverOptions().tolerance, options.solver.tolerance);
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actIndex;
