@@ -223,14 +223,24 @@ void KktPolisher::identify(const double* x, const double* zL, const double* zU,
     }
 }
 
-int KktPolisher::worstMultiplier(const ActiveSet& active, double tol) const {
+double KktPolisher::wrongSign(int i, const ActiveSet& active) const {
     const FrameProblem& f = *t_.frame();
+    if (active[i] == 0 || f.lower[i] == f.upper[i]) return 0.0;
+    const double z = g_[i] + atl_[i];
+    return active[i] < 0 ? -z : z;
+}
+
+bool KktPolisher::outsideBounds(int i, double xi) const {
+    const FrameProblem& f = *t_.frame();
+    return xi < f.lower[i] - 1e-12 * (1 + std::fabs(f.lower[i])) ||
+           xi > f.upper[i] + 1e-12 * (1 + std::fabs(f.upper[i]));
+}
+
+int KktPolisher::worstMultiplier(const ActiveSet& active, double tol) const {
     int worst = -1;
     double worstViolation = tol;
     for (int i = 0; i < n_; ++i) {
-        if (active[i] == 0 || f.lower[i] == f.upper[i]) continue;
-        const double z = g_[i] + atl_[i];
-        const double violation = active[i] < 0 ? -z : z;  // a wrong sign is positive
+        const double violation = wrongSign(i, active);
         if (violation > worstViolation) {
             worstViolation = violation;
             worst = i;
@@ -289,9 +299,7 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
             // another kind (e.g. drivers asked to carry what the muscles are dropping): hand
             // back to solve(), which fixes it at its bound, before anything is called sliding.
             for (int i = 0; i < n_; ++i)
-                if (active[i] == 0 && (x[i] < f.lower[i] - 1e-12 * (1 + std::fabs(f.lower[i])) ||
-                                       x[i] > f.upper[i] + 1e-12 * (1 + std::fabs(f.upper[i]))))
-                    return NewtonResult::Converged;
+                if (active[i] == 0 && outsideBounds(i, x[i])) return NewtonResult::Converged;
             bool any = false;
             for (int i = 0; i < n_; ++i) {
                 sliding_[i] = 0;
@@ -311,13 +319,13 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
 
         // KKT matrix in delta form for [dx; dlambda]. Within one call A and the active set are
         // fixed and only the Hessian moves, so a factorisation is reused (a chord step) while
-        // the steps shrink at least tenfold per iteration; otherwise it is rebuilt at the
+        // the steps shrink fast enough (see below); otherwise it is rebuilt at the
         // current x (a Newton step). With this frame's factorisation the A rows are exact, so
         // A x = b holds after one step.
         for (int i = 0; i < n_; ++i) rhs_[i] = active[i] != 0 ? 0.0 : -(g_[i] + atl_[i]);
         for (int j = 0; j < m_; ++j) rhs_[n_ + j] = -r_[j];
-        // Sparse: a factorisation costs ~10 solves (KLU, N = 64 chain: 650 us vs 60 us), so
-        // slower chord steps (up to 0.5 contraction) still beat a refactorisation.
+        // Dense: tenfold per step. Sparse: a factorisation costs ~10 solves (KLU, N = 64 chain:
+        // 650 us vs 60 us), so slower chord steps (up to 0.5 contraction) still beat one.
         lastWasNewton = !factored || !(lastStep <= (algebra_ == LinearAlgebra::Sparse ? 0.5 : 0.1) * prevStep);
         if (lastWasNewton) {
             hessian(x);
@@ -380,11 +388,8 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
         for (int i = 0; i < n_; ++i) {
             if (active[i] != 0) continue;
             const double l = f.lower[i], u = f.upper[i];
-            if (x[i] < l - 1e-12 * (1 + std::fabs(l))) {
-                active[i] = -1;
-                changed = true;
-            } else if (x[i] > u + 1e-12 * (1 + std::fabs(u))) {
-                active[i] = +1;
+            if (outsideBounds(i, x[i])) {
+                active[i] = x[i] < l ? -1 : +1;
                 changed = true;
             } else {
                 x[i] = std::min(std::max(x[i], l), u);  // round-off only
@@ -405,12 +410,9 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
                 // Large models (KLU): release with it every variable whose wrong-sign
                 // multiplier is within a factor 10 of the worst; each change costs a
                 // refactorisation there, and many muscles switch on in the same frame.
-                const double zw = g_[worst] + atl_[worst];
-                const double worstViolation = std::fabs(zw);
+                const double worstViolation = std::fabs(g_[worst] + atl_[worst]);
                 for (int i = 0; i < n_; ++i) {
-                    if (active[i] == 0 || f.lower[i] == f.upper[i]) continue;
-                    const double z = g_[i] + atl_[i];
-                    const double violation = active[i] < 0 ? -z : z;
+                    const double violation = wrongSign(i, active);
                     if (violation > dualTol && violation >= 0.1 * worstViolation) active[i] = 0;
                 }
             }

@@ -115,6 +115,11 @@ private:
     /// bound (sliding_ says which); the caller fixes them there.
     NewtonResult newton(std::vector<double>& x, const ActiveSet& active,
                         std::vector<double>& lambda, const Settings& st, int& iterations);
+    /// How wrong the sign of active variable i's bound multiplier z_i = df/dx_i + (A^T lambda)_i
+    /// is (positive: wrong; 0 for free and fixed variables). g_ and atl_ must be current.
+    double wrongSign(int i, const ActiveSet& active) const;
+    /// x_i outside [l_i, u_i] by more than round-off (1e-12 relative).
+    bool outsideBounds(int i, double xi) const;
     /// The active (non-fixed) variable whose multiplier has the most wrong sign, or -1.
     int worstMultiplier(const ActiveSet& active, double tol) const;
     void gradient(const std::vector<double>& x);   // g_ = scaled grad f

@@ -435,6 +435,10 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     // each change costs one factorisation, far less than the Ipopt solve a failure falls back to.
     ps.maxActiveSetChanges = 8 + n / 8;
 
+    // Fault injection (SolverOptions::injectIterationLimitAtSolve): this solve is Ipopt, cold,
+    // with no iteration allowed. Every call counts, a frame with non-finite data too.
+    const bool inject = solveCount_++ == options_.injectIterationLimitAtSolve;
+
     if (!finite) {
         T.clearWarmIterate();
         I.haveActive = false;
@@ -447,10 +451,6 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
                   std::numeric_limits<double>::quiet_NaN());
         return finish();
     }
-
-    // Fault injection (SolverOptions::injectIterationLimitAtSolve): this solve is Ipopt, cold,
-    // with no iteration allowed.
-    const bool inject = solveCount_++ == options_.injectIterationLimitAtSolve;
 
     // 1. Fast path: the previous frame's active set, Newton, KKT test. No Ipopt call.
     if (!inject && !crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive) {
@@ -487,10 +487,16 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     R.warmStarted = warm;
     R.method = SolveMethod::Ipopt;
 
-    if (inject) I.app->Options()->SetIntegerValue("max_iter", 0);
+    // The injected solve gets max_iter 0; afterwards the value in force before (maxIterations,
+    // or the user's own max_iter from ipoptOptions) comes back.
+    Ipopt::Index maxIter = options_.maxIterations;
+    if (inject) {
+        I.app->Options()->GetIntegerValue("max_iter", maxIter, "");
+        I.app->Options()->SetIntegerValue("max_iter", 0);
+    }
     const Ipopt::ApplicationReturnStatus st =
         crossed ? Ipopt::Infeasible_Problem_Detected : runIpopt(*I.app, I.tnlp);
-    if (inject) I.app->Options()->SetIntegerValue("max_iter", options_.maxIterations);
+    if (inject) I.app->Options()->SetIntegerValue("max_iter", maxIter);
     R.ipoptStatus = crossed ? "Crossed_Bounds" : statusName(st);
     R.iterations = T.lastIteration();
     std::copy(T.solutionX().begin(), T.solutionX().end(), R.x.begin());

@@ -287,6 +287,31 @@ TEST(StaticOptimizer, IpoptOptionsArePassedThroughAndCheckedByName) {
     EXPECT_NE(message(solver).find("linear_solver 'no_such_solver'"), std::string::npos) << message(solver);
 }
 
+// injectIterationLimitAtSolve counts every solve() call, a frame with non-finite data too, and
+// after the injected solve the iteration limit in force before comes back, here the user's own
+// max_iter = 1 from ipoptOptions (a cold solve then still fails: it needs ~8 iterations).
+TEST(StaticOptimizer, InjectionCountsEverySolveAndRestoresTheUsersIterationLimit) {
+    OneMuscle M;
+    JointProblem jp = M.problem(12.0, 0.5);
+    ProblemStructure s = jp.structure();
+    FrameProblem f = makeFrame(s);
+    SolverOptions o;
+    o.injectIterationLimitAtSolve = 1;
+    o.ipoptOptions = {{"max_iter", "1"}};
+    StaticOptimizer opt(s, o);
+    jp.fill(f);
+    f.rhs[0] = std::nan("");
+    EXPECT_STREQ(opt.solve(f).ipoptStatus, "Invalid_Number_In_Frame");  // solve 0
+    jp.fill(f);
+    const FrameResult& r1 = opt.solve(f);  // solve 1: injected
+    EXPECT_EQ(r1.status, FrameStatus::Failed);
+    EXPECT_STREQ(r1.ipoptStatus, "Maximum_Iterations_Exceeded");
+    EXPECT_EQ(r1.iterations, 0);
+    const FrameResult& r2 = opt.solve(f);  // solve 2: cold again, the user's max_iter 1
+    EXPECT_STREQ(r2.ipoptStatus, "Maximum_Iterations_Exceeded");
+    EXPECT_EQ(r2.iterations, 1);
+}
+
 TEST(StaticOptimizer, QuadraticGroupTermClosedForm) {
     // x = [a, rho]: c a + rho = b, cost w a^2 + W (k rho)^2 with a group map R = [k].
     // Stationarity: 2 w a = mu c, 2 W k^2 rho = mu  =>  a = mu c / (2 w), rho = mu / (2 W k^2),
