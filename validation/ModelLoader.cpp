@@ -647,6 +647,22 @@ private:
         m.finish();
     }
 
+    /// The entry's required `joint` field: its node into `jn` (for later messages), its name
+    /// into `name`, its index in the model as the result; an unknown name is an error at that
+    /// line with a did-you-mean and the known names.
+    int needJoint(MapReader& m, YAML::Node& jn, std::string& name) {
+        jn = m.need("joint");
+        name = text(src_, jn, m.field("joint"));
+        const int index = m_.findJoint(name);
+        if (index < 0) {
+            std::vector<std::string> names;
+            for (const Joint& j : m_.joints) names.push_back(j.name);
+            src_.fail(jn, m.field("joint"),
+                      "unknown joint '" + name + "'" + suggestion(name, names) + " (known: " + listNames(names) + ")");
+        }
+        return index;
+    }
+
     /// analysis.reaction_penalty: [{joint: NAME, weight: W}], W >= 0, one entry per joint.
     void readReactionPenalties(const YAML::Node& n) {
         const std::string field = "analysis.reaction_penalty";
@@ -656,16 +672,8 @@ private:
             MapReader m(src_, n[i], path);
             ReactionPenalty p;
             p.line = m.line();
-            const YAML::Node jn = m.need("joint");
-            p.joint = text(src_, jn, m.field("joint"));
-            p.jointIndex = m_.findJoint(p.joint);
-            if (p.jointIndex < 0) {
-                std::vector<std::string> names;
-                for (const Joint& j : m_.joints) names.push_back(j.name);
-                src_.fail(jn, m.field("joint"),
-                          "unknown joint '" + p.joint + "'" + suggestion(p.joint, names) +
-                              " (known: " + listNames(names) + ")");
-            }
+            YAML::Node jn;
+            p.jointIndex = needJoint(m, jn, p.joint);
             for (const ReactionPenalty& other : m_.analysis.reactionPenalties)
                 if (other.jointIndex == p.jointIndex)
                     src_.fail(jn, m.field("joint"),
@@ -1057,16 +1065,8 @@ private:
             MapReader m(src_, n[i], path);
             Driver d;
             d.line = m.line();
-            const YAML::Node jn = m.need("joint");
-            d.joint = text(src_, jn, m.field("joint"));
-            d.jointIndex = m_.findJoint(d.joint);
-            if (d.jointIndex < 0) {
-                std::vector<std::string> names;
-                for (const Joint& j : m_.joints) names.push_back(j.name);
-                src_.fail(jn, m.field("joint"),
-                          "unknown joint '" + d.joint + "'" + suggestion(d.joint, names) +
-                              " (known: " + listNames(names) + ")");
-            }
+            YAML::Node jn;
+            d.jointIndex = needJoint(m, jn, d.joint);
             const Joint& j = m_.joints[static_cast<std::size_t>(d.jointIndex)];
             const int nq = coordinateCount(j.type);
             if (nq == 0)
