@@ -49,8 +49,10 @@ Pose calcPose(const model::ModelDescription& d, const std::string& formulation) 
     return p;
 }
 
-std::string rangeText(const std::optional<model::CoordinateRange>& r) {
-    return r ? fmt::format("range [{:.4g}, {:.4g}] deg", r->lo * kDeg, r->hi * kDeg) : "no range";
+/// deg for a rotational coordinate, m for a translational one.
+std::string rangeText(const std::optional<model::CoordinateRange>& r, bool linear) {
+    const double k = linear ? 1.0 : kDeg;
+    return r ? fmt::format("range [{:.4g}, {:.4g}] {}", r->lo * k, r->hi * k, linear ? "m" : "deg") : "no range";
 }
 
 json toJson(const model::ModelDescription& d, const Pose& p, const std::string& formulation) {
@@ -69,8 +71,14 @@ json toJson(const model::ModelDescription& d, const Pose& p, const std::string& 
                                {"line", jt.line}});
     for (size_t c = 0; c < p.layout.size(); ++c) {
         const auto& r = d.joints[p.layout[c].joint].ranges[p.layout[c].coordinate];
-        json x = {{"name", p.layout[c].label}, {"joint", d.joints[p.layout[c].joint].name}, {"initial_rad", p.q[c]}};
-        x["range_rad"] = r ? json::array({r->lo, r->hi}) : json(nullptr);
+        const bool linear =
+            d.joints[p.layout[c].joint].motion[p.layout[c].coordinate] == model::MotionType::Translational;
+        const char* unit = linear ? "m" : "rad";  // a translational coordinate's values are lengths
+        json x = {{"name", p.layout[c].label},
+                  {"joint", d.joints[p.layout[c].joint].name},
+                  {"motion", linear ? "translational" : "rotational"},
+                  {std::string("initial_") + unit, p.q[c]}};
+        x[std::string("range_") + unit] = r ? json::array({r->lo, r->hi}) : json(nullptr);
         j["coordinates"].push_back(x);
     }
     for (size_t m = 0; m < d.muscles.size(); ++m) {
@@ -112,9 +120,12 @@ void printText(const model::ModelDescription& d, const Pose& p, const std::strin
         fmt::print("  {:<22} {:<10} {} -> {}\n", j.name, j.typeName(), bodyName(d, j.parentIndex),
                    bodyName(d, j.childIndex));
     fmt::print("\ncoordinates ({}):\n", p.layout.size());
-    for (size_t c = 0; c < p.layout.size(); ++c)
-        fmt::print("  {:<22} initial {:.4g} deg, {}\n", p.layout[c].label, p.q[c] * kDeg,
-                   rangeText(d.joints[p.layout[c].joint].ranges[p.layout[c].coordinate]));
+    for (size_t c = 0; c < p.layout.size(); ++c) {
+        const model::Joint& j = d.joints[p.layout[c].joint];
+        const bool linear = j.motion[p.layout[c].coordinate] == model::MotionType::Translational;
+        fmt::print("  {:<22} initial {:.4g} {}, {}\n", p.layout[c].label, p.q[c] * (linear ? 1.0 : kDeg),
+                   linear ? "m" : "deg", rangeText(j.ranges[p.layout[c].coordinate], linear));
+    }
     fmt::print("\nmuscles ({}):\n", d.muscles.size());
     for (size_t m = 0; m < d.muscles.size(); ++m) {
         const auto& mp = d.muscles[m].parameters;

@@ -179,7 +179,10 @@ void simulationRow(const model::ModelDescription& desc, const formulations::Samp
 }
 
 std::string defaultFormulation(const model::ModelDescription& desc) {
-    return desc.analysis.formulation == model::Formulation::Simbody ? "simbody" : "natural";
+    if (desc.analysis.formulation == model::Formulation::Simbody || !desc.couplers.empty()) return "simbody";
+    for (const model::Joint& j : desc.joints)  // only the Simbody formulation has these
+        if (j.type == model::JointType::Planar || j.type == model::JointType::Custom) return "simbody";
+    return "natural";
 }
 
 }  // namespace fsim::cli

@@ -49,7 +49,8 @@ double statusCode(formulations::FrameStatus status);
 std::vector<io::ResultColumn> simulationColumns(const model::ModelDescription& desc);
 void simulationRow(const model::ModelDescription& desc, const formulations::Sample& s, std::vector<double>& row);
 
-/// "natural" unless the model's analysis names one formulation.
+/// "natural" unless the model's analysis names "simbody" or the model has what only the Simbody
+/// formulation expresses (planar or custom joints, coordinate couplers).
 std::string defaultFormulation(const model::ModelDescription& desc);
 
 }  // namespace fsim::cli

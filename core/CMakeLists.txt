@@ -2,7 +2,8 @@
 # vectors and matrices). Plain C++17: no project header, no third-party library.
 add_library(fsim_core STATIC
   TimeFunction.cpp
-  JointType.cpp)
+  JointType.cpp
+  CoordinateFunction.cpp)
 target_include_directories(fsim_core PUBLIC ${FSIM_LAYER_INCLUDES})
 fsim_warnings(fsim_core)
 add_library(fsim::core ALIAS fsim_core)

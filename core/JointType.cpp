@@ -1,5 +1,7 @@
 #include "core/JointType.h"
 
+#include <stdexcept>
+
 namespace fsim::core {
 
 const char* toString(JointType type) {
@@ -12,6 +14,10 @@ const char* toString(JointType type) {
             return "universal";
         case JointType::Spherical:
             return "spherical";
+        case JointType::Planar:
+            return "planar";
+        case JointType::Custom:
+            return "custom";
     }
     return "?";
 }
@@ -25,7 +31,10 @@ int coordinateCount(JointType type) {
         case JointType::Universal:
             return 2;
         case JointType::Spherical:
+        case JointType::Planar:
             return 3;
+        case JointType::Custom:
+            throw std::invalid_argument("a custom joint's coordinates are its own list, not its type's");
     }
     return 0;
 }

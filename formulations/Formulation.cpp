@@ -17,12 +17,15 @@ const char* toString(RunStatus s) {
 std::vector<CoordinateRef> coordinateLayout(const model::ModelDescription& desc) {
     std::vector<CoordinateRef> layout;
     for (int j = 0; j < static_cast<int>(desc.joints.size()); ++j) {
-        const int n = model::coordinateCount(desc.joints[j].type);
+        const int n = desc.joints[j].coordinateCount();
         for (int c = 0; c < n; ++c) {
             CoordinateRef r;
             r.joint = j;
             r.coordinate = c;
-            r.label = (n == 1) ? desc.joints[j].name : desc.joints[j].name + "_" + std::to_string(c);
+            const model::Joint& J = desc.joints[j];
+            r.label = static_cast<int>(J.coordinateNames.size()) == n ? J.coordinateNames[c]
+                      : n == 1                                        ? J.name
+                                                                      : J.name + "_" + std::to_string(c);
             layout.push_back(r);
         }
     }

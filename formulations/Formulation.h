@@ -12,8 +12,10 @@
 /// - Units SI and radians. Vectors in ground axes unless said otherwise.
 /// - Joint coordinates q: the description's joint coordinates, joints in description order and
 ///   each joint's coordinates in its own order (coordinateLayout()); angle conventions as in
-///   ModelDescription.h (revolute Rz(q0), universal Rx(q0) Ry(q1), spherical Rx Ry Rz body-fixed).
-///   u = dq/dt [rad/s].
+///   ModelDescription.h (revolute Rz(q0), universal Rx(q0) Ry(q1), spherical Rx Ry Rz body-fixed,
+///   planar Rz(q0) then (q1, q2) [m], custom its own transform). u = dq/dt [rad/s or m/s].
+///   A translational coordinate's moment arm is -dL/dq [dimensionless] and its driver effort a
+///   force [N].
 /// - Moment arm of muscle m about coordinate k: r = -dL/dq_k [m] (positive when shortening the
 ///   muscle increases q_k), on tree models; with all other coordinates held.
 /// - Driver effort: the generalised force the driver applies along its coordinate, conjugate to
@@ -21,7 +23,10 @@
 ///   the driver applies to the child (and the opposite to the parent).
 /// - Joint reaction: the force and moment that the parent exerts on the child through the joint
 ///   constraint (not the driver effort, not muscle forces), reduced to the child's joint-frame
-///   origin, ground axes [N, N m]. Closure joints report theirs the same way.
+///   origin, ground axes [N, N m]. Closure joints report theirs the same way. A planar joint's
+///   lacks the moment about its z and the force along its x and y (its mobilities); a custom
+///   joint's is the whole force its mobilizer transmits (its mobilities mix rotation and
+///   translation, so no part of that force is singled out as the driver's).
 /// - Target load TL = F_CE / F^_CE = a * RC (F^_CE is the unfatigued maximum).
 ///
 /// A method that the formulation does not offer for the given model or options throws
@@ -66,7 +71,9 @@ const char* toString(RunStatus s);
 struct CoordinateRef {
     int joint = -1;      ///< index into ModelDescription::joints
     int coordinate = 0;  ///< 0 .. coordinateCount(type) - 1
-    std::string label;   ///< "elbow" for a one-coordinate joint, else "shoulder_1", ...
+    /// The coordinate's own name (planar and custom joints that name theirs); else "elbow" for a
+    /// one-coordinate joint, "shoulder_1", ... for the others.
+    std::string label;
 };
 /// The coordinate order used for q and u everywhere.
 std::vector<CoordinateRef> coordinateLayout(const model::ModelDescription& desc);

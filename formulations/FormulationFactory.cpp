@@ -16,7 +16,17 @@ std::unique_ptr<Formulation> makeFormulation(const model::ModelDescription& desc
     // The muscle geometry is checked on the natural formulation, whose kinematics never refuse a
     // configuration: a Simbody system's plugin would refuse the same muscle at its first realize,
     // without the model file's name and line.
-    std::unique_ptr<Formulation> natural = makeNaturalFormulation(desc);
+    // A model only the Simbody formulation expresses (natural::checkNaturalSupport throws
+    // NotSupported) is checked on the Simbody formulation itself.
+    std::unique_ptr<Formulation> natural;
+    try {
+        natural = makeNaturalFormulation(desc);
+    } catch (const NotSupported&) {
+        if (name == "natural") throw;
+        std::unique_ptr<Formulation> simbody = makeSimbodyFormulation(desc);
+        checkTendonSlackLengths(*simbody);
+        return simbody;
+    }
     checkTendonSlackLengths(*natural);
     if (name == "natural") return natural;
     return makeSimbodyFormulation(desc);

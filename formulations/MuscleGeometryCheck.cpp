@@ -50,8 +50,13 @@ void checkTendonSlackLengths(Formulation& formulation, int samples) {
 
 void checkMuscleGeometry(const model::ModelDescription& desc) {
     if (desc.muscles.empty()) return;
-    std::unique_ptr<Formulation> natural = makeNaturalFormulation(desc);
-    checkTendonSlackLengths(*natural);
+    std::unique_ptr<Formulation> f;
+    try {
+        f = makeNaturalFormulation(desc);
+    } catch (const NotSupported&) {  // a model only the Simbody formulation expresses
+        f = makeSimbodyFormulation(desc);
+    }
+    checkTendonSlackLengths(*f);
 }
 
 }  // namespace fsim::formulations

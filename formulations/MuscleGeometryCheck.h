@@ -16,7 +16,8 @@ namespace fsim::formulations {
 void checkTendonSlackLengths(Formulation& formulation, int samples = 201);
 
 /// The same check for a model description on its own (as read from a model file): builds the
-/// natural formulation, whose kinematics never refuse a configuration, and checks on it.
+/// natural formulation, whose kinematics never refuse a configuration, and checks on it; a model
+/// the natural formulation cannot express (NotSupported) is checked on the Simbody formulation.
 void checkMuscleGeometry(const model::ModelDescription& desc);
 
 }  // namespace fsim::formulations

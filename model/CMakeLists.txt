@@ -13,6 +13,7 @@ add_library(fsim_model STATIC
   reader/ReadAnalysis.cpp
   reader/ReadBodies.cpp
   reader/ReadJoints.cpp
+  reader/ReadCustomJoints.cpp
   reader/JointGraphBuilder.cpp
   reader/ReadTimeFunction.cpp
   reader/ReadMuscles.cpp

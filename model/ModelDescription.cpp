@@ -22,6 +22,8 @@ const char* toString(Formulation f) {
     return "?";
 }
 
+const char* toString(MotionType m) { return m == MotionType::Rotational ? "rotational" : "translational"; }
+
 const char* toString(Cost c) {
     switch (c) {
         case Cost::Sigma3:
@@ -85,7 +87,7 @@ int ModelDescription::findMuscle(const std::string& n) const {
 
 int ModelDescription::coordinateCount() const {
     int n = 0;
-    for (const Joint& j : joints) n += model::coordinateCount(j.type);
+    for (const Joint& j : joints) n += j.coordinateCount();
     return n;
 }
 

@@ -27,8 +27,21 @@
 /// (the universal convention is the natural-coordinate layer's and Simbody's UniversalJoint's)
 /// - weld:      identity (no coordinates): the child is rigidly attached to its parent; the
 ///              model file writes it `weld` (to any body) or `fixed` (to ground, parent omitted)
-/// and the two frame origins coincide for every joint type (no translational joints).
+/// - planar:    Rz(q0), then the child frame's origin at (q1, q2, 0) [m] in the parent joint frame
+/// - custom:    OpenSim's CustomJoint (CustomTransform): rotations R = R(a1, f1) R(a2, f2)
+///              R(a3, f3), a body-fixed sequence (each axis turns with the rotations before it),
+///              then the child frame's origin at f4 a4 + f5 a5 + f6 a6 in the parent joint frame;
+///              each f_k a function (core/CoordinateFunction.h) of one of the joint's coordinates
+///              (or a constant); the axes a_k are unit vectors in the parent joint frame
+/// and the two frame origins coincide for the other joint types.
+///
+/// ### Coordinates
+/// Each coordinate is rotational (rad) or translational (m): a planar joint's q1, q2 and a custom
+/// joint's coordinates declared `translational` are lengths. `Joint::initialAngles` etc. hold the
+/// coordinate values in those units. A coordinate coupler (CoordinateCoupler) makes one coordinate
+/// a function of another: q_dependent = f(q_independent), enforced as a constraint.
 
+#include "core/CoordinateFunction.h"
 #include "core/JointType.h"
 #include "core/TimeFunction.h"
 #include "core/Types.h"
@@ -51,6 +64,8 @@ using core::TimeFunction;
 using core::coordinateCount;
 using core::JointType;
 using core::toString;
+/// A function of one coordinate (transform axes, couplers), SI in and out.
+using core::CoordinateFunction;
 
 /// Index used for the ground wherever a body index is stored.
 constexpr int kGround = -1;
@@ -93,6 +108,25 @@ struct CoordinateRange {
     int line = 0;     ///< 1-based line of the range in the model file
 };
 
+enum class MotionType { Rotational, Translational };
+/// "rotational" or "translational".
+const char* toString(MotionType m);
+
+/// One axis of a custom joint's transform: the angle (rotation) or displacement (translation)
+/// along `axis` is function(q_coordinate), or function(0) for a constant axis.
+struct TransformAxis {
+    Vec3 axis{0, 0, 1};           ///< unit, in the parent joint frame
+    int coordinate = -1;          ///< index into the joint's coordinates; -1: constant
+    CoordinateFunction function;  ///< [rad] or [m] of the coordinate's value (SI)
+    int line = 0;
+};
+
+/// A custom joint's motion of the child joint frame C in the parent joint frame P.
+struct CustomTransform {
+    std::vector<TransformAxis> rotations;     ///< 0..3, applied in order (body-fixed)
+    std::vector<TransformAxis> translations;  ///< 0..3, along axes of P
+};
+
 struct Joint {
     std::string name;
     JointType type = JointType::Revolute;
@@ -102,12 +136,23 @@ struct Joint {
     int parentIndex = kGround;  ///< index into ModelDescription::bodies, or kGround
     int childIndex = kGround;
     JointFrame inParent, inChild;
-    std::vector<double> initialAngles;  ///< [rad], coordinateCount(type) entries
-    std::vector<double> initialRates;   ///< [rad/s], coordinateCount(type) entries
-    /// Per coordinate (coordinateCount(type) entries): its range, or nullopt for none (default).
+    /// Initial coordinate values [rad or m], coordinateCount() entries.
+    std::vector<double> initialAngles;
+    std::vector<double> initialRates;  ///< [rad/s or m/s], coordinateCount() entries
+    /// Per coordinate (coordinateCount() entries): its range [rad or m], or nullopt for none.
     std::vector<std::optional<CoordinateRange>> ranges;
+    /// Per coordinate: rotational or translational (planar: rotational, translational x2).
+    std::vector<MotionType> motion;
+    /// Per coordinate: its name (the file's `coordinates` of a planar or custom joint; empty for
+    /// the other types, whose coordinates are numbered).
+    std::vector<std::string> coordinateNames;
+    CustomTransform transform;  ///< custom joints only
     int line = 0;
 
+    /// Number of coordinates: core::coordinateCount(type), or a custom joint's own count.
+    int coordinateCount() const {
+        return type == JointType::Custom ? static_cast<int>(motion.size()) : core::coordinateCount(type);
+    }
     /// The type as the file writes it: "fixed" for a fixed joint, else toString(type).
     std::string typeName() const { return fixed ? "fixed" : toString(type); }
 };
@@ -125,6 +170,16 @@ struct Driver {
     bool boundedEffort = false;
     double eps = 1e-3;             ///< [N m] (torque of the driven coordinate), >= 0
     bool spannedByMuscle = false;  ///< computed by the loader from the muscle paths
+    int line = 0;
+};
+
+/// q_dependent = function(q_independent) [SI], enforced as a constraint by the formulations that
+/// offer it (the Simbody one). Both coordinates are tree-joint coordinates.
+struct CoordinateCoupler {
+    std::string name;
+    int dependentJoint = -1, dependentCoordinate = 0;  ///< index into joints, coordinate of it
+    int independentJoint = -1, independentCoordinate = 0;
+    CoordinateFunction function;
     int line = 0;
 };
 
@@ -233,6 +288,7 @@ struct ModelDescription {
     Vec3 gravity{0.0, -9.80665, 0.0};  ///< [m/s^2], ground axes
     std::vector<Body> bodies;
     std::vector<Joint> joints;
+    std::vector<CoordinateCoupler> couplers;
     std::vector<Driver> drivers;
     std::vector<PointLoad> loads;
     std::vector<Muscle> muscles;

@@ -105,6 +105,8 @@ int Model::addJoint(const std::string& name, JointType type, const std::string& 
     j.child = bodyIndex(child);
     if (j.child == kGround) throw std::invalid_argument("joint '" + name + "': the child cannot be ground");
     if (j.child == j.parent) throw std::invalid_argument("joint '" + name + "': parent and child are the same body");
+    if (type == JointType::Planar || type == JointType::Custom)
+        throw std::invalid_argument("joint '" + name + "': natural coordinates have no " + toString(type) + " joints");
     j.inParent = inParent;
     j.inChild = inChild;
     j.initialAngle = initialAngle;
@@ -153,6 +155,9 @@ int Model::addJoint(const std::string& name, JointType type, const std::string& 
             dotRow(1, 2, "yC.zP");
             dotRow(2, 0, "zC.xP");
             break;
+        case JointType::Planar:
+        case JointType::Custom:
+            break;  // refused above
     }
     j.numRows = numConstraints() - j.firstRow;
     joints_.push_back(j);

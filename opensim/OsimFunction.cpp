@@ -32,6 +32,7 @@ public:
         auto p = dynamic_cast<const Constant*>(&o);
         return p && p->m_v == m_v;
     }
+    FunctionParameters parameters() const override { return {{m_v}, {}, {}, 1.0, nullptr}; }
 
 private:
     double m_v;
@@ -65,6 +66,7 @@ public:
         auto p = dynamic_cast<const Polynomial*>(&o);
         return p && p->m_c == m_c && p->m_type == m_type;
     }
+    FunctionParameters parameters() const override { return {m_c, {}, {}, 1.0, nullptr}; }
 
 private:
     std::vector<double> m_c;
@@ -111,6 +113,7 @@ public:
         auto p = dynamic_cast<const CubicSpline*>(&o);
         return p && p->m_natural == m_natural && p->m_x == m_x && p->m_y == m_y;
     }
+    FunctionParameters parameters() const override { return {{}, m_x, m_y, 1.0, nullptr}; }
 
 private:
     size_t interval(double x) const {
@@ -193,6 +196,7 @@ public:
         auto p = dynamic_cast<const Multiplier*>(&o);
         return p && p->m_scale == m_scale && m_f->equals(*p->m_f);
     }
+    FunctionParameters parameters() const override { return {{}, {}, {}, m_scale, m_f}; }
 
 private:
     FunctionPtr m_f;

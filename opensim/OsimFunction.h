@@ -23,6 +23,18 @@
 
 namespace fsim::opensim {
 
+class OsimFunction;
+using FunctionPtr = std::shared_ptr<const OsimFunction>;
+
+/// A function's parameters as written: Constant {value} and LinearFunction {slope, intercept} and
+/// PolynomialFunction (highest power first) in `coefficients`; splines in `x`, `y`;
+/// MultiplierFunction in `scale` and `inner`.
+struct FunctionParameters {
+    std::vector<double> coefficients, x, y;
+    double scale = 1.0;
+    FunctionPtr inner;
+};
+
 class OsimFunction {
 public:
     virtual ~OsimFunction() = default;
@@ -35,9 +47,8 @@ public:
     virtual std::string describe() const = 0;
     /// Equality of type and every parameter (used to compare the two file layouts).
     virtual bool equals(const OsimFunction& other) const = 0;
+    virtual FunctionParameters parameters() const = 0;
 };
-
-using FunctionPtr = std::shared_ptr<const OsimFunction>;
 
 FunctionPtr makeConstant(double value);
 FunctionPtr makeLinear(double slope, double intercept);

@@ -23,7 +23,8 @@ namespace fsim::opensim {
 namespace {
 
 /// Keys only an overlay has: the loader never sees them.
-const std::set<std::string> kOverlayKeys = {"osim", "drop_wraps", "fatigue", "initial_state", "muscles"};
+const std::set<std::string> kOverlayKeys = {"osim",    "drop_wraps",    "drop_muscles",
+                                            "fatigue", "initial_state", "muscles"};
 
 int lineOf(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
 
@@ -146,9 +147,11 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
         if (root[k]) r.fail(root[k], k, "an overlay takes its bodies and joints from the .osim model");
     const YAML::Node osimNode = root["osim"];
     if (!osimNode.IsScalar()) r.fail(osimNode, "osim", "expected a file name");
-    bool dropWraps = false;
-    if (root["drop_wraps"] && !YAML::convert<bool>::decode(root["drop_wraps"], dropWraps))
+    MappingOptions options;
+    if (root["drop_wraps"] && !YAML::convert<bool>::decode(root["drop_wraps"], options.dropWraps))
         r.fail(root["drop_wraps"], "drop_wraps", "expected true or false");
+    if (root["drop_muscles"] && !YAML::convert<bool>::decode(root["drop_muscles"], options.dropMuscles))
+        r.fail(root["drop_muscles"], "drop_muscles", "expected true or false");
 
     OverlayModel out;
     const std::filesystem::path osimPath(osimNode.Scalar());
@@ -157,7 +160,7 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
                        : (std::filesystem::path(path).parent_path() / osimPath).lexically_normal().string();
     DescriptionMapping mapped;
     try {
-        mapped = toModelDescription(readOsimFile(out.osimFile), dropWraps);
+        mapped = toModelDescription(readOsimFile(out.osimFile), options);
     } catch (const std::runtime_error& e) {  // OsimError, OsimMappingError
         r.fail(osimNode, "osim", e.what());
     }

@@ -7,6 +7,7 @@
 ///
 ///     osim: ../models/arm26/arm26.osim   # required, relative to this file
 ///     drop_wraps: true                   # default false: a PathWrap is refused (OsimToDescription.h)
+///     drop_muscles: true                 # default false: map the skeleton only (no muscles)
 ///     fatigue: {preset: elbow}           # every muscle; default the paper's rates
 ///     initial_state: {MA: 0, MR: 1, MF: 0}
 ///     muscles:                           # per muscle, over the two above

@@ -41,14 +41,128 @@ std::string where(const OsimModel& m, int line, const std::string& tag, const st
 bool isConstant(const TransformAxis& a) { return a.coordinates.empty() || a.function->getTypeName() == "Constant"; }
 
 /// The joint as the description sees it: type, frame rotations and axes in P and C, and the constant
-/// translation of C's origin in P.
+/// translation of C's origin in P; for planar and custom joints the text of their coordinates and
+/// transform (`body`).
 struct MappedJoint {
     std::string type;
     Vector3d axisP = Vector3d::UnitZ(), referenceP = Vector3d::UnitX();  ///< in P
     Vector3d translationP = Vector3d::Zero();
+    std::string body;  ///< the joint's `coordinates`, `rotations`, `translations` lines
 };
 
-MappedJoint mapJoint(const OsimModel& m, const Joint& j) {
+std::string numList(const std::vector<double>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+    return s + "]";
+}
+
+/// An OpenSim function as the model file's `function` mapping (model/README.md).
+std::string functionText(const OsimFunction& f) {
+    const std::string t = f.getTypeName();
+    const FunctionParameters p = f.parameters();
+    if (t == "Constant") return "{type: constant, value: " + num(p.coefficients[0]) + "}";
+    if (t == "LinearFunction")
+        return "{type: linear, slope: " + num(p.coefficients[0]) + ", intercept: " + num(p.coefficients[1]) + "}";
+    if (t == "PolynomialFunction") return "{type: polynomial, coefficients: " + numList(p.coefficients) + "}";
+    if (t == "SimmSpline" || t == "NaturalCubicSpline")
+        return std::string("{type: ") + (t == "SimmSpline" ? "simm_spline" : "natural_cubic_spline") +
+               ", x: " + numList(p.x) + ", y: " + numList(p.y) + "}";
+    if (t == "MultiplierFunction")
+        return "{type: multiplier, scale: " + num(p.scale) + ", function: " + functionText(*p.inner) + "}";
+    throw std::logic_error("functionText: unknown function type " + t);
+}
+
+bool isIdentity(const OsimFunction& f) {
+    return f.getTypeName() == "LinearFunction" && f.calcValue(0) == 0 && f.calcValue(1) == 1;
+}
+
+/// Does a coordinate turn a rotation axis of its joint (then it is rotational in the description)?
+bool turnsARotation(const Joint& j, const std::string& c) {
+    for (int a = 0; a < 3 && a < static_cast<int>(j.spatialTransform.size()); ++a)
+        for (const std::string& x : j.spatialTransform[a].coordinates)
+            if (x == c) return true;
+    return false;
+}
+
+/// A coordinate's range as the description can hold it (lo < hi); a range that is one value (a
+/// coordinate meant to stay put) is left out, with a note, and so is a locked coordinate's lock.
+bool usableRange(const Coordinate& c, std::vector<std::string>& leftOut) {
+    if (c.locked) leftOut.push_back(c.name + ": locked in the .osim; the description's coordinate is free");
+    if (c.range[0] < c.range[1]) return true;
+    std::ostringstream s;
+    s << c.name << ": range [" << c.range[0] << ", " << c.range[1] << "] is empty or one value; not mapped";
+    leftOut.push_back(s.str());
+    return false;
+}
+
+/// `coordinates:` of a planar or custom joint: names, motion, initial values, speeds and ranges.
+std::string coordinatesText(const OsimModel& m, const Joint& j, std::vector<std::string>& leftOut) {
+    std::string y = "    coordinates:\n";
+    for (const std::string& cn : j.coordinates) {
+        const Coordinate& c = *m.findCoordinate(cn);
+        const bool rot =
+            c.motionType == MotionType::Rotational || (c.motionType == MotionType::Coupled && turnsARotation(j, cn));
+        const double k = rot ? kDeg : 1.0;
+        const std::string u = rot ? "_deg" : "_m";
+        y += "      - {name: " + cn + ", motion: " + (rot ? "rotational" : "translational") + ", initial" + u + ": " +
+             num(c.defaultValue * k);
+        if (c.defaultSpeed != 0)
+            y += std::string(", speed") + (rot ? "_deg_s" : "_m_s") + ": " + num(c.defaultSpeed * k);
+        if (usableRange(c, leftOut))
+            y += ", range" + u + ": [" + num(c.range[0] * k) + ", " + num(c.range[1] * k) + "]";
+        y += "}\n";
+    }
+    return y;
+}
+
+/// `rotations:` and `translations:` of a custom joint; axes that do nothing (zero direction, or a
+/// constant zero) are left out.
+std::string transformText(const OsimModel& m, const Joint& j) {
+    const std::string at = where(m, j.line, toString(j.type), j.name);
+    std::string rot, tra;
+    for (int a = 0; a < 6; ++a) {
+        const TransformAxis& ax = j.spatialTransform[a];
+        const Vector3d u = toEigen(ax.axis);
+        if (u.norm() == 0) continue;
+        if (ax.coordinates.size() > 1)
+            throw OsimMappingError(at + ax.name + " is a function of " + std::to_string(ax.coordinates.size()) +
+                                   " coordinates; the description's axes follow one coordinate each");
+        std::string line = "      - {axis: " + vec(u);
+        if (isConstant(ax)) {
+            const double v = ax.function->calcValue(0);
+            if (v == 0) continue;
+            line += ", function: {type: constant, value: " + num(v) + "}";
+        } else {
+            line += ", coordinate: " + ax.coordinates[0];
+            if (!isIdentity(*ax.function)) line += ", function: " + functionText(*ax.function);
+        }
+        (a < 3 ? rot : tra) += line + "}\n";
+    }
+    std::string y;
+    if (!rot.empty()) y += "    rotations:\n" + rot;
+    if (!tra.empty()) y += "    translations:\n" + tra;
+    return y;
+}
+
+/// A CustomJoint that is a revolute joint of the description: one rotation about a constant axis
+/// by its coordinate itself, the other rotations constant zero, the translations constant.
+bool isRevoluteCustom(const Joint& j, int& rotating) {
+    rotating = -1;
+    for (int a = 0; a < 3; ++a) {
+        const TransformAxis& ax = j.spatialTransform[a];
+        if (isConstant(ax)) {
+            if (ax.function->calcValue(0) != 0) return false;
+            continue;
+        }
+        if (rotating >= 0 || !isIdentity(*ax.function)) return false;
+        rotating = a;
+    }
+    for (int a = 3; a < 6; ++a)
+        if (!isConstant(j.spatialTransform[a])) return false;
+    return true;
+}
+
+MappedJoint mapJoint(const OsimModel& m, const Joint& j, std::vector<std::string>& leftOut) {
     const std::string at = where(m, j.line, toString(j.type), j.name);
     MappedJoint r;
     switch (j.type) {
@@ -62,40 +176,26 @@ MappedJoint mapJoint(const OsimModel& m, const Joint& j) {
             r.type = "universal";
             return r;
         case JointType::Planar:
-            throw OsimMappingError(at + "a planar joint (translations) has no counterpart in the model description");
+            r.type = "planar";
+            r.body = coordinatesText(m, j, leftOut);
+            return r;
         case JointType::Custom:
             break;
     }
     int rotating = -1;
-    for (int a = 0; a < 3; ++a) {
-        const TransformAxis& ax = j.spatialTransform[a];
-        if (isConstant(ax)) {
-            if (ax.function->calcValue(0) != 0)
-                throw OsimMappingError(at + ax.name +
-                                       " is a constant non-zero rotation; the description's revolute joint has none");
-            continue;
-        }
-        if (rotating >= 0)
-            throw OsimMappingError(at + "rotates about more than one axis (" + j.spatialTransform[rotating].name +
-                                   ", " + ax.name + "); the description maps only single-axis CustomJoints");
-        const FunctionPtr& f = ax.function;
-        if (f->getTypeName() != "LinearFunction" || f->calcValue(0) != 0 || f->calcValue(1) != 1)
-            throw OsimMappingError(at + ax.name + " is " + f->describe() + " of " + ax.coordinates[0] +
-                                   "; a revolute joint's angle must be the coordinate itself");
-        rotating = a;
+    if (!isRevoluteCustom(j, rotating)) {
+        r.type = "custom";
+        r.body = coordinatesText(m, j, leftOut) + transformText(m, j);
+        return r;
     }
     for (int a = 3; a < 6; ++a) {
         const TransformAxis& ax = j.spatialTransform[a];
-        if (!isConstant(ax))
-            throw OsimMappingError(at + ax.name + " is " + ax.function->describe() + " of " + ax.coordinates[0] +
-                                   " (a moving joint centre); the description's joints do not translate");
         const Vector3d u = toEigen(ax.axis);
         if (u.norm() > 0) r.translationP += ax.function->calcValue(0) * u.normalized();
     }
     if (rotating < 0) {
         r.type = j.parentBody == m.bodies[0].name ? "fixed" : "weld";
-        if (r.translationP.norm() != 0 && r.type == "fixed")
-            throw OsimMappingError(at + "a rigid joint to ground with a translation is not mapped");
+        if (r.translationP.norm() != 0) r.type = "weld";  // a weld to ground, its parent frame moved
         return r;
     }
     r.type = "revolute";
@@ -139,31 +239,89 @@ std::string curveSet(const Muscle& mu, std::vector<std::string>& leftOut) {
     return best;
 }
 
+/// The joint that owns a coordinate and the coordinate as the description names it: its name for
+/// the joints mapped planar or custom, else its index.
+std::pair<std::string, std::string> coordinateOfJoint(const OsimModel& m, const std::string& c) {
+    for (const Joint& j : m.joints)
+        for (size_t k = 0; k < j.coordinates.size(); ++k)
+            if (j.coordinates[k] == c) {
+                int rotating = -1;
+                const bool named =
+                    j.type == JointType::Planar || (j.type == JointType::Custom && !isRevoluteCustom(j, rotating));
+                return {j.name, named ? c : std::to_string(k)};
+            }
+    return {"", ""};
+}
+
+/// `couplers:` for the enforced CoordinateCouplerConstraints of one independent coordinate.
+std::string couplersText(const OsimModel& m, std::vector<std::string>& leftOut) {
+    std::string y;
+    for (const CoordinateCouplerConstraint& k : m.couplers) {
+        const std::string at = where(m, k.line, "CoordinateCouplerConstraint", k.name);
+        if (!k.enforced) {
+            leftOut.push_back(k.name + ": coupler not enforced in the .osim, not mapped");
+            continue;
+        }
+        if (k.independentCoordinates.size() != 1)
+            throw OsimMappingError(at + "couples " + std::to_string(k.independentCoordinates.size()) +
+                                   " independent coordinates; the description's couplers follow one");
+        const auto dep = coordinateOfJoint(m, k.dependentCoordinate),
+                   ind = coordinateOfJoint(m, k.independentCoordinates[0]);
+        if (dep.first.empty() || ind.first.empty()) throw OsimMappingError(at + "names a coordinate no joint has");
+        if (y.empty()) y = "couplers:\n";
+        y += "  - name: " + k.name + "\n    dependent: {joint: " + dep.first + ", coordinate: " + dep.second +
+             "}\n    independent: {joint: " + ind.first + ", coordinate: " + ind.second +
+             "}\n    function: " + functionText(*k.function) + "\n";
+    }
+    return y;
+}
+
 }  // namespace
 
 DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
+    MappingOptions o;
+    o.dropWraps = dropWraps;
+    return toModelDescription(m, o);
+}
+
+DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& options) {
+    const bool dropWraps = options.dropWraps;
     DescriptionMapping out;
     std::ostringstream y;
     y << "name: " << (m.name.empty() ? "osim" : m.name) << "\n";
     y << "gravity: " << vec(toEigen(m.gravity)) << "\n";
-    if (!m.couplers.empty()) {
-        const auto& k = m.couplers[0];
-        throw OsimMappingError(where(m, k.line, "CoordinateCouplerConstraint", k.name) +
-                               "coupled coordinates have no counterpart in the model description");
-    }
     y << "bodies:\n";
     for (size_t b = 1; b < m.bodies.size(); ++b) {
         const Body& body = m.bodies[b];
         if (!(body.mass > 0))
             throw OsimMappingError(where(m, body.line, "Body", body.name) + "a body without mass cannot be mapped");
-        const auto& I = body.inertia;
+        std::array<double, 6> I = body.inertia;
+        // A flat plate's principal moments meet I1 + I2 = I3 exactly, which the description's
+        // loader refuses (a body has thickness): the two smaller ones gain half the excess plus
+        // 1e-6 of the largest between them (diagonal tensors; others go to the loader as written).
+        if (I[3] == 0 && I[4] == 0 && I[5] == 0) {
+            int k = 0;
+            for (int i = 1; i < 3; ++i)
+                if (I[i] > I[k]) k = i;
+            const int a = (k + 1) % 3, b = (k + 2) % 3;
+            const double excess = I[k] - I[a] - I[b];
+            if (I[k] > 0 && excess > -1e-9 * I[k]) {
+                const double add = (excess + 1e-6 * I[k]) / 2;
+                I[a] += add;
+                I[b] += add;
+                std::ostringstream note;
+                note << body.name << ": inertia meets I1 + I2 = I3 (a flat plate); the two smaller moments gain " << add
+                     << " kg m^2 each";
+                out.leftOut.push_back(note.str());
+            }
+        }
         y << "  - name: " << body.name << "\n    mass: " << num(body.mass)
           << "\n    center_of_mass: " << vec(toEigen(body.massCenter)) << "\n    inertia: [" << num(I[0]) << ", "
           << num(I[1]) << ", " << num(I[2]) << ", " << num(I[3]) << ", " << num(I[4]) << ", " << num(I[5]) << "]\n";
     }
     y << "joints:\n";
     for (const Joint& j : m.joints) {
-        const MappedJoint mj = mapJoint(m, j);
+        const MappedJoint mj = mapJoint(m, j, out.leftOut);
         const Matrix3d Rp = rotationXYZ(j.parentOffset.orientation), Rc = rotationXYZ(j.childOffset.orientation);
         y << "  - name: " << j.name << "\n    type: " << mj.type << "\n";
         if (mj.type != "fixed") y << "    parent: " << j.parentBody << "\n";
@@ -172,6 +330,10 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
           << ", axis: " << vec(Rp * mj.axisP) << ", reference: " << vec(Rp * mj.referenceP) << "}\n";
         y << "    child_frame: {location: " << vec(toEigen(j.childOffset.translation))
           << ", axis: " << vec(Rc * mj.axisP) << ", reference: " << vec(Rc * mj.referenceP) << "}\n";
+        if (!mj.body.empty()) {
+            y << mj.body;
+            continue;
+        }
         std::string angles, ranges;
         for (const std::string& cn : j.coordinates) {
             const Coordinate& c = *m.findCoordinate(cn);
@@ -179,15 +341,28 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
                 throw OsimMappingError(where(m, c.line, "Coordinate", c.name) + "a " + toString(c.motionType) +
                                        " coordinate has no counterpart in the model description");
             angles += (angles.empty() ? "" : ", ") + num(c.defaultValue * kDeg);
-            ranges += (ranges.empty() ? "[" : ", [") + num(c.range[0] * kDeg) + ", " + num(c.range[1] * kDeg) + "]";
+            const bool hasRange = usableRange(c, out.leftOut);
+            if (j.coordinates.size() == 1 && hasRange) ranges = num(c.range[0] * kDeg) + ", " + num(c.range[1] * kDeg);
+            else if (j.coordinates.size() > 1)
+                ranges += (ranges.empty() ? "" : ", ") +
+                          (hasRange ? "[" + num(c.range[0] * kDeg) + ", " + num(c.range[1] * kDeg) + "]" : "~");
         }
-        if (j.coordinates.size() == 1)
-            y << "    initial_angle_deg: " << angles << "\n    range_deg: " << ranges << "\n";
-        else if (j.coordinates.size() > 1)
+        if (j.coordinates.size() == 1) {
+            y << "    initial_angle_deg: " << angles << "\n";
+            if (!ranges.empty()) y << "    range_deg: [" << ranges << "]\n";
+        } else if (j.coordinates.size() > 1) {
             y << "    initial_angle_deg: [" << angles << "]\n    range_deg: [" << ranges << "]\n";
+        }
     }
-    if (!m.muscles.empty()) y << "muscles:\n";
+    y << couplersText(m, out.leftOut);
+    if (options.dropMuscles) {
+        if (!m.muscles.empty())
+            out.leftOut.push_back(std::to_string(m.muscles.size()) + " muscles dropped (skeleton only)");
+    } else if (!m.muscles.empty()) {
+        y << "muscles:\n";
+    }
     for (const Muscle& mu : m.muscles) {
+        if (options.dropMuscles) break;
         const std::string at = where(m, mu.line, toString(mu.model), mu.name);
         if (!mu.path.wraps.empty()) {
             if (!dropWraps)

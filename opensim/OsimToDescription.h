@@ -48,7 +48,13 @@ struct DescriptionMapping {
     std::string modelText;             ///< the model file given to the loader (for inspection)
 };
 
+struct MappingOptions {
+    bool dropWraps = false;    ///< map muscles without their PathWraps (listed in leftOut)
+    bool dropMuscles = false;  ///< map the skeleton only: no muscles (one line in leftOut)
+};
+
 /// Throws OsimMappingError for what the description cannot express (see above).
+DescriptionMapping toModelDescription(const OsimModel& model, const MappingOptions& options);
 DescriptionMapping toModelDescription(const OsimModel& model, bool dropWraps = false);
 
 }  // namespace fsim::opensim

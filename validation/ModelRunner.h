@@ -38,6 +38,10 @@ public:
         r_.source = d_.sourceName;
         r_.description = d_.description;
         r_.topology = d_.graph.describe(d_.joints);
+        if (f_[0] && !f_[1] && makeUnavailable_[1]) {  // only the Simbody formulation expresses it
+            simbodyAlone();
+            return r_;
+        }
         if (wants("kinematics")) kinematics();
         if (wants("fda")) forwardDynamics();
         if (wants("id")) inverseDynamics();
@@ -119,6 +123,14 @@ private:
     void forwardDynamics();
     void inverseDynamics();
     void staticOptimization();
+    // SingleFormulationChecks.cpp: a model the natural formulation cannot express (NotSupported)
+    // gets the Simbody formulation checked against references of its own.
+    void simbodyAlone();
+    void referenceKinematics();
+    void lagrangeInverseDynamics();
+    /// As group(), for checks of formulation A alone.
+    template <class Body>
+    void single(const std::vector<Spec>& specs, Body&& body);
 
     const ModelDescription& d_;
     const SuiteSettings& s_;

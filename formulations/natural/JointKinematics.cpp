@@ -78,7 +78,7 @@ void placeBodies(const model::ModelDescription& desc, const nc::Model& model, co
     int k = 0;
     for (std::size_t j = 0; j < desc.joints.size(); ++j) {
         first[j] = k;
-        k += model::coordinateCount(desc.joints[j].type);
+        k += desc.joints[j].coordinateCount();
     }
     auto at = [&](int b) -> Pose& { return pose[static_cast<std::size_t>(b)]; };
     Pose groundPose;
@@ -137,7 +137,7 @@ void placeChains(const model::ModelDescription& desc, const nc::Model& freeModel
     int k = 0;
     for (std::size_t j = 0; j < desc.joints.size(); ++j) {
         first[j] = k;
-        k += model::coordinateCount(desc.joints[j].type);
+        k += desc.joints[j].coordinateCount();
     }
     for (const SphericalChain& c : chains) {
         const model::Joint& dj = desc.joints[static_cast<std::size_t>(c.joint)];
@@ -213,7 +213,7 @@ void readCoordinates(const model::ModelDescription& desc, const nc::Model& model
     u.assign(static_cast<std::size_t>(n), 0.0);
     int k = 0;
     for (std::size_t j = 0; j < desc.joints.size(); ++j) {
-        const int c = model::coordinateCount(desc.joints[j].type);
+        const int c = desc.joints[j].coordinateCount();
         if (c > 0) readJoint(desc, model, qnc, qdnc, static_cast<int>(j), q.data() + k, u.data() + k);
         k += c;
     }

@@ -16,6 +16,24 @@
 
 namespace fsim::formulations::natural {
 
+void checkNaturalSupport(const model::ModelDescription& desc) {
+    for (const model::Joint& j : desc.joints) {
+        if (j.type == model::JointType::Planar)
+            throw NotSupported("joint '" + j.name +
+                               "' is planar: the natural-coordinate formulation has no translating joints "
+                               "(use the Simbody formulation)");
+        if (j.type == model::JointType::Custom)
+            throw NotSupported("joint '" + j.name +
+                               "' is custom (axes moved by functions of its coordinates): the natural-coordinate "
+                               "formulation expresses weld, revolute, universal and spherical joints only "
+                               "(use the Simbody formulation)");
+    }
+    if (!desc.couplers.empty())
+        throw NotSupported("coupler '" + desc.couplers[0].name +
+                           "': the natural-coordinate formulation has no coordinate couplers "
+                           "(use the Simbody formulation)");
+}
+
 namespace {
 Vec3 toVec3(const nc::Vec3d& v) { return {v[0], v[1], v[2]}; }
 
@@ -42,6 +60,7 @@ double pathSpeed(const model::Muscle& mu, const nc::Data& d) {
 
 NaturalFormulation::NaturalFormulation(const model::ModelDescription& desc)
     : desc_(desc), layout_(coordinateLayout(desc)) {
+    checkNaturalSupport(desc_);
     BuildOptions o;
     o.drivers = false;
     free_ = buildNaturalModel(desc_, o);
@@ -50,7 +69,7 @@ NaturalFormulation::NaturalFormulation(const model::ModelDescription& desc)
     // Start at the description's initial angles and rates.
     std::vector<double> q, u;
     for (const model::Joint& j : desc_.joints) {
-        for (int c = 0; c < model::coordinateCount(j.type); ++c) {
+        for (int c = 0; c < j.coordinateCount(); ++c) {
             q.push_back(c < static_cast<int>(j.initialAngles.size()) ? j.initialAngles[c] : 0.0);
             u.push_back(c < static_cast<int>(j.initialRates.size()) ? j.initialRates[c] : 0.0);
         }
@@ -81,7 +100,7 @@ void NaturalFormulation::drivenCoordinates(double t, std::vector<double>& q, std
     q.clear();
     u.clear();
     for (const model::Joint& j : desc_.joints)
-        for (int c = 0; c < model::coordinateCount(j.type); ++c)
+        for (int c = 0; c < j.coordinateCount(); ++c)
             q.push_back(c < static_cast<int>(j.initialAngles.size()) ? j.initialAngles[c] : 0.0);
     u.assign(q.size(), 0.0);
     udot.assign(q.size(), 0.0);
@@ -251,7 +270,7 @@ void NaturalFormulation::simulate(const SimulationOptions& opt, const std::funct
     const double t0 = desc_.analysis.startTime;
     std::vector<double> q, u;
     for (const model::Joint& j : desc_.joints)
-        for (int c = 0; c < model::coordinateCount(j.type); ++c) {
+        for (int c = 0; c < j.coordinateCount(); ++c) {
             q.push_back(c < static_cast<int>(j.initialAngles.size()) ? j.initialAngles[c] : 0.0);
             u.push_back(c < static_cast<int>(j.initialRates.size()) ? j.initialRates[c] : 0.0);
         }

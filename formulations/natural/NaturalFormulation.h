@@ -13,6 +13,10 @@
 
 namespace fsim::formulations::natural {
 
+/// Throws NotSupported, naming the joint (or coupler) and the reason, for a model the natural
+/// coordinates cannot express: planar and custom joints, coordinate couplers.
+void checkNaturalSupport(const model::ModelDescription& desc);
+
 class NaturalFormulation : public Formulation {
 public:
     explicit NaturalFormulation(const model::ModelDescription& desc);

@@ -1,6 +1,7 @@
 #include "formulations/simbody/SimbodyBuilder.h"
 
 #include "formulations/Formulation.h"
+#include "formulations/simbody/FunctionMobilizers.h"
 
 #include <cmath>
 #include <sstream>
@@ -140,6 +141,10 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
             case model::JointType::Weld:
                 ix = SimTK::MobilizedBody::Weld(parent, X_PF, info, X_BM).getMobilizedBodyIndex();
                 break;
+            case model::JointType::Planar:
+            case model::JointType::Custom:
+                ix = addFunctionMobilizer(parent, X_PF, info, X_BM, J, dir);
+                break;
         }
         m.bodies[outboard] = ix;
         m.jointMobod[j] = ix;
@@ -186,7 +191,24 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
                 angle(1, 2);
                 angle(2, 0);
                 break;
+            case model::JointType::Planar:
+            case model::JointType::Custom:
+                throw std::runtime_error(jointLabel(desc, j) + ": a " + J.typeName() +
+                                         " joint that closes a loop is not supported (make it a tree joint)");
         }
+    }
+
+    // ---------------------------------------------------------------- couplers
+    for (int k = 0; k < int(desc.couplers.size()); ++k) {
+        const model::CoordinateCoupler& c = desc.couplers[k];
+        for (int jj : {c.dependentJoint, c.independentJoint})
+            if (!m.jointMobod[jj].isValid() || m.reversed[jj])
+                throw std::runtime_error("coupler '" + c.name + "': " + jointLabel(desc, jj) +
+                                         " must be a tree joint mounted in its own direction");
+        ClosureEquation e;
+        e.coupler = k;
+        e.constraint = addCoupler(m.matter, c, m.jointMobod[c.dependentJoint], m.jointMobod[c.independentJoint]);
+        m.closure.push_back(e);
     }
 
     // ---------------------------------------------------------------- coordinates

@@ -8,7 +8,8 @@
 ///   shifted with the parallel-axis theorem).
 /// - Tree joints (JointGraph::treeJoints) -> mobilizers with F = the parent's joint frame and
 ///   M = the child's joint frame: revolute -> Pin (about z), universal -> Universal (Rx(q0) Ry(q1)),
-///   spherical -> Gimbal (body-fixed Rx Ry Rz), weld (the file's fixed and weld) -> Weld. A joint written with its
+///   spherical -> Gimbal (body-fixed Rx Ry Rz), weld (the file's fixed and weld) -> Weld, planar ->
+///   Planar and custom -> FunctionBased (FunctionMobilizers.h). A joint written with its
 ///   outboard body as parent (JointGraph::reversedInTree) is mounted from the child's side with
 ///   MobilizedBody::Reverse, so its q and u keep the description's meaning. For all these
 ///   mobilizers u = dq/dt, so the description's coordinates are the mobilizer q's one to one.
@@ -17,7 +18,10 @@
 ///   equations): the origins coincide (three PointInPlane, normals = the parent joint frame's
 ///   axes) and the rotation is that of the joint type (ConstantAngle pi/2 between axes:
 ///   revolute z_C _|_ x_P, y_P; universal y_C _|_ x_P; weld y_C _|_ x_P, z_C _|_ y_P,
-///   x_C _|_ z_P; spherical none).
+///   x_C _|_ z_P; spherical none). Planar and custom joints must be tree joints.
+/// - Coordinate couplers -> Constraint::CoordinateCoupler (FunctionMobilizers.h), kept with the
+///   closure equations (ClosureEquation::coupler), so assembly, projection and the IDA's null
+///   space treat them alike.
 /// - Drivers (only with Options::drivers) -> Constraint::PrescribedMotion on the coordinate's q,
 ///   its core::TimeFunction wrapped as a SimTK::Function (derivatives to order 2). A driver on a
 ///   closure joint's coordinate is not supported (throws).
@@ -61,9 +65,10 @@ struct CoordinateMap {
     int qIndex = -1, uIndex = -1;     ///< system q and u index (tree joints)
 };
 
-/// One scalar equation of a closure joint.
+/// One scalar equation of a closure joint, or a coordinate coupler's constraint.
 struct ClosureEquation {
-    int joint = -1;
+    int joint = -1;    ///< the closure joint, or -1 for a coupler
+    int coupler = -1;  ///< index into ModelDescription::couplers, or -1 for a closure joint
     SimTK::ConstraintIndex constraint;
     bool enabled = true;
 };
@@ -86,7 +91,7 @@ struct SimbodyModel {
     std::vector<SimTK::MobilizedBodyIndex> jointMobod;  ///< per joint: its mobilizer (tree), else invalid
     std::vector<bool> reversed;                         ///< per joint
     std::vector<CoordinateMap> coordinates;             ///< coordinateLayout() order
-    std::vector<ClosureEquation> closure;               ///< all closure equations
+    std::vector<ClosureEquation> closure;               ///< all closure equations and couplers
     std::vector<SimTK::ConstraintIndex> drivers;        ///< per driver (Options::drivers)
     std::vector<int> driverCoordinate;                  ///< per driver: index in the layout
     SimTK::State state;                                 ///< default state, assembled at the initial angles

@@ -247,15 +247,21 @@ JointReaction SimbodyFormulation::treeJointReaction(const SimbodyModel& m, const
             axis(R_GC.z());
             break;
         }
-        default:
+        case model::JointType::Planar:
+            axis(R_GP.z());
+            break;
+        default:  // weld: nothing moves; custom: reported whole (ModelDescription.h, Formulation.h)
             break;
     }
     for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
         const SimTK::Vec3 ev(e[0], e[1], e[2]);
         M -= (~M * ev) * ev;
     }
+    SimTK::Vec3 Fc = F;
+    if (J.type == model::JointType::Planar)  // the force along the sliding directions is the driver's
+        for (const SimTK::Vec3& ev : {SimTK::Vec3(R_GP.x()), SimTK::Vec3(R_GP.y())}) Fc -= (~Fc * ev) * ev;
     JointReaction out;
-    out.force = fromVec3(F);
+    out.force = fromVec3(Fc);
     out.moment = fromVec3(M);
     return out;
 }

@@ -12,22 +12,26 @@ void readDrivenCoordinate(const Reader& r, MapReader& m, Driver& d) {
     YAML::Node jn;
     d.jointIndex = r.needJoint(m, jn, d.joint);
     const Joint& j = r.model.joints[static_cast<std::size_t>(d.jointIndex)];
-    const int nq = coordinateCount(j.type);
+    const int nq = j.coordinateCount();
     if (nq == 0)
         src.fail(jn, m.field("joint"), "joint '" + j.name + "' is " + j.typeName() + " and has no coordinate to drive");
     if (m.has("coordinate")) {
-        d.coordinate = integer(src, m.get("coordinate"), m.field("coordinate"));
-        if (d.coordinate < 0 || d.coordinate >= nq)
-            src.fail(m.get("coordinate"), m.field("coordinate"),
-                     "joint '" + j.name + "' has coordinates 0.." + std::to_string(nq - 1) + ", got " +
-                         std::to_string(d.coordinate));
+        d.coordinate = coordinateRef(r, j, m.get("coordinate"), m.field("coordinate"));
     }
     for (const Driver& other : r.model.drivers)
         if (other.jointIndex == d.jointIndex && other.coordinate == d.coordinate)
             src.fail(m.line(), m.path(),
                      "coordinate " + std::to_string(d.coordinate) + " of joint '" + j.name +
                          "' is already driven (line " + std::to_string(other.line) + ")");
-    d.name = nq == 1 ? j.name : j.name + "_" + std::to_string(d.coordinate);
+    for (const CoordinateCoupler& k : r.model.couplers)
+        if (k.dependentJoint == d.jointIndex && k.dependentCoordinate == d.coordinate)
+            src.fail(m.line(), m.path(),
+                     "coordinate " + std::to_string(d.coordinate) + " of joint '" + j.name + "' follows coupler '" +
+                         k.name + "' (line " + std::to_string(k.line) + "); drive its independent coordinate instead");
+    d.name = static_cast<int>(j.coordinateNames.size()) == nq
+                 ? j.coordinateNames[static_cast<std::size_t>(d.coordinate)]
+             : nq == 1 ? j.name
+                       : j.name + "_" + std::to_string(d.coordinate);
     if (m.has("name")) d.name = name(src, m.get("name"), m.field("name"));
     for (const Driver& other : r.model.drivers)
         if (other.name == d.name)
@@ -65,8 +69,9 @@ void readDrivers(Reader& r, const YAML::Node& n) {
         Driver d;
         d.line = m.line();
         readDrivenCoordinate(r, m, d);
-        d.angle = readTimeFunction(r, m.need("angle"), m.field("angle"), kAngleDeg);
         const Joint& j = r.model.joints[static_cast<std::size_t>(d.jointIndex)];
+        const bool linear = j.motion[static_cast<std::size_t>(d.coordinate)] == MotionType::Translational;
+        d.angle = readTimeFunction(r, m.need("angle"), m.field("angle"), linear ? kPlain : kAngleDeg);
         if (const auto& range = j.ranges[static_cast<std::size_t>(d.coordinate)])
             checkDriverInRange(r, d, j, *range, m.get("angle"), m.field("angle"));
         readEffortBound(r, m, d);

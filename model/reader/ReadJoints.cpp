@@ -105,6 +105,8 @@ void readTypeAndBodies(Reader& r, MapReader& m, Joint& j) {
                                 {"revolute", JointType::Revolute},
                                 {"spherical", JointType::Spherical},
                                 {"universal", JointType::Universal},
+                                {"planar", JointType::Planar},
+                                {"custom", JointType::Custom},
                                 {"weld", JointType::Weld}},
                                "joint type");
     j.fixed = typeNode.Scalar() == "fixed";
@@ -128,6 +130,7 @@ void readTypeAndBodies(Reader& r, MapReader& m, Joint& j) {
 /// initial_angle_deg, initial_speed_deg_s and range_deg, one entry per coordinate.
 void readCoordinates(const Source& src, MapReader& m, Joint& j, const std::string& typeWord) {
     const int nq = coordinateCount(j.type);
+    j.motion.assign(static_cast<std::size_t>(nq), MotionType::Rotational);
     j.initialAngles.assign(static_cast<std::size_t>(nq), 0.0);
     j.initialRates.assign(static_cast<std::size_t>(nq), 0.0);
     for (const char* key : {"initial_angle_deg", "initial_speed_deg_s"}) {
@@ -157,7 +160,9 @@ void readJoints(Reader& r, const YAML::Node& n) {
         readTypeAndBodies(r, m, j);
         j.inParent = jointFrame(src, m, "parent_frame", r.bodyPtr(j.parentIndex));
         j.inChild = jointFrame(src, m, "child_frame", r.bodyPtr(j.childIndex));
-        readCoordinates(src, m, j, j.typeName());
+        if (j.type == JointType::Planar || j.type == JointType::Custom) readNamedCoordinates(r, m, j);
+        else readCoordinates(src, m, j, j.typeName());
+        if (j.type == JointType::Custom) readCustomTransform(r, m, j);
         m.finish();
         r.model.joints.push_back(std::move(j));
     }

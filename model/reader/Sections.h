@@ -4,11 +4,12 @@
 /// once a section's references can be resolved. A Reader holds the file, the description being
 /// filled and what later sections need from earlier ones; model/ModelLoader.cpp calls the
 /// sections in dependency order: analysis, bodies, joints, the joint graph, reaction penalties
-/// (they name joints), muscles, drivers (they need the muscles to know which joints are
+/// (they name joints), couplers, muscles, drivers (they need the muscles to know which joints are
 /// spanned), loads.
 
 #include "model/reader/YamlValues.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,10 +40,22 @@ void readAnalysis(Reader& r, const YAML::Node& n);           // ReadAnalysis.cpp
 void readReactionPenalties(Reader& r, const YAML::Node& n);  // ReadAnalysis.cpp
 void readBodies(Reader& r, const YAML::Node& n);             // ReadBodies.cpp
 void readJoints(Reader& r, const YAML::Node& n);             // ReadJoints.cpp
-void buildJointGraph(Reader& r);                             // JointGraphBuilder.cpp
-void readMuscles(Reader& r, const YAML::Node& n);            // ReadMuscles.cpp
-void readDrivers(Reader& r, const YAML::Node& n);            // ReadDrivers.cpp
-void readLoads(Reader& r, const YAML::Node& n);              // ReadLoads.cpp
+void readCouplers(Reader& r, const YAML::Node& n);           // ReadCustomJoints.cpp
+
+// Planar and custom joints (ReadCustomJoints.cpp).
+/// A planar joint's optional or a custom joint's required `coordinates` list: names, motion,
+/// initial values, speeds and ranges.
+void readNamedCoordinates(Reader& r, MapReader& m, Joint& j);
+/// A custom joint's `rotations` and `translations`.
+void readCustomTransform(Reader& r, MapReader& m, Joint& j);
+/// A coordinate of joint j by name (planar and custom joints) or index.
+int coordinateRef(const Reader& r, const Joint& j, const YAML::Node& n, const std::string& field);
+/// A `function` mapping (constant, linear, polynomial, simm_spline, natural_cubic_spline, multiplier).
+CoordinateFunction readCoordinateFunction(const Reader& r, const YAML::Node& n, const std::string& field);
+void buildJointGraph(Reader& r);                   // JointGraphBuilder.cpp
+void readMuscles(Reader& r, const YAML::Node& n);  // ReadMuscles.cpp
+void readDrivers(Reader& r, const YAML::Node& n);  // ReadDrivers.cpp
+void readLoads(Reader& r, const YAML::Node& n);    // ReadLoads.cpp
 
 /// How a time function's values are written: with a "_deg" suffix and converted to rad, or as is.
 struct ValueUnit {

@@ -1,7 +1,7 @@
 // arm26.osim carried into the model description: the same bodies, elbow and BRA as the hand-written
 // elbow.yaml (which copies arm26's numbers), every approximation listed; what the description cannot
-// express (arm26's wraps unless dropped, gait2354's six-axis pelvis and moving knee, 2D_gait's planar
-// joint) refused with file, line, element and reason.
+// express (arm26's wraps unless dropped, the gait models' conditional path points) refused with file,
+// line, element and reason; gait2354's six-axis pelvis and moving knees carried as custom joints.
 #include "model/ModelLoader.h"
 #include "opensim/OsimReader.h"
 #include "opensim/OsimToDescription.h"
@@ -76,38 +76,47 @@ TEST(OsimToDescription, RefusesWhatTheDescriptionCannotExpress) {
     EXPECT_EQ(mappingError(arm, false),
               arm.file + ":" + std::to_string(arm.muscles[0].line) +
                   ": <Thelen2003Muscle name=\"TRIlong\">: wraps over TRI; the model description has no wrap objects");
-    const OsimModel gait = readOsimFile(kModels + "/gait2354/subject01.osim");
-    const Joint& pelvis = gait.joints[0];
-    EXPECT_EQ(mappingError(gait, true), gait.file + ":" + std::to_string(pelvis.line) + ": <CustomJoint name=\"" +
-                                            pelvis.name +
-                                            "\">: rotates about more than one axis (rotation1, rotation2); "
-                                            "the description maps only single-axis CustomJoints");
-    const OsimModel gait2d = readOsimFile(kModels + "/gait2d/2D_gait.osim");
-    const Joint& planar = gait2d.joints[0];
-    ASSERT_EQ(planar.type, JointType::Planar);
-    EXPECT_EQ(mappingError(gait2d, true), gait2d.file + ":" + std::to_string(planar.line) + ": <PlanarJoint name=\"" +
-                                              planar.name +
-                                              "\">: a planar joint (translations) has no counterpart in "
-                                              "the model description");
+    // The gait models' muscles have conditional points (their skeletons map: MappingOptions::dropMuscles).
+    for (const char* file : {"/gait2354/subject01.osim", "/gait2d/2D_gait.osim"}) {
+        const OsimModel gait = readOsimFile(kModels + file);
+        const std::string err = mappingError(gait, true);
+        EXPECT_NE(err.find(": <ConditionalPathPoint name=\""), std::string::npos) << err;
+        EXPECT_NE(err.find("\">: the model description's path points are fixed on their body"), std::string::npos)
+            << err;
+    }
 }
 
-TEST(OsimToDescription, AMovingKneeCentreIsRefusedNamingTheSplineAndCoordinate) {
-    // gait2354 with the pelvis welded to ground and the hips as single-axis joints gets as far as the
-    // knee, whose translations are splines of the knee angle.
-    OsimModel gait = readOsimFile(kModels + "/gait2354/subject01.osim");
-    std::vector<Joint> kept;
+TEST(OsimToDescription, TheMovingKneeIsACustomJointWithTheSplinesOfTheKneeAngle) {
+    const OsimModel gait = readOsimFile(kModels + "/gait2354/subject01.osim");
+    MappingOptions o;
+    o.dropMuscles = true;
+    const DescriptionMapping d = toModelDescription(gait, o);
+    const fm::Joint& knee = d.description.joints[d.description.findJoint("knee_r")];
+    ASSERT_EQ(knee.type, fm::JointType::Custom);
+    ASSERT_EQ(knee.coordinateNames, std::vector<std::string>{"knee_angle_r"});
+    EXPECT_EQ(knee.motion[0], fm::MotionType::Rotational);
+    ASSERT_EQ(knee.transform.rotations.size(), 1u);
+    ASSERT_EQ(knee.transform.translations.size(), 2u);  // the constant-zero z translation left out
+    const Joint* ok = nullptr;
     for (const Joint& j : gait.joints)
-        if (j.name == "knee_r") kept.push_back(j);
-    ASSERT_EQ(kept.size(), 1u);
-    kept[0].parentBody = "ground";
-    gait.joints = kept;
-    const std::string err = mappingError(gait, true);
-    EXPECT_EQ(err.rfind(gait.file + ":" + std::to_string(kept[0].line) +
-                            ": <CustomJoint name=\"knee_r\">: translation1 is SimmSpline(",
-                        0),
-              0u)
-        << err;
-    EXPECT_NE(err.find(" of knee_angle_r (a moving joint centre); the description's joints do not translate"),
-              std::string::npos)
-        << err;
+        if (j.name == "knee_r") ok = &j;
+    ASSERT_NE(ok, nullptr);
+    for (int a = 0; a < 2; ++a) {
+        const fm::TransformAxis& t = knee.transform.translations[a];
+        EXPECT_EQ(t.coordinate, 0);
+        EXPECT_EQ(fsim::core::CoordinateFunction::toString(t.function.kind()), std::string("simm_spline"));
+        for (double x = -2.2; x < 0.3; x += 0.05)
+            EXPECT_NEAR(t.function.evaluate(x), ok->spatialTransform[3 + a].function->calcValue(x), 1e-15);
+    }
+    EXPECT_NEAR(knee.ranges[0]->lo, gait.findCoordinate("knee_angle_r")->range[0], 1e-15);
+    // The pelvis: three rotations in the file's order (z, x, y), three translations of its own.
+    const fm::Joint& pelvis = d.description.joints[0];
+    ASSERT_EQ(pelvis.type, fm::JointType::Custom);
+    ASSERT_EQ(pelvis.transform.rotations.size(), 3u);
+    EXPECT_EQ(pelvis.transform.rotations[0].axis, (fm::Vec3{0, 0, 1}));
+    EXPECT_EQ(pelvis.transform.rotations[1].axis, (fm::Vec3{1, 0, 0}));
+    EXPECT_EQ(pelvis.motion[3], fm::MotionType::Translational);
+    EXPECT_EQ(pelvis.coordinateNames[4], "pelvis_ty");
+    EXPECT_NEAR(pelvis.initialAngles[4], gait.findCoordinate("pelvis_ty")->defaultValue, 1e-15);
+    EXPECT_EQ(std::count(d.leftOut.begin(), d.leftOut.end(), "54 muscles dropped (skeleton only)"), 1);
 }
