@@ -63,9 +63,17 @@ void installInterruptHandlers() {
 bool interruptRequested() { return gSignal.load() != 0; }
 int interruptSignal() { return gSignal.load(); }
 
+namespace {
+/// A coordinate's unit: rad, or m for a translational one (planar and custom joints).
+bool translational(const model::ModelDescription& d, const formulations::CoordinateRef& q) {
+    return d.joints[q.joint].motion[q.coordinate] == model::MotionType::Translational;
+}
+}  // namespace
+
 std::vector<io::ResultColumn> idaColumns(const model::ModelDescription& desc) {
     std::vector<io::ResultColumn> c{{"time", "s"}};
-    for (const auto& q : formulations::coordinateLayout(desc)) c.push_back({q.label + ".q", "rad"});
+    for (const auto& q : formulations::coordinateLayout(desc))
+        c.push_back({q.label + ".q", translational(desc, q) ? "m" : "rad"});
     for (const auto& m : desc.muscles) {
         const std::string& n = m.parameters.name;
         c.insert(c.end(), {{n + ".activation", "-"},
@@ -145,8 +153,8 @@ void idaRow(const model::ModelDescription& desc, const formulations::IdaFrame& f
 std::vector<io::ResultColumn> simulationColumns(const model::ModelDescription& desc) {
     std::vector<io::ResultColumn> c{{"time", "s"}};
     const auto layout = formulations::coordinateLayout(desc);
-    for (const auto& q : layout) c.push_back({q.label + ".q", "rad"});
-    for (const auto& q : layout) c.push_back({q.label + ".u", "rad/s"});
+    for (const auto& q : layout) c.push_back({q.label + ".q", translational(desc, q) ? "m" : "rad"});
+    for (const auto& q : layout) c.push_back({q.label + ".u", translational(desc, q) ? "m/s" : "rad/s"});
     for (const auto& m : desc.muscles) {
         const std::string& n = m.parameters.name;
         c.insert(c.end(), {{n + ".activation", "-"},

@@ -5,26 +5,37 @@
 /// every check a hand-written model file does).
 ///
 /// Mapped exactly:
-/// - bodies (mass, mass centre, inertia with its products);
+/// - bodies (mass, mass centre, inertia with its products; a diagonal inertia with I1 + I2 = I3, a
+///   flat plate, gains 1e-6 of its largest moment on the two smaller ones, listed in `leftOut`);
 /// - WeldJoint (to ground: `fixed`, else `weld`), PinJoint (`revolute` about the joint frame's z),
-///   UniversalJoint (`universal`: x then the rotated y, the description's convention), and a
-///   CustomJoint whose SpatialTransform is one rotation about a constant axis equal to its
+///   UniversalJoint (`universal`: x then the rotated y, the description's convention);
+/// - a CustomJoint whose SpatialTransform is one rotation about a constant axis equal to its
 ///   coordinate (LinearFunction slope 1, intercept 0), the other rotations constant zero and the
-///   translations constant (`revolute`; the constant translation moves the parent frame's
-///   origin): every joint of arm26;
-/// - coordinates' default values (initial angles) and ranges;
+///   translations constant (`revolute`; the constant translation moves the parent frame's origin):
+///   every joint of arm26, which both formulations run;
+/// - every other CustomJoint as `custom`: its rotations in order and its translations, each axis
+///   with its function (Constant, LinearFunction, PolynomialFunction, SimmSpline,
+///   NaturalCubicSpline, MultiplierFunction) of one coordinate; axes of zero length or constant
+///   zero are left out (gait2354's pelvis, hips, knees and back);
+/// - PlanarJoint as `planar` (2D_gait's pelvis);
+/// - coordinates: default values and speeds, ranges (an empty range [a, a] is left out, listed),
+///   rotational or translational (a Coupled one is rotational if it turns a rotation axis);
+/// - enforced CoordinateCouplerConstraints of one independent coordinate as `couplers`;
 /// - muscles' F0, l_opt, l_s, v_max and fixed path points.
+/// Custom and planar joints and couplers run in the Simbody formulation only.
 ///
-/// Refused (OsimMappingError naming the file, line, element and reason): PlanarJoints, CustomJoints
-/// with more than one rotating axis, a rotation that is not the coordinate itself or a translation
-/// that moves with a coordinate (gait2354's knees), translational coordinates, coupler constraints,
-/// conditional and moving path points, a body without mass, and PathWraps unless `dropWraps`.
+/// Refused (OsimMappingError naming the file, line, element and reason): a transform axis or a
+/// coupler depending on several coordinates, conditional and moving path points (unless the
+/// muscles are dropped: MappingOptions::dropMuscles), a body without mass, and PathWraps unless
+/// `dropWraps`.
 ///
 /// Carried over approximately, each listed in `leftOut`: wrap objects (when dropped: the paths run
 /// straight, so moment arms differ wherever a wrap engages), pennation (the description's muscles
 /// have none), Thelen curve constants that are neither of the description's two sets (the nearer
 /// set is used), DeGroote-Fregly curves (the Thelen set stands for them), coordinate actuators and
-/// contact forces (not mapped). Fatigue parameters are the paper's (the description's default).
+/// contact forces (not mapped), locked coordinates (free in the description), couplers the .osim
+/// does not enforce (not mapped), dropped muscles. Fatigue parameters are the paper's (the
+/// description's default).
 
 #include "model/ModelDescription.h"
 #include "opensim/OsimModel.h"

@@ -38,7 +38,7 @@ public:
         r_.source = d_.sourceName;
         r_.description = d_.description;
         r_.topology = d_.graph.describe(d_.joints);
-        if (f_[0] && !f_[1] && makeUnavailable_[1]) {  // only the Simbody formulation expresses it
+        if (f_[0] && !f_[1] && makeUnavailable_[1] && simbodyOnlyModel()) {
             simbodyAlone();
             return r_;
         }
@@ -123,8 +123,10 @@ private:
     void forwardDynamics();
     void inverseDynamics();
     void staticOptimization();
-    // SingleFormulationChecks.cpp: a model the natural formulation cannot express (NotSupported)
-    // gets the Simbody formulation checked against references of its own.
+    // SingleFormulationChecks.cpp: a model the natural formulation cannot express (planar or
+    // custom joints, couplers: it throws NotSupported) gets the Simbody formulation checked
+    // against references of its own.
+    bool simbodyOnlyModel() const;
     void simbodyAlone();
     void referenceKinematics();
     void lagrangeInverseDynamics();

@@ -88,6 +88,13 @@ void ModelRunner::single(const std::vector<Spec>& specs, Body&& body) {
     }
 }
 
+bool ModelRunner::simbodyOnlyModel() const {
+    if (!d_.couplers.empty()) return true;
+    return std::any_of(d_.joints.begin(), d_.joints.end(), [](const model::Joint& j) {
+        return j.type == model::JointType::Planar || j.type == model::JointType::Custom;
+    });
+}
+
 void ModelRunner::simbodyAlone() {
     notApplicable(
         fmt::format("every comparison of the two formulations: {}; the {} formulation is checked against "

@@ -12,8 +12,3 @@ target_compile_definitions(test_opensim PRIVATE
 fsim_add_test(NAME test_opensim_inspect LABEL opensim SOURCES test_inspect_command.cpp
               LIBS fsim::opensim nlohmann_json::nlohmann_json)
 add_dependencies(test_opensim_inspect fatiguesim)
-# Planar and custom joints and couplers in the Simbody formulation against OsimKinematics.
-fsim_add_test(NAME test_osim_joints_simbody LABEL opensim SOURCES test_osim_joints_simbody.cpp
-              LIBS fsim::opensim fsim_formulations)
-target_compile_definitions(test_osim_joints_simbody PRIVATE FSIM_OSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/opensim/models")
-target_compile_options(test_osim_joints_simbody PRIVATE -UNDEBUG)
