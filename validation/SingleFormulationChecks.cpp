@@ -14,7 +14,7 @@ namespace fsim::validation::detail {
 namespace {
 
 /// The tree configurations: the initial state, then offsets of 0.6 rad (0.06 m for a translational
-/// coordinate) times sines, rates 1.5 rad/s (0.15 m/s) times cosines.
+/// coordinate) times sines, rates 1.5 rad/s (0.15 m/s) times cosines; coupled coordinates follow.
 void configuration(const ModelDescription& d, const std::vector<CoordinateRef>& layout, int k, std::vector<double>& q,
                    std::vector<double>& u) {
     for (std::size_t c = 0; c < layout.size(); ++c) {
@@ -23,6 +23,14 @@ void configuration(const ModelDescription& d, const std::vector<CoordinateRef>& 
         const double s = j.motion[i] == model::MotionType::Translational ? 0.1 : 1.0;
         q[c] = j.initialAngles[i] + (k > 0 ? s * 0.6 * std::sin(1.7 * k + 2.3 * c + 0.5) : 0.0);
         u[c] = k > 0 ? s * 1.5 * std::cos(1.1 * k + 0.9 * c) : j.initialRates[i];
+    }
+    // On the couplers: q_dep = f(q_ind), u_dep = f'(q_ind) u_ind (couplers do not chain).
+    for (const model::CoordinateCoupler& cp : d.couplers) {
+        const int dep = findCoordinate(layout, cp.dependentJoint, cp.dependentCoordinate);
+        const int ind = findCoordinate(layout, cp.independentJoint, cp.independentCoordinate);
+        const std::size_t a = static_cast<std::size_t>(dep), b = static_cast<std::size_t>(ind);
+        q[a] = cp.function.evaluate(q[b]);
+        u[a] = cp.function.evaluate(q[b], 1) * u[b];
     }
 }
 

@@ -56,7 +56,9 @@ public:
         : f_(std::move(f)), shift_(shift), scale_(effortScale) {}
     std::string name() const override { return f_->name(); }
     const model::ModelDescription& description() const override { return f_->description(); }
-    void setState(double t, const std::vector<double>& q, const std::vector<double>& u) override { f_->setState(t, q, u); }
+    void setState(double t, const std::vector<double>& q, const std::vector<double>& u) override {
+        f_->setState(t, q, u);
+    }
     formulations::Sample setDrivenState(double t) override { return f_->setDrivenState(t); }
     model::Vec3 calcPointLocation(int b, const model::Vec3& p) const override {
         model::Vec3 r = f_->calcPointLocation(b, p);
@@ -76,8 +78,8 @@ public:
         for (double& e : s.driverEfforts) e *= scale_;
         return s;
     }
-    formulations::IdaSummary runStaticOptimization(const formulations::IdaOptions& o,
-                                                   const std::function<bool(const formulations::IdaFrame&)>& obs) override {
+    formulations::IdaSummary runStaticOptimization(
+        const formulations::IdaOptions& o, const std::function<bool(const formulations::IdaFrame&)>& obs) override {
         return f_->runStaticOptimization(o, obs);
     }
 
@@ -115,6 +117,23 @@ TEST(SimbodyAlone, ReferenceChecksPassAndTheComparisonsAreNotApplicable) {
         return s.find("joint 'hip' is planar") != std::string::npos;
     });
     EXPECT_TRUE(listed);
+}
+
+TEST(SimbodyAlone, ACoupledModelIsPlacedOnItsCouplerForTheReferences) {
+    // hip_ty follows the knee angle; its driver goes (a dependent coordinate is not driven).
+    std::string text = kModel;
+    const std::string drv =
+        "  - {joint: hip, coordinate: hip_ty, bounded_effort: false, angle: {type: sinusoid, mean: 0.9, amplitude: "
+        "0.05, frequency: 1.1, phase_deg: 70}}\n";
+    text.erase(text.find(drv), drv.size());
+    text +=
+        "couplers:\n  - {name: bob, dependent: {joint: hip, coordinate: hip_ty}, independent: {joint: knee, "
+        "coordinate: knee_angle}, function: {type: polynomial, coefficients: [0.02, 0.05, 0.9]}}\n";
+    const model::ModelDescription d = model::parseModel(text, "coupled_leg.yaml");
+    const ModelResult r = validateModel(d);
+    EXPECT_TRUE(find(r, "reference.points")->passed()) << find(r, "reference.points")->detail;
+    EXPECT_TRUE(find(r, "reference.point_velocities")->passed()) << find(r, "reference.point_velocities")->detail;
+    EXPECT_EQ(find(r, "reference.lagrange_efforts"), nullptr);  // a coupler's force is not a driver's
 }
 
 TEST(SimbodyAlone, ShiftedPositionsAndScaledEffortsFailTheirReferences) {
