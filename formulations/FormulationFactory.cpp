@@ -23,9 +23,7 @@ std::unique_ptr<Formulation> makeFormulation(const model::ModelDescription& desc
         natural = makeNaturalFormulation(desc);
     } catch (const NotSupported&) {
         if (name == "natural") throw;
-        std::unique_ptr<Formulation> simbody = makeSimbodyFormulation(desc);
-        checkTendonSlackLengths(*simbody);
-        return simbody;
+        return makeCheckedSimbodyFormulation(desc);
     }
     checkTendonSlackLengths(*natural);
     if (name == "natural") return natural;

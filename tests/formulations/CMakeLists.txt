@@ -27,3 +27,7 @@ target_compile_definitions(test_muscle_geometry_check PRIVATE FSIM_SOURCE_DIR="$
 fsim_add_test(NAME test_full_body_model LABEL formulations SOURCES test_full_body_model.cpp
   LIBS fsim_formulations)
 target_compile_definitions(test_full_body_model PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A custom joint standing for a revolute one gives the revolute joint's answers in Simbody.
+fsim_add_test(NAME test_custom_elbow LABEL formulations SOURCES test_custom_elbow.cpp LIBS fsim_formulations)
+target_compile_definitions(test_custom_elbow PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
