@@ -13,6 +13,8 @@ SimTK::Real CoordinateFunctionAdapter::calcDerivative(const SimTK::Array_<int>& 
 
 namespace {
 
+SimTK::Vec3 toVec(const model::Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
+
 /// The given axes followed by coordinate axes independent of them (as many as make three).
 std::vector<SimTK::Vec3> completeAxes(const std::vector<model::TransformAxis>& given) {
     std::vector<SimTK::Vec3> axes;
@@ -60,6 +62,17 @@ SimTK::MobilizedBodyIndex addFunctionMobilizer(SimTK::MobilizedBody& parent, con
         return SimTK::MobilizedBody::Planar(parent, X_PF, body, X_BM, dir).getMobilizedBodyIndex();
     if (joint.type != model::JointType::Custom)
         throw std::logic_error("addFunctionMobilizer: joint '" + joint.name + "' is neither planar nor custom");
+    if (joint.coordinateCount() == 0) {
+        // Nothing moves (Simbody's custom mobilizers need a mobility): a weld at the constant
+        // transform, its rotations in order, then its translations.
+        SimTK::Transform X;
+        for (const model::TransformAxis& a : joint.transform.rotations)
+            X.updR() = X.R() * SimTK::Rotation(a.function.evaluate(0.0), SimTK::UnitVec3(toVec(a.axis)));
+        for (const model::TransformAxis& a : joint.transform.translations)
+            X.updP() += a.function.evaluate(0.0) * toVec(a.axis);
+        const SimTK::Transform X_FM = dir == SimTK::MobilizedBody::Reverse ? ~X : X;
+        return SimTK::MobilizedBody::Weld(parent, X_PF * X_FM, body, X_BM).getMobilizedBodyIndex();
+    }
     std::vector<const SimTK::Function*> functions;
     std::vector<std::vector<int>> indices;
     std::vector<SimTK::Vec3> axes;

@@ -31,7 +31,8 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 }
 
 std::string customElbowText() {
-    std::string t = replaced(elbowText(), "    type: revolute\n    parent: arm\n", "    type: custom\n    parent: arm\n");
+    std::string t =
+        replaced(elbowText(), "    type: revolute\n    parent: arm\n", "    type: custom\n    parent: arm\n");
     return replaced(t, "    initial_angle_deg: 90\n    range_deg: [0, 130]",
                     "    coordinates:\n      - {name: elbow_flexion, initial_deg: 90, range_deg: [0, 130]}\n"
                     "    rotations:\n      - {axis: [0, 0, 1], coordinate: elbow_flexion}\n   ");
@@ -51,7 +52,8 @@ TEST(CustomElbow, EqualsTheRevoluteElbowInTheSimbodyFormulation) {
         b->setDrivenState(t);
         for (int m = 0; m < static_cast<int>(pin.muscles.size()); ++m) {
             worstL = std::max(worstL, std::abs(a->calcMuscleLength(m) - b->calcMuscleLength(m)));
-            for (int c = 0; c < 2; ++c) worstR = std::max(worstR, std::abs(a->calcMomentArm(m, c) - b->calcMomentArm(m, c)));
+            for (int c = 0; c < 2; ++c)
+                worstR = std::max(worstR, std::abs(a->calcMomentArm(m, c) - b->calcMomentArm(m, c)));
         }
         const std::vector<double> act(pin.muscles.size(), 0.3);
         const auto ia = a->calcInverseDynamics(t, act), ib = b->calcInverseDynamics(t, act);

@@ -1,5 +1,5 @@
 // A model only the Simbody formulation expresses (a planar pelvis, a custom knee whose centre moves
-// along a spline of its angle): validate lists the comparisons as not applicable and checks the
+// along a spline of its angle, a custom ankle of constant rotations and translation): validate lists the comparisons as not applicable and checks the
 // Simbody formulation against its own references, which pass for the real formulation and fail
 // for one whose positions are shifted or whose efforts are scaled.
 #include "formulations/FormulationFactory.h"
@@ -20,6 +20,7 @@ const char* kModel = R"(name: planar_leg
 bodies:
   - {name: thigh, mass: 7, center_of_mass: [0, -0.2, 0], inertia: [0.1, 0.02, 0.1]}
   - {name: shank, mass: 3, center_of_mass: [0, -0.2, 0], inertia: [0.05, 0.01, 0.05]}
+  - {name: foot, mass: 1, center_of_mass: [0.05, 0, 0], inertia: [0.002, 0.004, 0.004]}
 joints:
   - name: hip
     type: planar
@@ -41,6 +42,17 @@ joints:
     translations:
       - {axis: [1, 0, 0], coordinate: knee_angle, function: {type: simm_spline, x: [-2.1, -1.0, -0.5, 0.0, 0.2], y: [-0.003, 0.002, 0.004, 0.0, -0.001]}}
       - {axis: [0, 1, 0], coordinate: knee_angle, function: {type: natural_cubic_spline, x: [-2.1, -1.0, 0.0, 0.2], y: [-0.42, -0.40, -0.396, -0.395]}}
+  - name: ankle
+    type: custom
+    parent: shank
+    child: foot
+    parent_frame: {location: [0, -0.4, 0], axis: [0, 0.2, 1]}
+    coordinates: []
+    rotations:
+      - {axis: [0, 0, 1], function: {type: constant, value: 0.3}}
+      - {axis: [1, 0, 0], function: {type: constant, value: -0.2}}
+    translations:
+      - {axis: [0, 1, 0], function: {type: constant, value: -0.05}}
 drivers:
   - {joint: hip, coordinate: hip_rz, bounded_effort: false, angle: {type: sinusoid, mean_deg: 0, amplitude_deg: 20, frequency: 0.8, phase_deg: 10}}
   - {joint: hip, coordinate: hip_tx, bounded_effort: false, angle: {type: sinusoid, mean: 0.2, amplitude: 0.3, frequency: 0.5, phase_deg: 40}}
