@@ -7,7 +7,8 @@
 ///   rotations (in order, a body-fixed sequence) and translations (along axes of F), each its
 ///   core::CoordinateFunction of its coordinate (CoordinateFunctionAdapter). Simbody needs three
 ///   independent rotation axes and three independent translation axes: the axes the joint leaves
-///   out are filled with independent ones that carry a constant zero.
+///   out are filled with independent ones that carry a constant zero. A custom joint without
+///   coordinates is a Weld at its constant transform (Simbody's custom mobilizers need a mobility).
 /// - coupler -> Constraint::CoordinateCoupler with g(q_dep, q_ind) = q_dep - f(q_ind) = 0.
 
 #include "model/ModelDescription.h"

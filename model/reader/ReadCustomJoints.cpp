@@ -83,7 +83,13 @@ TransformAxis readAxis(Reader& r, const YAML::Node& n, const std::string& path, 
     a.axis = direction(src, m.need("axis"), m.field("axis"));
     if (m.has("coordinate")) {
         a.coordinate = coordinateRef(r, j, m.get("coordinate"), m.field("coordinate"));
-        if (m.has("function")) a.function = readCoordinateFunction(r, m.get("function"), m.field("function"));
+        if (m.has("function")) {
+            a.function = readCoordinateFunction(r, m.get("function"), m.field("function"));
+            if (a.function.isConstant())
+                src.fail(m.get("function"), m.field("function"),
+                         "a constant function does not follow coordinate '" +
+                             j.coordinateNames[static_cast<std::size_t>(a.coordinate)] + "'; leave `coordinate` out");
+        }
     } else {
         a.function = readCoordinateFunction(r, m.need("function"), m.field("function"));
         if (!a.function.isConstant())

@@ -107,6 +107,12 @@ TEST(CustomJoints, MistakesNameFileLineAndField) {
                 "joints[1].translations[0].function.x[2]", "x values must increase strictly");
     expectError(replaced(kCustom, "{type: constant, value: -0.01}", "{type: linear, slope: 1}"), 24,
                 "joints[1].translations[1].function", "an axis without a coordinate must have a constant function");
+    expectError(
+        replaced(
+            kCustom,
+            "coordinate: flexion, function: {type: simm_spline, x: [-2, -1, 0, 0.2], y: [0.001, 0.003, 0.002, 0.0]}",
+            "coordinate: flexion, function: {type: linear, slope: 0, intercept: 0.01}"),
+        23, "joints[1].translations[0].function", "a constant function does not follow coordinate 'flexion'");
     expectError(replaced(kCustom, "{type: simm_spline, x:", "{type: spline, x:"), 23,
                 "joints[1].translations[0].function.type", "unknown function type 'spline'");
     expectError(replaced(kCustom, "      - {axis: [0, 1, 0], function: {type: constant, value: -0.01}}\n",
