@@ -64,6 +64,8 @@ class Joint:
     child: str
     initial_angles: List[float]
     initial_rates: List[float]
+    coordinate_names: List[str]
+    motions: List[str]
     ranges: List[Optional[Tuple[float, float]]]
     line: int
 

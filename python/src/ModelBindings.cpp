@@ -108,11 +108,21 @@ void bindModel(py::module_& m) {
         .def_readonly("name", &Joint::name)
         .def_property_readonly(
             "type", [](const Joint& j) { return j.typeName(); },
-            "'fixed', 'revolute', 'universal', 'spherical' or 'weld'.")
+            "'fixed', 'revolute', 'universal', 'spherical', 'weld', 'planar' or 'custom'.")
         .def_readonly("parent", &Joint::parent, "Parent body name ('ground' allowed).")
         .def_readonly("child", &Joint::child, "Child body name.")
-        .def_readonly("initial_angles", &Joint::initialAngles, "Initial coordinates [rad].")
-        .def_readonly("initial_rates", &Joint::initialRates, "Initial coordinate rates [rad/s].")
+        .def_readonly("initial_angles", &Joint::initialAngles, "Initial coordinates [rad, or m if translational].")
+        .def_readonly("initial_rates", &Joint::initialRates, "Initial coordinate rates [rad/s, or m/s].")
+        .def_readonly("coordinate_names", &Joint::coordinateNames,
+                      "Names of a planar or custom joint's coordinates (empty for the other types).")
+        .def_property_readonly(
+            "motions",
+            [](const Joint& j) {
+                py::list out;
+                for (model::MotionType t : j.motion) out.append(model::toString(t));
+                return out;
+            },
+            "Per coordinate: 'rotational' or 'translational'.")
         .def_property_readonly(
             "ranges",
             [](const Joint& j) {
@@ -121,7 +131,7 @@ void bindModel(py::module_& m) {
                     out.append(r ? py::object(py::make_tuple(r->lo, r->hi)) : py::object(py::none()));
                 return out;
             },
-            "Per coordinate (lo, hi) [rad], or None where the file gives no range_deg.")
+            "Per coordinate (lo, hi) [rad or m], or None where the file gives no range.")
         .def_readonly("line", &Joint::line, "Line in the model file (1-based).")
         .def("__repr__", [](const Joint& j) {
             return "<Joint " + j.name + " " + j.typeName() + " " + j.parent + " -> " + j.child + ">";
