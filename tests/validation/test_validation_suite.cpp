@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -420,6 +421,17 @@ TEST(BundledSuite, TheCommandsDefaultSuitePassesWithAReportUnderTwoMegabytes) {
     const nlohmann::json j = nlohmann::json::parse(readAll(dir + "/summary.json"));
     EXPECT_TRUE(j["passed"].get<bool>());
     EXPECT_GE(j["models"].size(), 6u);
+    // The gait skeletons (Simbody only) are in it with their kinematics and inverse-dynamics references.
+    for (const char* gait : {"gait2354_skeleton", "gait2d_skeleton"}) {
+        std::set<std::string> checks;
+        for (const auto& m : j["models"])
+            if (m["name"] == gait)
+                for (const auto& c : m["checks"])
+                    if (c["passed"].get<bool>()) checks.insert(c["name"].get<std::string>());
+        EXPECT_EQ(checks, (std::set<std::string>{"reference.points", "reference.point_velocities",
+                                                 "reference.lagrange_efforts"}))
+            << gait;
+    }
     const auto bytes = fs::file_size(fs::path(dir) / "report.html");
     EXPECT_LT(bytes, 2'000'000u);
     std::cerr << "report.html: " << bytes << " bytes for " << j["models"].size() << " models\n";
