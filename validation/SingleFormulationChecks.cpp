@@ -200,20 +200,22 @@ void ModelRunner::lagrangeInverseDynamics() {
         if (k >= 0) driven[static_cast<std::size_t>(k)] = true;
     }
     const bool all = !d_.drivers.empty() && std::all_of(driven.begin(), driven.end(), [](bool x) { return x; });
-    if (!all || !d_.muscles.empty() || !d_.loads.empty() || !d_.couplers.empty()) {
+    if (!all || !d_.loads.empty() || !d_.couplers.empty()) {
         notApplicable(
             "reference.lagrange_efforts: Lagrange's equations stand for the driver efforts when every coordinate is "
-            "driven and nothing else acts (no muscles, loads or couplers)");
+            "driven and nothing but gravity and the muscles acts (no loads or couplers)");
         return;
     }
+    const std::vector<double> act(d_.muscles.size(), s_.idActivation);
     const double h = 1e-4, dq = 1e-6, du = 1e-3;
     std::vector<Spec> specs;
     specs.push_back({"reference.lagrange_efforts",
                      fmt::format("driver efforts (inverse dynamics) against Lagrange's equations Q_k = d/dt dT/du_k - "
-                                 "dT/dq_k + dV/dq_k, T and V summed from the bodies' masses and inertias at the "
-                                 "formulation's point positions and velocities, the derivatives by central "
-                                 "differences (time {:g} s, q {:g}, u {:g}); {} instants over {} s",
-                                 h, dq, du, std::max(2, s_.drivenConfigurations), drivenSpan()),
+                                 "dT/dq_k + dV/dq_k - sum_m F_m r_mk, T and V summed from the bodies' masses and "
+                                 "inertias at the formulation's point positions and velocities, the derivatives by "
+                                 "central differences (time {:g} s, q {:g}, u {:g}), F_m = a F^_CE + F_PE of each "
+                                 "muscle at activation {} and r_mk its moment arm; {} instants over {} s",
+                                 h, dq, du, s_.idActivation, std::max(2, s_.drivenConfigurations), drivenSpan()),
                      "N m",
                      "difference errors ~1e-9 of the efforts (h^2 terms, round-off of T over 1e-6); 1e-6 of "
                      "the largest effort (at least 1e-6)",
@@ -241,8 +243,17 @@ void ModelRunner::lagrangeInverseDynamics() {
         for (int i = 0; i < n; ++i) {
             const double t = t0() + drivenSpan() * (0.1 + 0.8 * i / (n - 1));
             const std::vector<double> pp = momenta(t + h), pm = momenta(t - h);
+            // The muscles' generalized forces at the driven state: F_m r_mk.
+            const Sample driven = call(0, "setDrivenState", [&] { return f.setDrivenState(t); });
+            std::vector<double> muscleQ(nq, 0.0);
+            for (int m = 0; m < static_cast<int>(d_.muscles.size()); ++m) {
+                const MuscleSample& ms = driven.muscles[static_cast<std::size_t>(m)];
+                const double F = s_.idActivation * ms.maxContractileForce + ms.passiveForce;
+                for (std::size_t c = 0; c < nq; ++c)
+                    muscleQ[c] += F * call(0, "calcMomentArm", [&] { return f.calcMomentArm(m, static_cast<int>(c)); });
+            }
             const InverseDynamicsSample id =
-                call(0, "calcInverseDynamics", [&] { return f.calcInverseDynamics(t, {}); });
+                call(0, "calcInverseDynamics", [&] { return f.calcInverseDynamics(t, act); });
             eff.sample(t);
             for (std::size_t dr = 0; dr < d_.drivers.size(); ++dr) {
                 const int k = findCoordinate(layout_, d_.drivers[dr].jointIndex, d_.drivers[dr].coordinate);
@@ -256,7 +267,7 @@ void ModelRunner::lagrangeInverseDynamics() {
                     energies(d_, f, T, V);
                     L[side] = T - V;
                 }
-                const double Q = (pp[c] - pm[c]) / (2 * h) - (L[0] - L[1]) / (2 * dq);
+                const double Q = (pp[c] - pm[c]) / (2 * h) - (L[0] - L[1]) / (2 * dq) - muscleQ[c];
                 eff.add(d_.drivers[dr].name, id.driverEfforts[dr], Q);
             }
         }

@@ -53,6 +53,15 @@ joints:
       - {axis: [1, 0, 0], function: {type: constant, value: -0.2}}
     translations:
       - {axis: [0, 1, 0], function: {type: constant, value: -0.05}}
+muscles:
+  - name: vasti
+    max_isometric_force: 2000
+    optimal_fiber_length: 0.09
+    tendon_slack_length: 0.2
+    path:
+      - {body: thigh, location: [0.03, -0.1, 0]}
+      - {body: thigh, location: [0.05, -0.38, 0]}
+      - {body: shank, location: [0.04, -0.05, 0]}
 drivers:
   - {joint: hip, coordinate: hip_rz, bounded_effort: false, angle: {type: sinusoid, mean_deg: 0, amplitude_deg: 20, frequency: 0.8, phase_deg: 10}}
   - {joint: hip, coordinate: hip_tx, bounded_effort: false, angle: {type: sinusoid, mean: 0.2, amplitude: 0.3, frequency: 0.5, phase_deg: 40}}
@@ -121,7 +130,7 @@ TEST(SimbodyAlone, ReferenceChecksPassAndTheComparisonsAreNotApplicable) {
     std::vector<std::string> names;
     for (const CheckResult& c : r.checks) names.push_back(c.name);
     EXPECT_EQ(names, (std::vector<std::string>{"reference.points", "reference.point_velocities",
-                                               "reference.lagrange_efforts"}));
+                                               "reference.moment_arms", "reference.lagrange_efforts"}));
     for (const CheckResult& c : r.checks) EXPECT_TRUE(c.passed()) << c.name << ": " << c.detail;
     EXPECT_TRUE(r.passed());
     EXPECT_GT(find(r, "reference.lagrange_efforts")->samples, 0);
