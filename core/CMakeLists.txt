@@ -2,6 +2,7 @@
 # vectors and matrices). Plain C++17: no project header, no third-party library.
 add_library(fsim_core STATIC
   TimeFunction.cpp
+  PiecewisePolynomial.cpp
   JointType.cpp)
 target_include_directories(fsim_core PUBLIC ${FSIM_LAYER_INCLUDES})
 fsim_warnings(fsim_core)

@@ -85,6 +85,11 @@ TimeFunction TimeFunction::scaled(double s) const {
             for (double& x : v) x *= s;
             return spline(times_, std::move(v));
         }
+        case Type::Piecewise: {
+            std::vector<double> c = coefficients_;
+            for (double& x : c) x *= s;
+            return piecewise(times_, degree_, std::move(c));
+        }
     }
     throw std::logic_error("TimeFunction::scaled: unknown type");
 }
@@ -131,6 +136,9 @@ void TimeFunction::evaluate(double t, double& f, double& fd, double& fdd) const 
             fdd = A * M[i] + B * M[i + 1];
             return;
         }
+        case Type::Piecewise:
+            evaluatePiecewise(t, f, fd, fdd);
+            return;
     }
     f = fd = fdd = 0.0;
 }
@@ -211,6 +219,8 @@ TimeFunction::Range TimeFunction::range(double t0, double t1) const {
             }
             return r;
         }
+        case Type::Piecewise:
+            return piecewiseRange(t0, t1, r);
     }
     return r;
 }

@@ -18,6 +18,11 @@
 ///                  = 6 ((f_{i+1} - f_i)/h_i - (f_i - f_{i-1})/h_{i-1}).
 ///              Outside [t_0, t_{n-1}] f continues as the straight line tangent at the end knot, so
 ///              f, f' stay continuous and f'' (zero at the ends) too.
+///   piecewise: a piecewise polynomial on breaks t_0 < ... < t_{n-1} (n >= 2): on [t_i, t_{i+1}]
+///              f(t) = sum_k c_{i,k} (t - t_i)^k, k = 0..degree (the coefficients are given, e.g.
+///              a quintic spline's from motion/QuinticSpline.h). Outside [t_0, t_{n-1}] f
+///              continues as its second-order Taylor polynomial at the end break (value, slope and
+///              curvature of the end piece there), so f, f', f'' stay continuous.
 ///
 /// Immutable: everything (the spline's second derivatives included) is computed when the function
 /// is made; evaluating never allocates.
@@ -29,7 +34,7 @@ namespace fsim::core {
 
 class TimeFunction {
 public:
-    enum class Type { Constant, Sinusoid, Spline };
+    enum class Type { Constant, Sinusoid, Spline, Piecewise };
 
     /// The smallest and the largest value on an interval and the times at which they are taken
     /// (the earliest such time for a sinusoid, one of them for a spline).
@@ -47,6 +52,11 @@ public:
     /// Throws std::invalid_argument when the table has fewer than 2 knots, the sizes differ or
     /// the times do not increase strictly.
     static TimeFunction spline(std::vector<double> times, std::vector<double> values);
+    /// A piecewise polynomial: `coefficients` holds (breaks.size() - 1) * (degree + 1) numbers,
+    /// piece by piece, c_{i,0} first (unit of f per s^k). Throws std::invalid_argument when there
+    /// are fewer than 2 breaks, they do not increase strictly, the degree is negative or above 9,
+    /// the number of coefficients is not that, or one is not finite.
+    static TimeFunction piecewise(std::vector<double> breaks, int degree, std::vector<double> coefficients);
 
     /// s f(t): the same type with its values (constant, mean and amplitude, spline values)
     /// multiplied by s.
@@ -64,6 +74,9 @@ public:
     const std::vector<double>& getTimes() const { return times_; }
     const std::vector<double>& getValues() const { return values_; }
     const std::vector<double>& getSecondDerivatives() const { return secondDerivatives_; }
+    /// Piecewise: breaks [s] (getTimes()), the degree and the coefficients (piece by piece).
+    int getDegree() const { return degree_; }
+    const std::vector<double>& getCoefficients() const { return coefficients_; }
 
     /// f(t), f'(t) or f''(t) for order 0, 1, 2 (unit of f per s^order); throws
     /// std::invalid_argument for any other order.
@@ -82,12 +95,18 @@ public:
     ///   values at the ends;
     /// - spline: the largest and smallest of the values at t0, t1, the knots inside, and the
     ///   stationary points inside each cubic piece (the real roots in the piece of f', a
-    ///   quadratic in B); beyond the table f is a straight line, so its ends suffice there.
+    ///   quadratic in B); beyond the table f is a straight line, so its ends suffice there;
+/// - piecewise: the same with the real roots of f' in each piece (isolated between the roots of
+///   its own derivatives and refined by bisection to the last bit), and beyond the breaks the
+///   vertex of the Taylor parabola when it lies in the interval.
     Range range(double t0, double t1) const;
 
 private:
     /// Spline only: the stationary points of piece i (roots of f' strictly inside it) [s].
     int stationaryTimes(std::size_t piece, double out[2]) const;
+    /// Piecewise only: f, f', f'' at t.
+    void evaluatePiecewise(double t, double& f, double& fd, double& fdd) const;
+    Range piecewiseRange(double t0, double t1, Range r) const;
 
     Type type_ = Type::Constant;
     double mean_ = 0.0;  // constant: c; sinusoid: mean
@@ -95,6 +114,8 @@ private:
     double frequency_ = 0.0;  // [Hz]
     double phase_ = 0.0;      // [rad]
     std::vector<double> times_, values_, secondDerivatives_;
+    int degree_ = 0;                    // piecewise
+    std::vector<double> coefficients_;  // piecewise, piece by piece
 };
 
 }  // namespace fsim::core

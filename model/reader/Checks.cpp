@@ -112,6 +112,8 @@ void checkDriverInRange(const Reader& r, const Driver& d, const Joint& j, const 
             return checkSinusoid(c, d.angle, r.model.analysis.startTime);
         case TimeFunction::Type::Spline:
             return checkSpline(c, d.angle);
+        case TimeFunction::Type::Piecewise:
+            return;  // no model file writes one (motion files do, checked against the motion's own span)
     }
 }
 

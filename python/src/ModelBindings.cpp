@@ -40,6 +40,9 @@ std::string functionRepr(const model::TimeFunction& f) {
                    " frequency " + std::to_string(f.getFrequency()) + " Hz phase " + std::to_string(f.getPhase());
         case model::TimeFunction::Type::Spline:
             return "spline through " + std::to_string(f.getTimes().size()) + " knots";
+        case model::TimeFunction::Type::Piecewise:
+            return "piecewise polynomial of degree " + std::to_string(f.getDegree()) + " on " +
+                   std::to_string(f.getTimes().size()) + " breaks";
     }
     return "?";
 }

@@ -220,3 +220,43 @@ TEST(TimeFunction, SplineRejectsBadTables) {
         EXPECT_STREQ(e.what(), "spline times must be strictly increasing (times[2] <= times[1])");
     }
 }
+
+// Two pieces of p(t) = t^4 - 2 t^2 (breaks -2, 0.5, 2), each written about its own break: the
+// function is p itself, its range on [-2, 2] is [-1, 8] (at t = -1 or 1, and at the ends), and
+// beyond the breaks it continues as the Taylor parabola of p at the end break.
+TEST(TimeFunction, PiecewisePolynomialIsThePolynomialItHolds) {
+    auto p = [](double t, int order) {
+        if (order == 0) return t * t * t * t - 2 * t * t;
+        if (order == 1) return 4 * t * t * t - 4 * t;
+        return 12 * t * t - 4;
+    };
+    // Coefficients of p about a: p(a + x) = sum_k p^(k)(a)/k! x^k.
+    auto about = [&](double a) {
+        return std::vector<double>{p(a, 0), p(a, 1), p(a, 2) / 2, 4 * a, 1.0};
+    };
+    std::vector<double> c = about(-2.0), c2 = about(0.5);
+    c.insert(c.end(), c2.begin(), c2.end());
+    const TimeFunction f = TimeFunction::piecewise({-2.0, 0.5, 2.0}, 4, c);
+    EXPECT_EQ(f.getType(), TimeFunction::Type::Piecewise);
+    for (double t : {-2.0, -1.3, -0.2, 0.5, 0.9, 1.7, 2.0})
+        for (int order = 0; order <= 2; ++order) EXPECT_NEAR(f.evaluate(t, order), p(t, order), 1e-12) << t;
+    const TimeFunction::Range r = f.range(-2.0, 2.0);
+    EXPECT_NEAR(r.min, -1.0, 1e-14);
+    EXPECT_NEAR(std::fabs(r.tMin), 1.0, 1e-7);  // a minimum is flat: its time is known to sqrt(eps)
+    EXPECT_NEAR(r.max, 8.0, 1e-14);
+    const TimeFunction::Range inner = f.range(0.1, 0.8);  // p falls on [0.1, 0.8]: the ends
+    EXPECT_NEAR(inner.max, p(0.1, 0), 1e-14);
+    EXPECT_NEAR(inner.min, p(0.8, 0), 1e-14);
+    for (double b : {-2.0, 2.0})
+        for (double dt : {0.1, 0.7}) {
+            const double t = b + (b < 0 ? -dt : dt), x = t - b;
+            EXPECT_NEAR(f.value(t), p(b, 0) + p(b, 1) * x + 0.5 * p(b, 2) * x * x, 1e-12);
+            EXPECT_NEAR(f.secondDerivative(t), p(b, 2), 1e-12);
+        }
+    // Beyond the left break the parabola 8 - 24 x + 22 x^2 (x = t + 2 < 0) only rises.
+    EXPECT_NEAR(f.range(-3.0, -2.0).max, f.value(-3.0), 1e-12);
+    const TimeFunction g = f.scaled(-0.5);
+    EXPECT_NEAR(g.value(1.2), -0.5 * p(1.2, 0), 1e-12);
+    EXPECT_THROW(TimeFunction::piecewise({0.0, 1.0}, 4, {1, 2, 3}), std::invalid_argument);
+    EXPECT_THROW(TimeFunction::piecewise({0.0, 0.0}, 0, {1}), std::invalid_argument);
+}
