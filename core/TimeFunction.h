@@ -96,9 +96,9 @@ public:
     /// - spline: the largest and smallest of the values at t0, t1, the knots inside, and the
     ///   stationary points inside each cubic piece (the real roots in the piece of f', a
     ///   quadratic in B); beyond the table f is a straight line, so its ends suffice there;
-/// - piecewise: the same with the real roots of f' in each piece (isolated between the roots of
-///   its own derivatives and refined by bisection to the last bit), and beyond the breaks the
-///   vertex of the Taylor parabola when it lies in the interval.
+    /// - piecewise: the same with the real roots of f' in each piece (isolated between the roots of
+    ///   its own derivatives and refined by bisection to the last bit), and beyond the breaks the
+    ///   vertex of the Taylor parabola when it lies in the interval.
     Range range(double t0, double t1) const;
 
 private:

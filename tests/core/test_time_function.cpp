@@ -231,9 +231,7 @@ TEST(TimeFunction, PiecewisePolynomialIsThePolynomialItHolds) {
         return 12 * t * t - 4;
     };
     // Coefficients of p about a: p(a + x) = sum_k p^(k)(a)/k! x^k.
-    auto about = [&](double a) {
-        return std::vector<double>{p(a, 0), p(a, 1), p(a, 2) / 2, 4 * a, 1.0};
-    };
+    auto about = [&](double a) { return std::vector<double>{p(a, 0), p(a, 1), p(a, 2) / 2, 4 * a, 1.0}; };
     std::vector<double> c = about(-2.0), c2 = about(0.5);
     c.insert(c.end(), c2.begin(), c2.end());
     const TimeFunction f = TimeFunction::piecewise({-2.0, 0.5, 2.0}, 4, c);

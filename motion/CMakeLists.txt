@@ -1,0 +1,9 @@
+# Measured motions: OpenSim Storage/motion files, the signal steps of OpenSim's inverse-dynamics
+# tool (padding, resampling, zero-lag Butterworth low-pass, natural quintic splines) and a motion as
+# the drivers of a model description. Eigen for the spline's banded knot system.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(fsim_motion STATIC MotionFile.cpp Signal.cpp QuinticSpline.cpp Processing.cpp MotionDrivers.cpp)
+target_include_directories(fsim_motion PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fsim_motion PUBLIC fsim::core fsim_model PRIVATE Eigen3::Eigen)
+fsim_warnings(fsim_motion)
+add_library(fsim::motion ALIAS fsim_motion)
