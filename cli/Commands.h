@@ -16,6 +16,7 @@ using CommandAction = std::function<int()>;
 
 void addXiaCommand(CLI::App& app, CommandAction& run);
 void addIdaCommand(CLI::App& app, CommandAction& run);
+void addIdCommand(CLI::App& app, CommandAction& run);
 void addSimulateCommand(CLI::App& app, CommandAction& run);
 void addElbowCommand(CLI::App& app, CommandAction& run);
 void addViewCommand(CLI::App& app, CommandAction& run);

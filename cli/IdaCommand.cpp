@@ -2,6 +2,7 @@
 #include "cli/Commands.h"
 #include "cli/IdaRun.h"
 #include "cli/ModelSupport.h"
+#include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"
 #include "viewer/HtmlView.h"
@@ -29,12 +30,19 @@ struct IdaCommandOptions {
     bool json = false;
     std::optional<long> injectFailureAtFrame;
     bool view = false;
+    MotionArgs motion;
 };
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
 
 int runIdaCommand(const IdaCommandOptions& o) {
-    const model::ModelDescription desc = loadModelForCommand(o.model);
+    model::ModelDescription desc = loadModelForCommand(o.model);
+    std::optional<motion::MotionDrivers> motion;
+    if (!o.motion.file.empty() || o.motion.lowpassHz) {
+        if (o.untilFailure)
+            throw io::UsageError("--until-failure runs past the end of any measured motion; give --duration instead");
+        motion = applyMotionForCommand(desc, o.model, o.motion, o.json);
+    }
     const std::string formulation = o.formulation.empty() ? defaultFormulation(desc) : o.formulation;
     formulations::IdaOptions options = formulations::IdaOptions::fromAnalysis(desc.analysis);
     if (o.rate) {
@@ -48,6 +56,13 @@ int runIdaCommand(const IdaCommandOptions& o) {
         options.endTime = options.startTime + *o.duration;
     }
     options.untilFailure = o.untilFailure;
+    if (motion) {
+        checkMotionCoversForCommand(*motion, options.startTime, options.endTime);
+        // The formulation checks muscle geometry over the analysis span: the span that is run,
+        // inside the motion (beyond its ends the splines only continue as parabolas).
+        desc.analysis.startTime = options.startTime;
+        desc.analysis.endTime = options.endTime;
+    }
     if (o.injectFailureAtFrame) {
         if (*o.injectFailureAtFrame < 0)
             throw io::UsageError(fmt::format("--inject-solver-failure-at-frame must be a frame number >= 0, got {}",
@@ -148,6 +163,7 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     until->excludes(duration);
     cmd->add_option("--rate", o->rate, "Frames per second [Hz] (default: the model's frame_rate)");
     cmd->add_option("--out", o->out, "Output folder (default results/ida/<model name>)");
+    addMotionOptions(*cmd, o->motion, false);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--view", o->view,
                   "Also write OUT/view.html: the run in 3D in one self-contained HTML file (fatiguesim view)");

@@ -1,6 +1,7 @@
 // `fatiguesim simulate`: forward dynamics of a model file with fatiguing muscles.
 #include "cli/Commands.h"
 #include "cli/ModelSupport.h"
+#include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"
 
@@ -25,10 +26,25 @@ struct SimulateOptions {
     std::optional<double> rate;
     std::string out;
     bool json = false;
+    MotionArgs motion;
 };
 
 int runSimulateCommand(const SimulateOptions& o) {
-    const model::ModelDescription desc = loadModelForCommand(o.model);
+    model::ModelDescription desc = loadModelForCommand(o.model);
+    if (!o.motion.file.empty() || o.motion.lowpassHz) {
+        // Forward dynamics ignores drivers: the motion gives the initial angles and rates, q(t0) and
+        // q'(t0) of its splines (coordinates without a column keep theirs).
+        const std::vector<model::Driver> ownDrivers = desc.drivers;
+        const motion::MotionDrivers m = applyMotionForCommand(desc, o.model, o.motion, o.json);
+        const double t0 = desc.analysis.startTime;
+        checkMotionCoversForCommand(m, t0, t0);
+        for (const model::Driver& d : desc.drivers) {
+            model::Joint& j = desc.joints[static_cast<std::size_t>(d.jointIndex)];
+            j.initialAngles[static_cast<std::size_t>(d.coordinate)] = d.angle.value(t0);
+            j.initialRates[static_cast<std::size_t>(d.coordinate)] = d.angle.derivative(t0);
+        }
+        desc.drivers = ownDrivers;
+    }
     const std::string formulation = o.formulation.empty() ? defaultFormulation(desc) : o.formulation;
     formulations::SimulationOptions options;
     options.duration = o.duration ? *o.duration : desc.analysis.endTime - desc.analysis.startTime;
@@ -99,6 +115,7 @@ void addSimulateCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--duration", o->duration, "Simulated time [s] (default: the model's analysis span)");
     cmd->add_option("--rate", o->rate, "Output samples per second [Hz] (default: the model's frame_rate)");
     cmd->add_option("--out", o->out, "Output folder (default results/simulate/<model name>)");
+    addMotionOptions(*cmd, o->motion, false);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->callback([o, &run] { run = [o] { return runSimulateCommand(*o); }; });
 }

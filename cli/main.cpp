@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     addXiaCommand(app, run);
     addSimulateCommand(app, run);
     addIdaCommand(app, run);
+    addIdCommand(app, run);
     addElbowCommand(app, run);
     addValidateCommand(app, run);
     addViewCommand(app, run);

@@ -7,3 +7,6 @@ target_compile_definitions(test_osim_in_formulations PRIVATE FSIM_OSIM_MODELS_DI
 fsim_add_test(NAME test_osim_overlay_ida LABEL cli SOURCES test_osim_overlay_ida.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_osim_overlay_ida fatiguesim)
+# `fatiguesim id` and `--motion` (runs the built tool): arm26 against OpenSim's inverse dynamics.
+fsim_add_test(NAME test_motion_id LABEL cli SOURCES test_motion_id.cpp)
+add_dependencies(test_motion_id fatiguesim)
