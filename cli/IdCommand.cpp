@@ -9,10 +9,11 @@
 #include "opensim/OsimReader.h"
 #include "opensim/OsimToDescription.h"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -26,6 +27,7 @@ struct IdOptions {
     std::string model;
     MotionArgs motion;
     std::string formulation = "simbody";
+    std::vector<double> timeRange;  ///< OpenSim's time_range: empty, or {t0, t1}
     std::string out;
     bool json = false;
 };
@@ -54,8 +56,24 @@ int runIdCommand(const IdOptions& o) {
     desc.muscles.clear();
     const motion::MotionDrivers m = applyMotionForCommand(desc, o.model, o.motion, o.json);
     for (model::Driver& d : desc.drivers) d.boundedEffort = false, d.spannedByMuscle = false;
-    desc.analysis.startTime = m.motion.dataStart;
-    desc.analysis.endTime = m.motion.dataEnd;
+    // OpenSim's rule: the time range clipped to the data, then the rows from the last at or before
+    // its start to the last at or before its end.
+    double t0 = m.motion.dataStart, t1 = m.motion.dataEnd;
+    if (!o.timeRange.empty()) {
+        if (!(o.timeRange[0] < o.timeRange[1]))
+            throw io::UsageError(
+                fmt::format("--time-range needs a start before its end, got {} {}", o.timeRange[0], o.timeRange[1]));
+        t0 = std::max(t0, o.timeRange[0]);
+        t1 = std::min(t1, o.timeRange[1]);
+        if (!(t0 < t1))
+            throw io::UsageError(fmt::format("--time-range {} {} lies outside the motion ({} s to {} s)",
+                                             o.timeRange[0], o.timeRange[1], m.motion.dataStart, m.motion.dataEnd));
+    }
+    const auto [first, last] = motion::frameRange(m.motion.table.time, t0, t1);
+    const std::vector<double> frames(m.motion.table.time.begin() + static_cast<long>(first),
+                                     m.motion.table.time.begin() + static_cast<long>(last) + 1);
+    desc.analysis.startTime = std::min(t0, frames.front());
+    desc.analysis.endTime = t1;
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/id/" + desc.name : o.out);
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, o.formulation);
 
@@ -66,11 +84,10 @@ int runIdCommand(const IdOptions& o) {
     io::ResultTable table(stem + ".csv", stem + ".sto", "Inverse Dynamics", columns);
     std::vector<double> row(columns.size());
     const auto start = std::chrono::steady_clock::now();
-    for (double t : m.frameTimes) {
+    for (double t : frames) {
         const formulations::InverseDynamicsSample s = f->calcInverseDynamics(t, {});
         row[0] = t;
-        for (std::size_t k = 0; k < s.driverEfforts.size() && k + 1 < row.size(); ++k)
-            row[k + 1] = s.driverEfforts[k];
+        for (std::size_t k = 0; k < s.driverEfforts.size() && k + 1 < row.size(); ++k) row[k + 1] = s.driverEfforts[k];
         table.append(row);
     }
     table.close();
@@ -78,17 +95,17 @@ int runIdCommand(const IdOptions& o) {
     if (o.json) {
         nlohmann::json j;
         j["formulation"] = o.formulation;
-        j["frames"] = m.frameTimes.size();
-        j["start_time_s"] = m.frameTimes.front();
-        j["end_time_s"] = m.frameTimes.back();
+        j["frames"] = frames.size();
+        j["start_time_s"] = frames.front();
+        j["end_time_s"] = frames.back();
         j["columns"] = nlohmann::json::array();
         for (std::size_t c = 1; c < columns.size(); ++c) j["columns"].push_back(columns[c].label);
         j["outputs"] = {{"csv", stem + ".csv"}, {"sto", stem + ".sto"}};
         std::cout << j.dump() << std::endl;
     } else {
         fmt::print("id[{}]: {} frames, {:.6g} s to {:.6g} s ({:.0f} frames/s)\nwrote {}.csv, {}.sto\n", o.formulation,
-                   m.frameTimes.size(), m.frameTimes.front(), m.frameTimes.back(),
-                   seconds > 0 ? m.frameTimes.size() / seconds : 0.0, stem, stem);
+                   frames.size(), frames.front(), frames.back(), seconds > 0 ? frames.size() / seconds : 0.0, stem,
+                   stem);
     }
     return io::kExitOk;
 }
@@ -107,6 +124,9 @@ void addIdCommand(CLI::App& app, CommandAction& run) {
     addMotionOptions(*cmd, o->motion, true);
     cmd->add_option("--formulation", o->formulation, "simbody (default) or natural")
         ->check(CLI::IsMember({"natural", "simbody"}));
+    cmd->add_option("--time-range", o->timeRange,
+                    "Analysed span T0 T1 [s] (OpenSim's time_range), clipped to the motion (default: all of it)")
+        ->expected(2);
     cmd->add_option("--out", o->out, "Output folder (default results/id/<model name>)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->callback([o, &run] { run = [o] { return runIdCommand(*o); }; });

@@ -5,8 +5,8 @@
 #include "opensim/OsimOverlay.h"
 #include "opensim/OsimReader.h"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -111,9 +111,8 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
             for (const std::string& s : m.matched) used += (used.empty() ? "" : ", ") + s;
             for (const std::string& s : m.ignoredColumns) ignored += (ignored.empty() ? "" : ", ") + s;
             for (const std::string& s : m.heldAtDefault) held += (held.empty() ? "" : ", ") + s;
-            std::fprintf(stderr, "motion: %s (%zu rows, %s, %g s to %g s): %s\n", args.file.c_str(),
-                         table.time.size(), table.inDegrees ? "degrees" : "radians", m.motion.dataStart,
-                         m.motion.dataEnd, used.c_str());
+            std::fprintf(stderr, "motion: %s (%zu rows, %s, %g s to %g s): %s\n", args.file.c_str(), table.time.size(),
+                         table.inDegrees ? "degrees" : "radians", m.motion.dataStart, m.motion.dataEnd, used.c_str());
             if (args.lowpassHz)
                 std::fprintf(stderr, "motion: padded by %d rows at each end, %s, low-pass %g Hz\n", m.motion.padRows,
                              m.motion.resampled ? fmt::format("resampled at {:.9g} s", m.motion.step).c_str()

@@ -24,8 +24,7 @@ Sto readSto(const hardening::fs::path& p) {
     std::istringstream in(hardening::readFile(p));
     Sto s;
     std::string line;
-    while (std::getline(in, line) && line != "endheader") {
-    }
+    while (std::getline(in, line) && line != "endheader") {}
     std::getline(in, line);
     std::istringstream labels(line);
     for (std::string l; labels >> l;) s.labels.push_back(l);
@@ -96,9 +95,9 @@ TEST(MotionId, PendulumOnAMeasuredQuadraticIsTheClosedForm) {
     hardening::fs::create_directories(dir);
     hardening::writeFile(dir / "trial.sto", text);
     for (const std::string formulation : {"simbody", "natural"}) {
-        const hardening::ToolRun r = run("id " + hardening::sourceDir() + "/model/models/simple_pendulum.yaml --motion " +
-                                         (dir / "trial.sto").string() + " --formulation " + formulation +
-                                         " --out " + dir.string());
+        const hardening::ToolRun r =
+            run("id " + hardening::sourceDir() + "/model/models/simple_pendulum.yaml --motion " +
+                (dir / "trial.sto").string() + " --formulation " + formulation + " --out " + dir.string());
         ASSERT_EQ(r.status, 0) << r.err;
         const Sto s = readSto(dir / ("id_" + formulation + ".sto"));
         ASSERT_EQ(s.labels, (std::vector<std::string>{"time", "hinge_moment"}));
@@ -138,10 +137,11 @@ TEST(MotionId, IdaFollowsTheTrialInBothFormulations) {
     std::vector<Sto> runs;
     for (const std::string formulation : {"natural", "simbody"}) {
         const auto out = hardening::scratch() / ("arm26_ida_motion_" + formulation);
-        const hardening::ToolRun r = run("ida " + hardening::sourceDir() + "/opensim/overlays/arm26_fatigue.yaml --motion " +
-                                         kData + "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns "
-                                                 "--duration 1 --formulation " +
-                                         formulation + " --out " + out.string());
+        const hardening::ToolRun r =
+            run("ida " + hardening::sourceDir() + "/opensim/overlays/arm26_fatigue.yaml --motion " + kData +
+                "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns "
+                "--duration 1 --formulation " +
+                formulation + " --out " + out.string());
         ASSERT_EQ(r.status, 0) << r.err;
         runs.push_back(readSto(out / ("ida_" + formulation + ".sto")));
     }
@@ -165,4 +165,46 @@ TEST(MotionId, IdaFollowsTheTrialInBothFormulations) {
             for (std::size_t k = 0; k < runs[0].rows.size(); ++k)
                 worst = std::max(worst, std::fabs(runs[0].rows[k][c] - runs[1].rows[k][c]));
     EXPECT_LT(worst, 1e-6);
+}
+
+TEST(MotionId, TimeRangeSelectsOpenSimsRows) {
+    const Sto reference = readSto(kData + "std_arm26_InverseDynamics.sto");
+    const auto out = hardening::scratch() / "arm26_id_range";
+    const hardening::ToolRun r = run("id " + hardening::sourceDir() + "/opensim/models/arm26/arm26.osim --motion " +
+                                     kData + "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns " +
+                                     "--time-range 0.25 0.5 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Sto mine = readSto(out / "id_simbody.sto");
+    // The rows from the last at or before 0.25 s (0.2499998 s, row 30) to the last at or before 0.5 s.
+    ASSERT_EQ(mine.rows.size(), 31u);
+    for (std::size_t k = 0; k < mine.rows.size(); ++k) {
+        EXPECT_NEAR(mine.rows[k][0], reference.rows[30 + k][0], 1e-6);
+        EXPECT_NEAR(mine.rows[k][2], reference.rows[30 + k][2], 1e-3);
+    }
+    EXPECT_EQ(run("id " + hardening::sourceDir() + "/opensim/models/arm26/arm26.osim --motion " + kData +
+                  "arm26_InverseKinematics.mot --ignore-unmatched-columns --time-range 2 3 --out " + out.string())
+                  .status,
+              2);
+}
+
+TEST(MotionId, SimulateStartsWhereTheMotionStarts) {
+    // simulate --motion takes q and q' at the start from the motion's splines; ida --motion drives
+    // the coordinates along the same splines: both must begin at the same angles.
+    const std::string overlay = hardening::sourceDir() + "/opensim/overlays/arm26_fatigue.yaml";
+    const std::string motion =
+        " --motion " + kData + "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns";
+    const auto sim = hardening::scratch() / "arm26_simulate_motion";
+    const auto ida = hardening::scratch() / "arm26_ida_motion_start";
+    hardening::ToolRun r =
+        run("simulate " + overlay + motion + " --duration 0.05 --formulation simbody --out " + sim.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run("ida " + overlay + motion + " --duration 0.04 --formulation simbody --out " + ida.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Sto a = readSto(sim / "simulate_simbody.sto"), b = readSto(ida / "ida_simbody.sto");
+    for (const std::string q : {"r_shoulder.q", "r_elbow.q"}) {
+        ASSERT_GT(column(a, q), 0) << q;
+        EXPECT_NEAR(a.rows[0][column(a, q)], b.rows[0][column(b, q)], 1e-9) << q;
+    }
+    // The trial starts at 0.899 deg of elbow flexion (the filter moves it by less than 0.5 deg).
+    EXPECT_NEAR(a.rows[0][column(a, "r_elbow.q")] * 180 / 3.14159265358979323846, 0.899, 0.5);
 }

@@ -1,7 +1,9 @@
 # Measured motions (label motion): the Storage/motion reader, the signal steps against closed
+# forms, the natural quintic spline against an independent construction, motions as drivers, the
+# ExternalLoads reader.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# forms, the natural quintic spline against an independent construction, motions as drivers.
 fsim_add_test(NAME test_motion LABEL motion
   SOURCES test_motion_file.cpp test_signal.cpp test_quintic_spline.cpp test_motion_drivers.cpp
+          test_external_loads.cpp
   LIBS fsim::motion fsim_model Eigen3::Eigen)
 target_compile_definitions(test_motion PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
