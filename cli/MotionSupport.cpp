@@ -57,6 +57,9 @@ void addMotionOptions(CLI::App& cmd, MotionArgs& args, bool required) {
     cmd.add_option("--lowpass", args.lowpassHz,
                    "Low-pass the motion's coordinates at this cutoff [Hz] as OpenSim's inverse dynamics does "
                    "(padding, resampling, 3rd-order Butterworth forward and backward)");
+    cmd.add_flag("--gcv", args.gcv,
+                 "Fit each coordinate with Woltring's GCV-smoothed quintic spline instead of the interpolating one "
+                 "OpenSim's inverse dynamics uses (at most 3000 rows)");
     cmd.add_flag("--ignore-unmatched-columns", args.ignoreUnmatchedColumns,
                  "Skip motion columns that name no coordinate (e.g. marker columns) instead of refusing the file");
 }
@@ -102,6 +105,7 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
         o.processing.lowpassHz = *args.lowpassHz;
     }
     o.ignoreUnmatchedColumns = args.ignoreUnmatchedColumns;
+    o.processing.gcvSmoothing = args.gcv;
     const std::vector<motion::CoordinateName> names = coordinateNamesForModel(modelPath, desc);
     try {
         const motion::MotionTable table = motion::readMotionFile(args.file);

@@ -1,6 +1,6 @@
 #pragma once
 /// @file MotionSupport.h
-/// `--motion FILE`, `--lowpass HZ` and `--ignore-unmatched-columns` for the commands that take a
+/// `--motion FILE`, `--lowpass HZ`, `--gcv` and `--ignore-unmatched-columns` for the commands that take a
 /// measured motion (id, ida, simulate): the motion file read, processed and made the model's
 /// drivers (motion/MotionDrivers.h), with every motion error as an io::UsageError.
 
@@ -21,9 +21,10 @@ struct MotionArgs {
     std::string file;                 ///< empty: no motion
     std::optional<double> lowpassHz;  ///< OpenSim's lowpass_cutoff_frequency_for_coordinates
     bool ignoreUnmatchedColumns = false;
+    bool gcv = false;  ///< GCV-smoothed coordinate splines instead of interpolating ones
 };
 
-/// Adds the three options to `cmd` (`--motion` required when `required`).
+/// Adds the four options to `cmd` (`--motion` required when `required`).
 void addMotionOptions(CLI::App& cmd, MotionArgs& args, bool required);
 
 /// The names a motion column may give each coordinate of `desc`: the description's coordinate

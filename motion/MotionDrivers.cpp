@@ -1,6 +1,7 @@
 #include "motion/MotionDrivers.h"
 
 #include "motion/QuinticSpline.h"
+#include "motion/SmoothingSpline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -127,7 +128,9 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
             } else {
                 const std::vector<double>& v = t.columns[static_cast<std::size_t>(col->second)];
                 try {
-                    d.angle = QuinticSpline(t.time, v).toTimeFunction(toRad);
+                    const std::vector<double> knots =
+                        options.processing.gcvSmoothing ? smoothQuinticGcv(t.time, v).fitted : v;
+                    d.angle = QuinticSpline(t.time, knots).toTimeFunction(toRad);
                 } catch (const std::invalid_argument& e) {
                     throw MotionError(where + table.labels[static_cast<std::size_t>(col->second)] + ": " + e.what());
                 }

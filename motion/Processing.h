@@ -11,7 +11,8 @@
 ///     the grid t_0 + k dt_min through its natural quintic spline;
 ///  3. the zero-lag low-pass at `lowpassHz` (Signal.h lowpassButterworth3);
 /// then (motion/MotionDrivers.h) each coordinate's column is converted to radians when the file is
-/// in degrees and fitted with the natural quintic spline (QuinticSpline.h) that gives q, q', q''.
+/// in degrees and fitted with the natural quintic spline (QuinticSpline.h) that gives q, q', q''
+/// (through the samples, or with `gcvSmoothing` through the GCV smoothing spline's values).
 /// Without a low-pass the columns are used as read, like OpenSim's tool without a cutoff.
 
 #include "motion/MotionFile.h"
@@ -24,6 +25,9 @@ struct ProcessingOptions {
     std::optional<double> lowpassHz;  ///< cutoff [Hz]; none: no padding, resampling or filter
     int padRows = -1;                 ///< with a low-pass: points added at each end; -1: half the rows
     bool resample = true;             ///< with a low-pass: resample non-uniform steps first
+    /// The coordinate splines: false, the natural quintic spline through the samples (OpenSim's
+    /// inverse-dynamics tool); true, the GCV-smoothed one (SmoothingSpline.h, at most 3000 rows).
+    bool gcvSmoothing = false;
 };
 
 struct ProcessedMotion {

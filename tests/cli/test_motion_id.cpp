@@ -208,3 +208,26 @@ TEST(MotionId, SimulateStartsWhereTheMotionStarts) {
     // The trial starts at 0.899 deg of elbow flexion (the filter moves it by less than 0.5 deg).
     EXPECT_NEAR(a.rows[0][column(a, "r_elbow.q")] * 180 / 3.14159265358979323846, 0.899, 0.5);
 }
+
+TEST(MotionId, GcvSmoothingStandsInForTheLowPass) {
+    // Without OpenSim's 6 Hz low-pass, interpolating the raw trial passes its measurement noise
+    // into q'' (about 1 N m RMS from OpenSim's result); the GCV-smoothed spline removes most of it.
+    const Sto reference = readSto(kData + "std_arm26_InverseDynamics.sto");
+    auto rmsAgainstOpenSim = [&](const std::string& flags, const std::string& name) {
+        const auto out = hardening::scratch() / ("arm26_id_" + name);
+        const hardening::ToolRun r =
+            run("id " + hardening::sourceDir() + "/opensim/models/arm26/arm26.osim --motion " + kData +
+                "arm26_InverseKinematics.mot --ignore-unmatched-columns " + flags + " --out " + out.string());
+        EXPECT_EQ(r.status, 0) << r.err;
+        const Sto mine = readSto(out / "id_simbody.sto");
+        double sum = 0;
+        for (std::size_t k = 0; k < mine.rows.size() && k < reference.rows.size(); ++k)
+            for (int c : {1, 2}) sum += std::pow(mine.rows[k][c] - reference.rows[k][c], 2);
+        return std::sqrt(sum / (2.0 * mine.rows.size()));
+    };
+    const double raw = rmsAgainstOpenSim("", "raw"), gcv = rmsAgainstOpenSim("--gcv", "gcv");
+    std::printf("arm26 id without low-pass: interpolating %.3f N m RMS, GCV-smoothed %.3f N m RMS from OpenSim's\n",
+                raw, gcv);
+    EXPECT_GT(raw, 0.3);
+    EXPECT_LT(gcv, 0.2 * raw);
+}
