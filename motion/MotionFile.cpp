@@ -1,9 +1,11 @@
 #include "motion/MotionFile.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -59,6 +61,8 @@ int MotionTable::findColumn(const std::string& label) const {
 }
 
 MotionTable readMotionFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw MotionError(path + ": a folder, not a motion file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MotionError(path + ": cannot open the motion file");
     std::ostringstream text;
@@ -108,7 +112,7 @@ MotionTable parseMotion(const std::string& text, const std::string& path) {
         }
         first = false;
     }
-    if (!ended) fail(path, lineNo, "no 'endheader' line: not an OpenSim Storage or motion file");
+    if (!ended) fail(path, std::max(lineNo, 1), "no 'endheader' line: not an OpenSim Storage or motion file");
     // OpenSim's rule: an old-style (version 0) .mot file from SIMM is in degrees.
     if (t.version < 1 && endsWith(lower(path), ".mot")) t.inDegrees = true;
 

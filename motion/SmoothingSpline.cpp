@@ -24,7 +24,8 @@ Spectrum spectrum(const std::vector<double>& t, const std::vector<double>& y) {
     if (n < 4 || n > 3000)
         throw std::invalid_argument("a smoothing spline needs 4 to 3000 points, got " + std::to_string(n));
     for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(y[i])) throw std::invalid_argument("smoothing spline value " + std::to_string(i) + " is not finite");
+        if (!std::isfinite(y[i]))
+            throw std::invalid_argument("smoothing spline value " + std::to_string(i) + " is not finite");
     // Column j of the penalty's square root: for the interpolating spline through the unit vector
     // e_j, on piece i with s = h u, f''' = alpha + beta h u + gamma h^2 u^2, u in [0, 1]; its
     // integral of squares is h v^T Hilbert3 v with v = (alpha, beta h, gamma h^2), and
@@ -132,10 +133,8 @@ SmoothingFit smoothQuinticGcv(const std::vector<double>& times, const std::vecto
     };
     double c = b - phi * (b - a), d = a + phi * (b - a), gc = G(c), gd = G(d);
     for (int it = 0; it < 60; ++it) {
-        if (gc < gd)
-            b = d, d = c, gd = gc, c = b - phi * (b - a), gc = G(c);
-        else
-            a = c, c = d, gc = gd, d = a + phi * (b - a), gd = G(d);
+        if (gc < gd) b = d, d = c, gd = gc, c = b - phi * (b - a), gc = G(c);
+        else a = c, c = d, gc = gd, d = a + phi * (b - a), gd = G(d);
     }
     return fitAt(sp, std::pow(10.0, 0.5 * (a + b)));
 }

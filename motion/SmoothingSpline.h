@@ -20,11 +20,11 @@
 namespace fsim::motion {
 
 struct SmoothingFit {
-    std::vector<double> fitted;  ///< f_i, the smoothing spline at the t_i
-    double lambda = 0.0;         ///< [unit of t^5]
-    double gcv = 0.0;            ///< GCV(lambda)
+    std::vector<double> fitted;     ///< f_i, the smoothing spline at the t_i
+    double lambda = 0.0;            ///< [unit of t^5]
+    double gcv = 0.0;               ///< GCV(lambda)
     double degreesOfFreedom = 0.0;  ///< tr A(lambda)
-    double variance = 0.0;       ///< |(I - A) y|^2 / tr(I - A): the noise variance it implies
+    double variance = 0.0;          ///< |(I - A) y|^2 / tr(I - A): the noise variance it implies
 };
 
 /// Throws std::invalid_argument for fewer than 4 points or more than 3000, times not strictly

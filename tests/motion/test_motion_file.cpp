@@ -85,4 +85,27 @@ TEST(MotionFile, RefusesBadFilesWithFileAndLine) {
     EXPECT_EQ(errorOf("x\ninDegrees=maybe\nendheader\ntime q\n0 1\n1 1\n", "m.sto"),
               "m.sto:2: inDegrees: expected yes or no, got 'maybe'");
     EXPECT_THROW(readMotionFile(kData + "no_such_file.mot"), MotionError);
+    try {
+        readMotionFile(kData);
+        ADD_FAILURE();
+    } catch (const MotionError& e) {
+        EXPECT_EQ(std::string(e.what()), kData + ": a folder, not a motion file");
+    }
+}
+
+TEST(MotionFile, ReadsTheGait2354WalkingTrial) {
+    // An OpenSim IK result of the 3.x era: no version, `Angles are in degrees.`, 23 coordinates.
+    const MotionTable t = readMotionFile(kData + "gait2354/subject01_walk1_ik.mot");
+    EXPECT_EQ(t.name, "Coordinates");
+    EXPECT_TRUE(t.inDegrees);
+    ASSERT_EQ(t.labels.size(), 23u);
+    EXPECT_EQ(t.labels[9], "knee_angle_r");
+    ASSERT_EQ(t.time.size(), 211u);
+    EXPECT_DOUBLE_EQ(t.time.front(), 0.5);
+    EXPECT_DOUBLE_EQ(t.columns[9][0], -17.89026917);
+    // The same header in a .sto: degrees because it says so.
+    const std::string sto =
+        "Coordinates\nnRows=2\nnColumns=2\n\nAngles are in degrees.\n\nendheader\ntime\tq\n0\t1\n1\t2\n";
+    EXPECT_TRUE(parseMotion(sto, "c.sto").inDegrees);
+    EXPECT_EQ(errorOf("", "empty.sto"), "empty.sto:1: no 'endheader' line: not an OpenSim Storage or motion file");
 }

@@ -4,8 +4,8 @@
 #include "motion/QuinticSpline.h"
 #include "motion/SmoothingSpline.h"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <random>
@@ -68,7 +68,7 @@ TEST(SmoothingSpline, GcvFindsTheNoiseAndImprovesTheAcceleration) {
         e2r += std::pow(raw.evaluate(x, 2) - a, 2);
         e0 += std::pow(smooth.evaluate(x, 0) - std::sin(w * x), 2);
     }
-    EXPECT_LT(std::sqrt(e0 / m), sigma);             // closer to the truth than the data are
+    EXPECT_LT(std::sqrt(e0 / m), sigma);                      // closer to the truth than the data are
     EXPECT_LT(std::sqrt(e2s / m), 0.1 * std::sqrt(e2r / m));  // q'' ten times better than interpolation
     EXPECT_LT(std::sqrt(e2s / m), 0.05 * w * w);
 }
