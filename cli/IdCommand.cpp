@@ -54,7 +54,10 @@ int runIdCommand(const IdOptions& o) {
     // OpenSim's tool excludes the muscles (forces_to_exclude: muscles): the efforts are the joint
     // moments of the motion under gravity and the model's own loads.
     desc.muscles.clear();
-    const motion::MotionDrivers m = applyMotionForCommand(desc, o.model, o.motion, o.json);
+    const MotionArgs motionArgs = effectiveMotionArgs(o.model, o.motion);
+    if (motionArgs.file.empty())
+        throw io::UsageError("id needs a measured motion: --motion FILE (or an overlay's `motion:` section)");
+    const motion::MotionDrivers m = applyMotionForCommand(desc, o.model, motionArgs, o.json);
     for (model::Driver& d : desc.drivers) d.boundedEffort = false, d.spannedByMuscle = false;
     // OpenSim's rule: the time range clipped to the data, then the rows from the last at or before
     // its start to the last at or before its end.
@@ -121,7 +124,7 @@ void addIdCommand(CLI::App& app, CommandAction& run) {
         "per coordinate, at the motion's own (processed) time stamps over its span. Muscles are excluded; gravity "
         "and the model file's loads act. Exit status: 0 done; 2 bad input.");
     cmd->add_option("model", o->model, "Model file: .osim, an overlay on one, or a YAML model file")->required();
-    addMotionOptions(*cmd, o->motion, true);
+    addMotionOptions(*cmd, o->motion, false);
     cmd->add_option("--formulation", o->formulation, "simbody (default) or natural")
         ->check(CLI::IsMember({"natural", "simbody"}));
     cmd->add_option("--time-range", o->timeRange,

@@ -38,10 +38,11 @@ nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s
 int runIdaCommand(const IdaCommandOptions& o) {
     model::ModelDescription desc = loadModelForCommand(o.model);
     std::optional<motion::MotionDrivers> motion;
-    if (!o.motion.file.empty() || o.motion.lowpassHz) {
+    const MotionArgs motionArgs = effectiveMotionArgs(o.model, o.motion);
+    if (!motionArgs.file.empty() || motionArgs.lowpassHz) {
         if (o.untilFailure)
             throw io::UsageError("--until-failure runs past the end of any measured motion; give --duration instead");
-        motion = applyMotionForCommand(desc, o.model, o.motion, o.json);
+        motion = applyMotionForCommand(desc, o.model, motionArgs, o.json);
     }
     const std::string formulation = o.formulation.empty() ? defaultFormulation(desc) : o.formulation;
     formulations::IdaOptions options = formulations::IdaOptions::fromAnalysis(desc.analysis);

@@ -49,6 +49,27 @@ std::vector<motion::CoordinateName> osimNames(const std::string& modelPath, cons
 
 }  // namespace
 
+MotionArgs effectiveMotionArgs(const std::string& modelPath, const MotionArgs& commandLine) {
+    if (!commandLine.file.empty() || endsWith(modelPath, ".osim")) return commandLine;
+    std::ifstream in(modelPath);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!opensim::isOverlay(text.str())) return commandLine;
+    std::optional<opensim::OverlayMotion> m;
+    try {
+        m = opensim::parseOverlay(text.str(), modelPath).motion;
+    } catch (const std::exception& e) {
+        throw io::UsageError(e.what());
+    }
+    if (!m) return commandLine;
+    MotionArgs a;
+    a.file = m->file;
+    a.lowpassHz = commandLine.lowpassHz ? commandLine.lowpassHz : m->lowpassHz;
+    a.gcv = commandLine.gcv || m->gcv;
+    a.ignoreUnmatchedColumns = commandLine.ignoreUnmatchedColumns || m->ignoreUnmatchedColumns;
+    return a;
+}
+
 void addMotionOptions(CLI::App& cmd, MotionArgs& args, bool required) {
     auto* m = cmd.add_option("--motion", args.file,
                              "OpenSim motion or storage file (.mot, .sto) whose columns drive the model's coordinates "

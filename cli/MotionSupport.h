@@ -24,6 +24,11 @@ struct MotionArgs {
     bool gcv = false;  ///< GCV-smoothed coordinate splines instead of interpolating ones
 };
 
+/// The motion a command runs: `--motion` and its flags when `--motion` is given; else the model
+/// file's own (an overlay's `motion:` section, opensim/OsimOverlay.h) with `--lowpass`, `--gcv`
+/// and `--ignore-unmatched-columns` from the command line over it; else none (empty file).
+MotionArgs effectiveMotionArgs(const std::string& modelPath, const MotionArgs& commandLine);
+
 /// Adds the four options to `cmd` (`--motion` required when `required`).
 void addMotionOptions(CLI::App& cmd, MotionArgs& args, bool required);
 

@@ -31,11 +31,12 @@ struct SimulateOptions {
 
 int runSimulateCommand(const SimulateOptions& o) {
     model::ModelDescription desc = loadModelForCommand(o.model);
-    if (!o.motion.file.empty() || o.motion.lowpassHz) {
+    const MotionArgs motionArgs = effectiveMotionArgs(o.model, o.motion);
+    if (!motionArgs.file.empty() || motionArgs.lowpassHz) {
         // Forward dynamics ignores drivers: the motion gives the initial angles and rates, q(t0) and
         // q'(t0) of its splines (coordinates without a column keep theirs).
         const std::vector<model::Driver> ownDrivers = desc.drivers;
-        const motion::MotionDrivers m = applyMotionForCommand(desc, o.model, o.motion, o.json);
+        const motion::MotionDrivers m = applyMotionForCommand(desc, o.model, motionArgs, o.json);
         const double t0 = desc.analysis.startTime;
         checkMotionCoversForCommand(m, t0, t0);
         for (const model::Driver& d : desc.drivers) {

@@ -23,7 +23,7 @@ namespace fsim::opensim {
 namespace {
 
 /// Keys only an overlay has: the loader never sees them.
-const std::set<std::string> kOverlayKeys = {"osim", "drop_wraps", "fatigue", "initial_state", "muscles"};
+const std::set<std::string> kOverlayKeys = {"osim", "drop_wraps", "fatigue", "initial_state", "muscles", "motion"};
 
 int lineOf(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
 
@@ -199,6 +199,26 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
             if (kv.second["initial_state"])
                 r.initialState(kv.second["initial_state"], field + ".initial_state", mname, muscles[i]);
         }
+    }
+    if (root["motion"]) {
+        const YAML::Node m = root["motion"];
+        r.onlyKeys(m, "motion", {"file", "lowpass_hz", "gcv", "ignore_unmatched_columns"});
+        if (!m["file"] || !m["file"].IsScalar())
+            r.fail(m, "motion.file", "a motion names its file (`file: TRIAL.mot`)");
+        OverlayMotion om;
+        const std::filesystem::path f(m["file"].Scalar());
+        om.file =
+            f.is_absolute() ? f.string() : (std::filesystem::path(path).parent_path() / f).lexically_normal().string();
+        om.line = lineOf(m);
+        if (m["lowpass_hz"]) {
+            om.lowpassHz = r.number(m["lowpass_hz"], "motion.lowpass_hz");
+            if (!(*om.lowpassHz > 0)) r.fail(m["lowpass_hz"], "motion.lowpass_hz", "a cutoff must be positive [Hz]");
+        }
+        for (const auto& [key, flag] :
+             {std::make_pair("gcv", &om.gcv), std::make_pair("ignore_unmatched_columns", &om.ignoreUnmatchedColumns)})
+            if (m[key] && !YAML::convert<bool>::decode(m[key], *flag))
+                r.fail(m[key], std::string("motion.") + key, "expected true or false");
+        out.motion = om;
     }
     return out;
 }

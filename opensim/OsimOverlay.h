@@ -11,6 +11,7 @@
 ///     initial_state: {MA: 0, MR: 1, MF: 0}
 ///     muscles:                           # per muscle, over the two above
 ///       BRA: {fatigue: {F: 0.02, R: 0.003}, initial_state: {MA: 0, MR: 0.9, MF: 0.1}}
+///     motion: {file: trial.mot, lowpass_hz: 6}  # optional: a measured motion drives the coordinates
 ///     drivers: ...   loads: ...   analysis: ...   name: ...   description: ...   (as in a model file)
 ///
 /// Everything a model file may hold besides bodies, joints and muscles is read by the model loader
@@ -20,15 +21,28 @@
 
 #include "model/ModelDescription.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace fsim::opensim {
 
+/// The overlay's `motion` section: what `--motion`, `--lowpass`, `--gcv` and
+/// `--ignore-unmatched-columns` say on the command line (motion/MotionDrivers.h applies it; the
+/// command line overrides it).
+struct OverlayMotion {
+    std::string file;  ///< resolved from the overlay's directory
+    std::optional<double> lowpassHz;
+    bool gcv = false;
+    bool ignoreUnmatchedColumns = false;
+    int line = 0;  ///< of the section
+};
+
 struct OverlayModel {
     model::ModelDescription description;
     std::string osimFile;              ///< the .osim as resolved from the overlay's directory
     std::vector<std::string> leftOut;  ///< the mapping's approximations (OsimToDescription.h)
+    std::optional<OverlayMotion> motion;
 };
 
 /// True when `text` (a YAML model file) has a top-level `osim:` key.

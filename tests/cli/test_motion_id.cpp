@@ -231,3 +231,25 @@ TEST(MotionId, GcvSmoothingStandsInForTheLowPass) {
     EXPECT_GT(raw, 0.3);
     EXPECT_LT(gcv, 0.2 * raw);
 }
+
+TEST(MotionId, AnOverlayNamesItsMotion) {
+    // The overlay's `motion:` section stands for --motion and its flags.
+    const auto dir = hardening::scratch() / "arm26_overlay_motion";
+    hardening::fs::create_directories(dir);
+    const std::string head = "osim: " + hardening::sourceDir() + "/opensim/models/arm26/arm26.osim\ndrop_wraps: true\n";
+    hardening::writeFile(dir / "trial.yaml", head + "motion: {file: " + kData +
+                                                 "arm26_InverseKinematics.mot, lowpass_hz: 6, "
+                                                 "ignore_unmatched_columns: true}\n");
+    const hardening::ToolRun r = run("id " + (dir / "trial.yaml").string() + " --out " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Sto mine = readSto(dir / "id_simbody.sto"), reference = readSto(kData + "std_arm26_InverseDynamics.sto");
+    ASSERT_EQ(mine.rows.size(), reference.rows.size());
+    for (std::size_t k = 0; k < mine.rows.size(); ++k) EXPECT_NEAR(mine.rows[k][2], reference.rows[k][2], 1e-2);
+    hardening::writeFile(dir / "bad.yaml", head + "motion: {file: x.mot, lowpass: 6}\n");
+    const hardening::ToolRun bad = run("id " + (dir / "bad.yaml").string() + " --out " + dir.string());
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("bad.yaml:3: motion.lowpass: unknown key (known: file, gcv, ignore_unmatched_columns, "
+                           "lowpass_hz)"),
+              std::string::npos)
+        << bad.err;
+}
