@@ -84,6 +84,13 @@ int runIdaCommand(const IdaCommandOptions& o) {
     const std::string summaryPath = dir + "/summary.json";
     nlohmann::json s;
     s["model"] = o.model;
+    if (motion)
+        s["motion"] = {
+            {"file", motionArgs.file},
+            {"lowpass_hz", motionArgs.lowpassHz ? nlohmann::json(*motionArgs.lowpassHz) : nlohmann::json(nullptr)},
+            {"gcv", motionArgs.gcv},
+            {"ignored_columns", motion->ignoredColumns},
+            {"held_at_initial_value", motion->heldAtDefault}};
     s["formulation"] = formulation;
     s["frames"] = r.summary.frames;
     s["status"] = toString(r.summary.status);

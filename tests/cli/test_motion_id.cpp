@@ -144,6 +144,9 @@ TEST(MotionId, IdaFollowsTheTrialInBothFormulations) {
                 formulation + " --out " + out.string());
         ASSERT_EQ(r.status, 0) << r.err;
         runs.push_back(readSto(out / ("ida_" + formulation + ".sto")));
+        const std::string summary = hardening::readFile(out / "summary.json");
+        EXPECT_NE(summary.find("\"lowpass_hz\": 6.0"), std::string::npos) << summary;
+        EXPECT_NE(summary.find("arm26_InverseKinematics.mot"), std::string::npos) << summary;
     }
     const int q = column(runs[0], "r_elbow.q");
     ASSERT_GT(q, 0);
