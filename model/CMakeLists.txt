@@ -15,6 +15,7 @@ add_library(fsim_model STATIC
   reader/ReadJoints.cpp
   reader/JointGraphBuilder.cpp
   reader/ReadTimeFunction.cpp
+  reader/ReadWraps.cpp
   reader/ReadMuscles.cpp
   reader/ReadDrivers.cpp
   reader/ReadLoads.cpp

@@ -77,6 +77,24 @@ int ModelDescription::findJoint(const std::string& n) const {
     return -1;
 }
 
+const char* toString(WrapType t) {
+    switch (t) {
+        case WrapType::Cylinder:
+            return "cylinder";
+        case WrapType::Sphere:
+            return "sphere";
+        case WrapType::Ellipsoid:
+            return "ellipsoid";
+    }
+    return "?";
+}
+
+int ModelDescription::findWrapObject(const std::string& n) const {
+    for (std::size_t i = 0; i < wrapObjects.size(); ++i)
+        if (wrapObjects[i].name == n) return static_cast<int>(i);
+    return -1;
+}
+
 int ModelDescription::findMuscle(const std::string& n) const {
     for (std::size_t i = 0; i < muscles.size(); ++i)
         if (muscles[i].parameters.name == n) return static_cast<int>(i);

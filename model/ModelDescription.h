@@ -149,10 +149,48 @@ struct PathPoint {
     std::string pointName;   ///< the named point it came from, if any
 };
 
+/// A wrapping surface fixed on a body (model file `wrap_objects`). Its own frame W has its origin
+/// at the surface's centre (the cylinder's axis along W's z); a point of W is at
+/// p_B = rotation p_W + translation in the body frame. OpenSim's conventions: a cylinder of
+/// `radius` centred on W's origin, `length` along z; a sphere of `radius`; an ellipsoid with
+/// semi-axes `dimensions` along W's x, y, z.
+enum class WrapType { Cylinder, Sphere, Ellipsoid };
+const char* toString(WrapType t);
+
+struct WrapObject {
+    std::string name;
+    WrapType type = WrapType::Cylinder;
+    std::string body;  ///< body name or "ground"
+    int bodyIndex = kGround;
+    Vec3 translation{0, 0, 0};  ///< [m], body frame
+    /// R_BW, from the file's body-fixed X-Y-Z angles `orientation_deg` (R = Rx Ry Rz).
+    Mat33 rotation{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    Vec3 orientation{0, 0, 0};  ///< [rad] the X-Y-Z angles as read
+    double radius = 0.0;        ///< [m] > 0 (cylinder, sphere)
+    double length = 0.0;        ///< [m] > 0 (cylinder)
+    Vec3 dimensions{0, 0, 0};   ///< [m] semi-axes, each > 0 (ellipsoid)
+    /// The side the path must pass on: axis 0, 1, 2 (x, y, z of W) with sign +1 or -1, or
+    /// axis -1 (sign 0) for any side (`quadrant: all`). A cylinder's quadrant is never along z.
+    int quadrantAxis = -1;
+    int quadrantSign = 0;
+    int line = 0;
+};
+
+/// One wrap of a muscle's path (OpenSim's PathWrap): the surface it may wrap over and the range of
+/// path points (1-based indices into the muscle's full point list, -1: the first / the last point)
+/// whose segments it may wrap. wrap/WrapPath.h gives the rule that picks the segment.
+struct MuscleWrap {
+    std::string object;  ///< name of a WrapObject
+    int objectIndex = -1;
+    int rangeBegin = -1, rangeEnd = -1;
+    int line = 0;
+};
+
 struct Muscle {
     /// Name, F0, l_opt, l_s, v_max, specific tension and the Hill curve set (HillMuscle.h).
     MuscleParameters parameters;
     std::vector<PathPoint> path;  ///< origin, via points, insertion (>= 2)
+    std::vector<MuscleWrap> wraps;  ///< applied in this order, each to a segment no earlier one took
     FatigueParameters fatigue;    ///< rates [1/s]
     std::string fatiguePreset;    ///< preset the rates came from ("" if given explicitly)
     FatigueState initialState;    ///< (M_A, M_R, M_F) at the start time
@@ -235,6 +273,7 @@ struct ModelDescription {
     std::vector<Joint> joints;
     std::vector<Driver> drivers;
     std::vector<PointLoad> loads;
+    std::vector<WrapObject> wrapObjects;
     std::vector<Muscle> muscles;
     Analysis analysis;
     JointGraph graph;  ///< computed by the loader
@@ -243,6 +282,7 @@ struct ModelDescription {
     int findBody(const std::string& name) const;
     int findJoint(const std::string& name) const;
     int findMuscle(const std::string& name) const;
+    int findWrapObject(const std::string& name) const;
     /// Total number of joint coordinates.
     int coordinateCount() const;
     /// Tree joints on the path between two bodies (either may be kGround), indices into joints:

@@ -8,11 +8,12 @@ add_library(fsim_natural_coords STATIC
   LinearAlgebra.cpp
   Constraints.cpp
   Forces.cpp
+  PathWrapping.cpp
   Kinematics.cpp
   InverseDynamics.cpp
   ForwardDynamics.cpp)
 target_include_directories(fsim_natural_coords PUBLIC ${FSIM_LAYER_INCLUDES})
-target_link_libraries(fsim_natural_coords PUBLIC fsim_core fsim_muscle Eigen3::Eigen)
+target_link_libraries(fsim_natural_coords PUBLIC fsim_core fsim_muscle fsim_wrap Eigen3::Eigen)
 fsim_warnings(fsim_natural_coords)
 add_library(fsim::natural_coords ALIAS fsim_natural_coords)
 fsim_install_layer(fsim_natural_coords natural_coords)

@@ -35,11 +35,7 @@ Data::Data(const Model& model) {
     pathPointStart.assign(1, 0);
     for (const Muscle& mu : model.muscles()) {
         const int first = static_cast<int>(muscleBodies.size());
-        std::vector<int> bodies;
-        for (const PathPoint& p : mu.path)
-            if (p.body >= 0) bodies.push_back(p.body);
-        std::sort(bodies.begin(), bodies.end());
-        bodies.erase(std::unique(bodies.begin(), bodies.end()), bodies.end());
+        const std::vector<int> bodies = mu.bodies();
         muscleBodies.insert(muscleBodies.end(), bodies.begin(), bodies.end());
         muscleBodyStart.push_back(static_cast<int>(muscleBodies.size()));
         for (const PathPoint& p : mu.path) {
@@ -77,6 +73,7 @@ Data::Data(const Model& model) {
     for (const Muscle& mu : model.muscles()) maxPath = std::max(maxPath, mu.path.size());
     pathPos.resize(maxPath);
     pathVel.resize(maxPath);
+    for (const Muscle& mu : model.muscles()) wrapWork.push_back(makeMuscleWrapWork(mu));
 }
 
 }  // namespace fsim::nc

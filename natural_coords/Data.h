@@ -13,6 +13,7 @@
 
 #include "natural_coords/LinearAlgebra.h"
 #include "natural_coords/Model.h"
+#include "natural_coords/PathWrapping.h"
 
 #include <Eigen/Core>
 
@@ -110,6 +111,8 @@ public:
     VecX rkQ, rkQd, rkK[4], rkKd[4];      ///< RK4 stages
     VecX qhatd, qhatdd;                   ///< trapezoidal-rule predictors
     std::vector<Vec3d> pathPos, pathVel;  ///< muscle path points
+    /// Per muscle: the wrapping workspace (PathWrapping.h; empty for a muscle without wraps).
+    std::vector<MuscleWrapWork> wrapWork;
 };
 
 }  // namespace fsim::nc

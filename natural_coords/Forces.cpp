@@ -92,7 +92,27 @@ void computeForces(const Model& model, Data& D) {
         const int* slot = D.pathPointSlot.data() + D.pathPointStart[mi];
         double* ut = D.unitTensionBlocks.data();
         std::fill(ut + 12 * s0, ut + 12 * s1, 0.0);
-        for (std::size_t p = 0; p + 1 < k; ++p) {
+        if (!mu.wraps.empty()) {
+            // The wrapped polyline (PathWrapping.h): a zero direction along each surface.
+            MuscleWrapWork& w = D.wrapWork[mi];
+            try {
+                L = calcWrappedPath(mu, D.q, D.pathPos.data(), w);
+            } catch (const std::runtime_error& e) {
+                throw std::runtime_error("muscle '" + mu.name() + "': " + e.what());
+            }
+            const std::size_t np = w.points.size();
+            Vec3d vPrev = Vec3d::Zero();
+            for (std::size_t p = 0; p < np; ++p) {
+                const PolylineBodyPoint& bp = w.points[p];
+                const Vec3d v = pointVelocity(D, bp.body, bp.local);
+                const Vec3d uOut = p + 1 < np ? w.polyline.directions[p] : Vec3d::Zero();
+                const Vec3d uIn = p > 0 ? w.polyline.directions[p - 1] : Vec3d::Zero();
+                if (p > 0) Ld += uIn.dot(v - vPrev);
+                vPrev = v;
+                addPointLoadBlock(ut, muscleSlot(D, mi, bp.body), bp.local, uOut - uIn);
+            }
+        }
+        for (std::size_t p = 0; p + 1 < k && mu.wraps.empty(); ++p) {
             const Vec3d d = D.pathPos[p + 1] - D.pathPos[p];
             const double len = d.norm();
             if (!(len > 0))
@@ -137,6 +157,42 @@ void computeForces(const Model& model, Data& D) {
     }
 }
 
+double musclePathLength(const Model& model, const Data& D, int muscle) {
+    const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
+    std::vector<Vec3d> pos;
+    for (const PathPoint& p : mu.path) pos.push_back(pointPosition(D, p.body, p.point));
+    if (mu.wraps.empty()) {
+        double L = 0;
+        for (std::size_t p = 0; p + 1 < pos.size(); ++p) L += (pos[p + 1] - pos[p]).norm();
+        return L;
+    }
+    MuscleWrapWork w = makeMuscleWrapWork(mu);
+    return calcWrappedPath(mu, D.q, pos.data(), w);
+}
+
+double musclePathSpeed(const Model& model, const Data& D, int muscle) {
+    const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
+    std::vector<Vec3d> pos;
+    for (const PathPoint& p : mu.path) pos.push_back(pointPosition(D, p.body, p.point));
+    MuscleWrapWork w = makeMuscleWrapWork(mu);
+    if (mu.wraps.empty()) {
+        double Ld = 0;
+        for (std::size_t p = 0; p + 1 < pos.size(); ++p) {
+            const Vec3d d = pos[p + 1] - pos[p];
+            Ld += d.dot(pointVelocity(D, mu.path[p + 1].body, mu.path[p + 1].point) -
+                        pointVelocity(D, mu.path[p].body, mu.path[p].point)) /
+                  d.norm();
+        }
+        return Ld;
+    }
+    calcWrappedPath(mu, D.q, pos.data(), w);
+    double Ld = 0;
+    for (std::size_t p = 0; p + 1 < w.points.size(); ++p)
+        Ld += w.polyline.directions[p].dot(pointVelocity(D, w.points[p + 1].body, w.points[p + 1].local) -
+                                           pointVelocity(D, w.points[p].body, w.points[p].local));
+    return Ld;
+}
+
 double kineticEnergy(const Model& model, const Data& D) {
     double T = 0;
     for (int b = 0; b < model.numBodies(); ++b) {
@@ -154,12 +210,7 @@ double potentialEnergy(const Model& model, const Data& D) {
     for (int b = 0; b < model.numBodies(); ++b) V -= model.bodies()[b].mass * grav.dot(centreOfMass(model, D, b));
     for (int mi = 0; mi < D.nm; ++mi) {
         const Muscle& mu = model.muscles()[mi];
-        double L = 0;
-        for (std::size_t p = 0; p + 1 < mu.path.size(); ++p)
-            L += (pointPosition(D, mu.path[p + 1].body, mu.path[p + 1].point) -
-                  pointPosition(D, mu.path[p].body, mu.path[p].point))
-                     .norm();
-        V += mu.physics.calcPassiveEnergy(L);
+        V += mu.physics.calcPassiveEnergy(musclePathLength(model, D, mi));
     }
     return V;
 }

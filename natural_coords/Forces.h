@@ -5,7 +5,8 @@
 /// velocity-dependent inertial terms: in natural coordinates M is constant.
 /// - gravity on body b: integral C^T g dm = [m g; m c1 g; m c2 g; m c3 g] (c: centre of mass).
 /// - point forces: F in ground axes, or F = F1 e1 + F2 e2 + F3 e3 for body axes.
-/// - muscles: path points P_0 (origin) .. P_k (insertion); segment unit vectors
+/// - muscles: path points P_0 (origin) .. P_k (insertion) — with wrapping surfaces, the polyline
+///   of points and tangent points of PathWrapping.h, whose piece along a surface has u = 0; unit vectors
 ///   u_p = (P_{p+1} - P_p) / |.|; length L = sum |P_{p+1} - P_p| [m], lengthening speed
 ///   L' = sum u_p . (P'_{p+1} - P'_p) [m/s]. A tension F acts at P_p as F (u_p - u_{p-1})
 ///   (Eq. 4; u_{-1} = u_k = 0), so the generalised force is F * unitTension with
@@ -31,6 +32,11 @@ const double* muscleGradient(const Data& data, int muscle, int body);
 const double* muscleUnitTension(const Data& data, int muscle, int body);
 /// Slot of `body` among muscle `muscle`'s bodies (Data::muscleBodies), -1 if not on its path.
 int muscleSlot(const Data& data, int muscle, int body);
+
+/// Length L [m] and lengthening speed L' [m/s] of muscle `muscle` at (data.q, data.qd), with its
+/// wraps (PathWrapping.h); for queries (they allocate), computeForces has its own loop.
+double musclePathLength(const Model& model, const Data& data, int muscle);
+double musclePathSpeed(const Model& model, const Data& data, int muscle);
 
 /// Kinetic energy 1/2 q'^T M q' [J].
 double kineticEnergy(const Model& model, const Data& data);

@@ -28,9 +28,7 @@ void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>
         if (rb[1] >= 0) pattern[rb[0]].insert(rb[1]);  // rb[0] < rb[1]
     muscleBodies_.clear();
     for (const Muscle& mu : model.muscles()) {
-        std::set<int> bodies;
-        for (const PathPoint& p : mu.path)
-            if (p.body >= 0) bodies.insert(p.body);
+        const std::vector<int> bodies = mu.bodies();
         muscleBodies_.emplace_back(bodies.begin(), bodies.end());
         for (int b1 : bodies)
             for (int b2 : bodies)

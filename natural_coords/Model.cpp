@@ -1,9 +1,11 @@
 #include "natural_coords/Model.h"
 
 #include "natural_coords/Inertia.h"
+#include "natural_coords/PathWrapping.h"
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -219,10 +221,32 @@ int Model::addMuscle(const MuscleParameters& params, const std::vector<std::pair
                      const TimeFunction& activation) {
     if (path.size() < 2)
         throw std::invalid_argument("muscle '" + params.name + "': a path needs at least 2 points (origin, insertion)");
-    Muscle m{HillMuscle(params), {}, activation};
+    Muscle m{HillMuscle(params), {}, activation, {}};
     for (const auto& p : path) m.path.push_back(PathPoint{bodyIndex(p.first), p.second});
     muscles_.push_back(std::move(m));
     return static_cast<int>(muscles_.size()) - 1;
+}
+
+std::vector<int> Muscle::bodies() const {
+    std::vector<int> b;
+    for (const PathPoint& p : path)
+        if (p.body >= 0) b.push_back(p.body);
+    for (const PathWrap& w : wraps)
+        if (w.body >= 0) b.push_back(w.body);
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+    return b;
+}
+
+void Model::addMuscleWrap(int muscle, const std::string& body, PathWrap w) {
+    if (muscle < 0 || muscle >= numMuscles()) throw std::invalid_argument("addMuscleWrap: no muscle " + std::to_string(muscle));
+    w.body = bodyIndex(body);
+    try {
+        makeSurface(w);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("muscle '" + muscles_[muscle].name() + "': " + e.what());
+    }
+    muscles_[muscle].wraps.push_back(w);
 }
 
 std::vector<double> Model::initialGuess() const {

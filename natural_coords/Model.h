@@ -139,11 +139,30 @@ struct PathPoint {
     Vec3 point{0, 0, 0};
 };
 
+/// A wrapping surface of a muscle path (wrap/WrapSurface.h, wrap/WrapPath.h): a cylinder, sphere
+/// or ellipsoid whose frame W sits on a body (or ground) at p_B = rotation p_W + translation; the
+/// quadrant as wrap::Quadrant (axis 0, 1, 2 with sign +-1, or -1 for none); `rangeBegin`,
+/// `rangeEnd` the 1-based path points whose segments it may wrap (-1: first / last).
+struct PathWrap {
+    enum class Shape { Cylinder, Sphere, Ellipsoid };
+    Shape shape = Shape::Cylinder;
+    int body = kGround;
+    Vec3 translation{0, 0, 0};                          ///< [m], body frame
+    Mat33 rotation{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< R_BW
+    double radius = 0, length = 0;                      ///< [m] cylinder, sphere
+    Vec3 dimensions{0, 0, 0};                           ///< [m] ellipsoid semi-axes
+    int quadrantAxis = -1, quadrantSign = 0;
+    int rangeBegin = -1, rangeEnd = -1;
+};
+
 struct Muscle {
     HillMuscle physics;
     std::vector<PathPoint> path;  ///< origin, via points..., insertion (>= 2 points)
     TimeFunction activation;      ///< used by forward dynamics; [0, 1]
+    std::vector<PathWrap> wraps;  ///< wrapping surfaces, applied in this order
     const std::string& name() const { return physics.getName(); }
+    /// The bodies the path's forces act on (its points' and its wraps'), ascending, ground left out.
+    std::vector<int> bodies() const;
 };
 
 /// One primitive scalar constraint (internal representation; see Constraints.h for the maths).
@@ -186,6 +205,11 @@ public:
     /// A muscle along path points given as (body name or "ground", point in that body's frame).
     int addMuscle(const MuscleParameters& params, const std::vector<std::pair<std::string, Vec3>>& path,
                   const TimeFunction& activation = TimeFunction::constant(0.0));
+
+    /// Adds a wrapping surface to muscle `muscle` on the named body (or "ground"); the wrapped
+    /// path is wrap/WrapPath.h's (Forces.h). Throws std::invalid_argument naming the muscle for a
+    /// non-positive dimension or a cylinder's quadrant along its axis.
+    void addMuscleWrap(int muscle, const std::string& body, PathWrap wrap);
 
     int numBodies() const { return static_cast<int>(bodies_.size()); }
     int numCoordinates() const { return kCoordsPerBody * numBodies(); }

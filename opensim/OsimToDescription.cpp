@@ -3,10 +3,12 @@
 
 #include "model/ModelLoader.h"
 #include "muscle/HillCurves.h"
+#include "wrap/WrapSurface.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -139,6 +141,27 @@ std::string curveSet(const Muscle& mu, std::vector<std::string>& leftOut) {
     return best;
 }
 
+/// One `wrap_objects` entry: the object's type, body, frame and dimensions, its quadrant in the
+/// canonical spelling (an unknown one is refused at its line).
+std::string wrapObjectText(const OsimModel& m, const WrapObject& w) {
+    std::string quadrant;
+    try {
+        quadrant = wrap::Quadrant::parse(w.quadrant).toString();
+    } catch (const std::invalid_argument& e) {
+        throw OsimMappingError(where(m, w.line, toString(w.kind), w.name) + e.what());
+    }
+    std::ostringstream y;
+    const Vector3d angles = toEigen(w.offset.orientation) * kDeg;
+    y << "  - name: " << w.name << "\n    type: "
+      << (w.kind == WrapKind::Cylinder ? "cylinder" : w.kind == WrapKind::Sphere ? "sphere" : "ellipsoid")
+      << "\n    body: " << w.body << "\n    translation: " << vec(toEigen(w.offset.translation))
+      << "\n    orientation_deg: " << vec(angles) << "\n    quadrant: \"" << quadrant << "\"\n";
+    if (w.kind == WrapKind::Ellipsoid) y << "    dimensions: " << vec(toEigen(w.dimensions)) << "\n";
+    else y << "    radius: " << num(w.radius) << "\n";
+    if (w.kind == WrapKind::Cylinder) y << "    length: " << num(w.length) << "\n";
+    return y.str();
+}
+
 }  // namespace
 
 DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
@@ -186,16 +209,25 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
         else if (j.coordinates.size() > 1)
             y << "    initial_angle_deg: [" << angles << "]\n    range_deg: [" << ranges << "]\n";
     }
+    // Wrap objects some muscle wraps over (active ones; OsimKinematics skips inactive ones too).
+    std::vector<std::string> usedWraps;
+    if (!dropWraps)
+        for (const Muscle& mu : m.muscles)
+            for (const PathWrap& w : mu.path.wraps) {
+                const WrapObject* o = m.findWrapObject(w.wrapObject);
+                if (!o)
+                    throw OsimMappingError(where(m, w.line, "PathWrap", w.wrapObject) + "no wrap object of that name");
+                if (o->active && std::find(usedWraps.begin(), usedWraps.end(), o->name) == usedWraps.end())
+                    usedWraps.push_back(o->name);
+            }
+    if (!usedWraps.empty()) y << "wrap_objects:\n";
+    for (const std::string& name : usedWraps) y << wrapObjectText(m, *m.findWrapObject(name));
     if (!m.muscles.empty()) y << "muscles:\n";
     for (const Muscle& mu : m.muscles) {
         const std::string at = where(m, mu.line, toString(mu.model), mu.name);
-        if (!mu.path.wraps.empty()) {
-            if (!dropWraps)
-                throw OsimMappingError(at + "wraps over " + mu.path.wraps[0].wrapObject +
-                                       "; the model description has no wrap objects");
+        if (dropWraps)
             for (const PathWrap& w : mu.path.wraps)
                 out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject + " dropped (the path runs straight)");
-        }
         if (mu.pennationAngleAtOptimal != 0) {
             std::ostringstream s;
             s << std::setprecision(6) << mu.name << ": pennation " << mu.pennationAngleAtOptimal * kDeg
@@ -214,6 +246,21 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
                 throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) +
                                        "the model description's path points are fixed on their body");
             y << "      - {body: " << p.body << ", location: " << vec(toEigen(p.location)) << "}\n";
+        }
+        if (!dropWraps && !mu.path.wraps.empty()) {
+            std::string wraps;
+            for (const PathWrap& w : mu.path.wraps) {
+                if (!m.findWrapObject(w.wrapObject)->active) {
+                    out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject + " skipped (the object is inactive)");
+                    continue;
+                }
+                wraps += "      - {object: " + w.wrapObject;
+                if (w.range[0] > 0 || w.range[1] > 0)
+                    wraps += ", range: [" + std::to_string(w.range[0] > 0 ? w.range[0] : -1) + ", " +
+                             std::to_string(w.range[1] > 0 ? w.range[1] : -1) + "]";
+                wraps += "}\n";
+            }
+            if (!wraps.empty()) y << "    wraps:\n" << wraps;
         }
     }
     if (!m.coordinateActuators.empty())

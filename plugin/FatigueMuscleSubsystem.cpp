@@ -40,10 +40,31 @@ MuscleIndex FatigueMuscleSubsystem::Guts::addMuscle(const MuscleParameters& mp, 
             throw std::invalid_argument(muscleMessage(name, os.str()));
         }
     }
+    for (int i = 0; i < path.getNumWraps(); ++i) {
+        const SimTK::MobilizedBody& b = path.getWrapBodies()[i];
+        const bool ok = !b.isEmptyHandle() && b.isInSubsystem() && b.getMatterSubsystem().isInSystem() &&
+                        &b.getMatterSubsystem().getSystem() == &mbs &&
+                        b.getMobilizedBodyIndex() < matter.getNumBodies();
+        if (!ok) {
+            std::ostringstream os;
+            os << "wrap " << i << " is on a body that is not in this subsystem's MultibodySystem";
+            throw std::invalid_argument(muscleMessage(name, os.str()));
+        }
+    }
+    plugin_detail::MuscleWrapWork work;
+    try {
+        work = plugin_detail::makeMuscleWrapWork(path);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(muscleMessage(name, e.what()));
+    }
     FatigueModel::validateState(initial, name);
     MuscleDef def{HillMuscle(mp), FatigueModel(fp, name), initial, path, 0.0, nullptr};
     def.firstPoint = int(pointBody_.size());
     def.numPoints = path.getNumPoints();
+    def.firstEff = totalEff_;
+    def.maxEff = def.numPoints + 2 * path.getNumWraps();
+    def.wrapWork = std::move(work);
+    totalEff_ += def.maxEff;
     for (const MusclePathPoint& p : path.getPoints()) {
         pointBody_.push_back(p.body);
         pointStation_.push_back(p.p_BS);
@@ -241,10 +262,11 @@ double FatigueMuscleSubsystem::Guts::calcMomentArm(const SimTK::State& s, int m,
     const PositionCache& pc = getPositionCache(s);
     // Unit tension: the generalized force it produces on u_j is -dL'/du_j = the moment arm.
     SimTK::Vector_<SimTK::SpatialVec> F_G(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    for (int i = 0; i < d.numPoints; ++i) {
-        const int k = d.firstPoint + i;
-        const SimTK::Vec3 f_G = path_geometry::calcPointForce(&pc.e_G[d.firstPoint], d.numPoints, i, 1.0);
-        F_G[pointBody_[k]] += SimTK::SpatialVec(pc.p_BP_G[k] % f_G, f_G);
+    const int ne = pc.effCount[m];
+    for (int i = 0; i < ne; ++i) {
+        const int k = d.firstEff + i;
+        const SimTK::Vec3 f_G = path_geometry::calcPointForce(&pc.effE_G[d.firstEff], ne, i, 1.0);
+        F_G[pc.effBody[k]] += SimTK::SpatialVec(pc.effP_BP_G[k] % f_G, f_G);
     }
     SimTK::Vector f;
     matter.multiplyBySystemJacobianTranspose(s, F_G, f);
@@ -393,6 +415,14 @@ SimTK::Array_<SimTK::Vec3> FatigueMuscleSubsystem::getPathPointLocations(const S
     const MuscleDef& d = g.getDef(m);
     const PositionCache& pc = g.getPositionCache(s);
     return SimTK::Array_<SimTK::Vec3>(pc.p_GP.begin() + d.firstPoint, pc.p_GP.begin() + d.firstPoint + d.numPoints);
+}
+
+FatigueMuscleSubsystem::PathPolyline FatigueMuscleSubsystem::getPathPolyline(const SimTK::State& s,
+                                                                             MuscleIndex m) const {
+    FSIM_CHECKED(Position, "getPathPolyline");
+    const MuscleDef& d = g.getDef(m);
+    const PositionCache& pc = g.getPositionCache(s);
+    return PathPolyline{pc.effCount[m], &pc.effBody[d.firstEff], &pc.effP_GP[d.firstEff], &pc.effE_G[d.firstEff]};
 }
 
 double FatigueMuscleSubsystem::getLengtheningSpeed(const SimTK::State& s, MuscleIndex m) const {

@@ -159,6 +159,18 @@ public:
                          SimTK::MobilizerUIndex which = SimTK::MobilizerUIndex(0)) const;
     /// Ground locations of the path points p_GP [m], origin first.
     SimTK::Array_<SimTK::Vec3> getPathPointLocations(const SimTK::State& state, MuscleIndex muscle) const;
+    /// The path as its forces see it (MusclePath.h): `count` points (path points and, inside each
+    /// wrapped segment, the two tangent points), each with the body it moves with, its Ground
+    /// location [m] and the unit vector of the piece to the next point (zero along a surface and
+    /// after the last); a unit tension applies path_geometry::calcPointForce(e_G, count, i, 1) at
+    /// point i. Views into the State's cache, valid while it stays realized.
+    struct PathPolyline {
+        int count = 0;
+        const SimTK::MobilizedBodyIndex* body = nullptr;
+        const SimTK::Vec3* p_G = nullptr;
+        const SimTK::Vec3* e_G = nullptr;
+    };
+    PathPolyline getPathPolyline(const SimTK::State& state, MuscleIndex muscle) const;
     /// @}
 
     /// @name Velocity-stage results

@@ -102,6 +102,12 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemTopologyImpl(SimTK::State& s) 
     pc.p_BP_G.resize(np);
     pc.e_G.resize(np);
     pc.length.resize(nm);
+    pc.effBody.resize(totalEff_);
+    pc.effP_GP.resize(totalEff_);
+    pc.effP_BP_G.resize(totalEff_);
+    pc.effE_G.resize(totalEff_);
+    pc.effCount.assign(nm, 0);
+    for (const MuscleDef& d : muscles_) pc.wrapWork.push_back(d.wrapWork);
     positionCX_ = allocateCacheEntry(s, SimTK::Stage::Position, new SimTK::Value<PositionCache>(pc));
     VelocityCache vc;
     vc.speed.resize(nm);
@@ -150,6 +156,24 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::Stat
         const MuscleDef& d = muscles_[m];
         pc.length[m] =
             path_geometry::calcLengthAndDirections(&pc.p_GP[d.firstPoint], d.numPoints, &pc.e_G[d.firstPoint]);
+        if (d.path.getNumWraps() == 0) {
+            for (int i = 0; i < d.numPoints; ++i) {
+                pc.effBody[d.firstEff + i] = pointBody_[d.firstPoint + i];
+                pc.effP_GP[d.firstEff + i] = pc.p_GP[d.firstPoint + i];
+                pc.effP_BP_G[d.firstEff + i] = pc.p_BP_G[d.firstPoint + i];
+                pc.effE_G[d.firstEff + i] = pc.e_G[d.firstPoint + i];
+            }
+            pc.effCount[m] = d.numPoints;
+        } else {
+            try {
+                pc.length[m] = plugin_detail::calcWrappedPath(
+                    pc.wrapWork[m], matter, s, &pc.p_GP[d.firstPoint], &pointBody_[d.firstPoint],
+                    &pc.p_BP_G[d.firstPoint], d.numPoints, &pc.effBody[d.firstEff], &pc.effP_GP[d.firstEff],
+                    &pc.effP_BP_G[d.firstEff], &pc.effE_G[d.firstEff], pc.effCount[m]);
+            } catch (const std::runtime_error& e) {
+                fail<std::runtime_error>(muscleMessage(d.hill.getName(), e.what()));
+            }
+        }
         checkFiberLength(s, m, pc.length[m]);
     }
     markCacheValueRealized(s, positionCX_);
@@ -164,11 +188,11 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemVelocityImpl(const SimTK::Stat
         const MuscleDef& d = muscles_[m];
         double speed = 0;
         SimTK::Vec3 v_prev(0);
-        for (int i = 0; i < d.numPoints; ++i) {
-            const int k = d.firstPoint + i;
-            const SimTK::SpatialVec& V_GB = matter.getMobilizedBody(pointBody_[k]).getBodyVelocity(s);
-            const SimTK::Vec3 v_GP = V_GB[1] + V_GB[0] % pc.p_BP_G[k];
-            if (i > 0) speed += SimTK::dot(pc.e_G[k - 1], v_GP - v_prev);
+        for (int i = 0; i < pc.effCount[m]; ++i) {
+            const int k = d.firstEff + i;
+            const SimTK::SpatialVec& V_GB = matter.getMobilizedBody(pc.effBody[k]).getBodyVelocity(s);
+            const SimTK::Vec3 v_GP = V_GB[1] + V_GB[0] % pc.effP_BP_G[k];
+            if (i > 0) speed += SimTK::dot(pc.effE_G[k - 1], v_GP - v_prev);
             v_prev = v_GP;
         }
         vc.speed[m] = speed;
@@ -235,11 +259,12 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemDynamicsImpl(const SimTK::Stat
         markDiscreteVarUpdateValueRealized(s, fatigueDV_[m]);
 
         // Eq. 4-6: point forces along the adjacent segment unit vectors.
-        const SimTK::Vec3* e_G = &pc.e_G[d.firstPoint];
-        for (int i = 0; i < d.numPoints; ++i) {
-            const int k = d.firstPoint + i;
-            const SimTK::Vec3 f_G = path_geometry::calcPointForce(e_G, d.numPoints, i, F);
-            F_G[pointBody_[k]] += SimTK::SpatialVec(pc.p_BP_G[k] % f_G, f_G);
+        const SimTK::Vec3* e_G = &pc.effE_G[d.firstEff];
+        const int ne = pc.effCount[m];
+        for (int i = 0; i < ne; ++i) {
+            const int k = d.firstEff + i;
+            const SimTK::Vec3 f_G = path_geometry::calcPointForce(e_G, ne, i, F);
+            F_G[pc.effBody[k]] += SimTK::SpatialVec(pc.effP_BP_G[k] % f_G, f_G);
         }
     }
     markCacheValueRealized(s, dynamicsCX_);
@@ -250,9 +275,9 @@ int FatigueMuscleSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
     const SimTK::State& s, SimTK::Stage stage, SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const {
     if (stage != SimTK::Stage::Position) return 0;
     const PositionCache& pc = getPositionCache(s);
-    for (const MuscleDef& d : muscles_)
-        for (int i = 0; i + 1 < d.numPoints; ++i)
-            geometry.push_back(SimTK::DecorativeLine(pc.p_GP[d.firstPoint + i], pc.p_GP[d.firstPoint + i + 1])
+    for (int m = 0; m < int(muscles_.size()); ++m)
+        for (int i = 0, k = muscles_[m].firstEff; i + 1 < pc.effCount[m]; ++i, ++k)
+            geometry.push_back(SimTK::DecorativeLine(pc.effP_GP[k], pc.effP_GP[k + 1])
                                    .setColor(SimTK::Red)
                                    .setLineThickness(3));
     return 0;

@@ -5,6 +5,7 @@
 /// Users include FatigueMuscleSubsystem.h only.
 #include "plugin/FatigueCoupling.h"
 #include "plugin/FatigueMuscleSubsystem.h"
+#include "plugin/MuscleWrapping.h"
 
 #include <simbody/internal/ForceSubsystemGuts.h>
 
@@ -45,6 +46,12 @@ struct PositionCache {
     std::vector<SimTK::Vec3> p_BP_G;  // body origin to point, expressed in Ground
     std::vector<SimTK::Vec3> e_G;     // segment unit vectors (point i -> i+1; last per path unused)
     std::vector<double> length;       // per muscle
+    // The path as the forces see it (MusclePath.h): points and tangent points, flattened with
+    // room MuscleDef::maxEff per muscle (offsets MuscleDef::firstEff), effCount used per muscle.
+    std::vector<SimTK::MobilizedBodyIndex> effBody;
+    std::vector<SimTK::Vec3> effP_GP, effP_BP_G, effE_G;
+    std::vector<int> effCount;
+    std::vector<MuscleWrapWork> wrapWork;  // per muscle (empty for a muscle without wraps)
 };
 
 struct VelocityCache {
@@ -69,6 +76,9 @@ struct MuscleDef {
     double tauActivation = 0.01, tauDeactivation = 0.04;  // [s]
     int firstPoint = 0;
     int numPoints = 0;
+    int firstEff = 0;  // polyline slots (points + 2 per wrap) in the position cache
+    int maxEff = 0;
+    MuscleWrapWork wrapWork{};  // the prototype copied into each State's cache
 };
 
 }  // namespace plugin_detail
@@ -152,6 +162,7 @@ private:
     std::vector<MuscleDef> muscles_;
     std::vector<SimTK::MobilizedBodyIndex> pointBody_;  // flattened over all muscles
     std::vector<SimTK::Vec3> pointStation_;
+    int totalEff_ = 0;
 
     // Topology-stage indices (mutable: filled in by the const realizeTopology, Simbody style).
     mutable std::vector<SimTK::DiscreteVariableIndex> inputDV_, fatigueDV_;

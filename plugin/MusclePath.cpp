@@ -28,6 +28,14 @@ MusclePath& MusclePath::addViaPoint(const SimTK::MobilizedBody& body, const SimT
     return *this;
 }
 
+MusclePath& MusclePath::addWrap(const SimTK::MobilizedBody& body, MusclePathWrap wrap) {
+    wrap.body =
+        (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex() : body.getMobilizedBodyIndex();
+    wraps_.push_back(wrap);
+    wrapBodies_.push_back(body);
+    return *this;
+}
+
 namespace path_geometry {
 
 double calcLengthAndDirections(const SimTK::Vec3* p_GP, int n, SimTK::Vec3* e_G) {

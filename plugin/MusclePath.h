@@ -18,7 +18,15 @@
 /// -F dL'/du_j: the moment arm about u_j is r_j = -dL'/du_j (= -dL/dq_j for a pin joint).
 /// A segment shorter than 1e-12 m has no direction: it contributes nothing to L' or to the forces.
 ///
-/// Only this header and FatigueMuscleSubsystem.h of the plugin include Simbody.
+/// Wrapping surfaces (addWrap): a cylinder, sphere or ellipsoid fixed on a body, over which the
+/// path between two consecutive points runs as the shortest path outside it (wrap/WrapPath.h and
+/// wrap/WrapSurface.h: OpenSim's PathWrap rules). Such a segment becomes straight line, surface
+/// path, straight line through the tangent points T1, T2; the polyline of points and tangent
+/// points then follows the rules above, with a zero direction along the surface: the wrap's body
+/// receives -F e at T1 and +F e' at T2 (e, e' the unit vectors of the straight pieces, into T1
+/// and out of T2), and L' takes T1, T2 as material points of that body.
+///
+/// Only this header, FatigueMuscleSubsystem.h and MuscleWrapping.h of the plugin include Simbody.
 
 #include <SimTKcommon.h>
 #include <simbody/internal/MobilizedBody.h>
@@ -31,6 +39,21 @@ namespace fsim {
 struct MusclePathPoint {
     SimTK::MobilizedBodyIndex body;
     SimTK::Vec3 p_BS;
+};
+
+/// A wrapping surface on a mobilized body: frame W at X_BW in the body (its origin the surface's
+/// centre, a cylinder's axis along W's z); dimensions in m; the quadrant (axis 0, 1, 2 of W with
+/// sign +-1, or -1 for none) as wrap::Quadrant; `rangeBegin`, `rangeEnd` the 1-based path points
+/// whose segments it may wrap (-1: the first / the last).
+struct MusclePathWrap {
+    enum class Shape { Cylinder, Sphere, Ellipsoid };
+    Shape shape = Shape::Cylinder;
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Transform X_BW;
+    double radius = 0, length = 0;        ///< cylinder (radius, length), sphere (radius)
+    SimTK::Vec3 dimensions{0, 0, 0};      ///< ellipsoid semi-axes along W's x, y, z
+    int quadrantAxis = -1, quadrantSign = 0;
+    int rangeBegin = -1, rangeEnd = -1;
 };
 
 /// An ordered list of path points, origin first, insertion last. A value type: it holds body
@@ -51,6 +74,13 @@ public:
     /// two points.
     MusclePath& addViaPoint(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BS);
 
+    /// A wrapping surface on `body` (applied in the order added; the surface's values are checked
+    /// when the muscle is added to a subsystem).
+    MusclePath& addWrap(const SimTK::MobilizedBody& body, MusclePathWrap wrap);
+    int getNumWraps() const { return int(wraps_.size()); }
+    const std::vector<MusclePathWrap>& getWraps() const { return wraps_; }
+    const std::vector<SimTK::MobilizedBody>& getWrapBodies() const { return wrapBodies_; }
+
     int getNumPoints() const { return int(points_.size()); }
     const MusclePathPoint& getPoint(int i) const { return points_.at(i); }
     const std::vector<MusclePathPoint>& getPoints() const { return points_; }
@@ -61,6 +91,8 @@ public:
 private:
     std::vector<MusclePathPoint> points_;
     std::vector<SimTK::MobilizedBody> bodies_;  // parallel to points_, kept for checks only
+    std::vector<MusclePathWrap> wraps_;
+    std::vector<SimTK::MobilizedBody> wrapBodies_;  // parallel to wraps_, kept for checks only
 };
 
 /// Geometry helpers shared by the subsystem (no caching, no allocation). Points are given in

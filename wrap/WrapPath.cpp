@@ -20,14 +20,22 @@ SegmentWrap PlacedSurface::calcWrapInF(const Vec3& p_FP, const Vec3& p_FS) const
 }
 
 PathGeometry calcPathGeometry(const std::vector<PathVertex>& vertices, const std::vector<PlacedSurface>& surfaces) {
-    if (vertices.size() < 2) throw std::invalid_argument("calcPathGeometry: a path needs at least two points");
-    const int nSeg = static_cast<int>(vertices.size()) - 1;
     PathGeometry g;
+    calcPathGeometry(vertices.data(), static_cast<int>(vertices.size()), surfaces.data(),
+                     static_cast<int>(surfaces.size()), g);
+    return g;
+}
+
+void calcPathGeometry(const PathVertex* vertices, int numVertices, const PlacedSurface* surfaces, int numSurfaces,
+                      PathGeometry& g) {
+    if (numVertices < 2) throw std::invalid_argument("calcPathGeometry: a path needs at least two points");
+    const int nSeg = numVertices - 1;
+    g.length = 0;
     g.segments.resize(nSeg);
     g.surfaceOfSegment.assign(nSeg, -1);
     for (int k = 0; k < nSeg; ++k) g.segments[k] = calcStraightSegment(vertices[k].p_FV, vertices[k + 1].p_FV);
 
-    for (int s = 0; s < static_cast<int>(surfaces.size()); ++s) {
+    for (int s = 0; s < numSurfaces; ++s) {
         const PlacedSurface& ps = surfaces[s];
         const int lo = ps.rangeBegin < 1 ? std::numeric_limits<int>::min() : ps.rangeBegin;
         const int hi = ps.rangeEnd < 1 ? std::numeric_limits<int>::max() : ps.rangeEnd;
@@ -57,13 +65,37 @@ PathGeometry calcPathGeometry(const std::vector<PathVertex>& vertices, const std
         }
     }
 
-    g.dL_dVertex.assign(vertices.size(), Vec3::Zero());
+    g.dL_dVertex.assign(numVertices, Vec3::Zero());
     for (int k = 0; k < nSeg; ++k) {
         g.length += g.segments[k].length;
         g.dL_dVertex[k] += g.segments[k].dL_dP;
         g.dL_dVertex[k + 1] += g.segments[k].dL_dS;
     }
-    return g;
+}
+
+void calcPathPolyline(const PathGeometry& g, const PathVertex* vertices, int numVertices, PathPolyline& out) {
+    out.points.clear();
+    out.directions.clear();
+    auto direction = [](const Vec3& from, const Vec3& to) {
+        const Vec3 d = to - from;
+        const double n = d.norm();
+        return n > 1e-12 ? Vec3(d / n) : Vec3(Vec3::Zero());
+    };
+    for (int k = 0; k < numVertices; ++k) {
+        out.points.push_back({vertices[k].p_FV, k, -1});
+        if (k + 1 == numVertices) break;
+        const int s = g.surfaceOfSegment[k];
+        if (s < 0) {
+            out.directions.push_back(direction(vertices[k].p_FV, vertices[k + 1].p_FV));
+            continue;
+        }
+        const SegmentWrap& w = g.segments[k];
+        out.directions.push_back(direction(vertices[k].p_FV, w.p_WT1));
+        out.points.push_back({w.p_WT1, -1, s});
+        out.directions.push_back(Vec3::Zero());
+        out.points.push_back({w.p_WT2, -1, s});
+        out.directions.push_back(direction(w.p_WT2, vertices[k + 1].p_FV));
+    }
 }
 
 }  // namespace fsim::wrap

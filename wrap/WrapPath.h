@@ -54,5 +54,31 @@ struct PathGeometry {
 /// The path's length, gradient and per-segment wrapping. Throws std::invalid_argument with fewer
 /// than two vertices.
 PathGeometry calcPathGeometry(const std::vector<PathVertex>& vertices, const std::vector<PlacedSurface>& surfaces);
+/// The same into `out`, reusing its storage: once `out` has held a path of as many vertices, no
+/// allocation (the form for a dynamics loop).
+void calcPathGeometry(const PathVertex* vertices, int numVertices, const PlacedSurface* surfaces, int numSurfaces,
+                      PathGeometry& out);
+
+/// The wrapped path as one polyline for the dynamics: the vertices and, inside each wrapped
+/// segment, its two tangent points, with the unit vector of every piece between consecutive
+/// points (zero along a surface, where the path lies on it). With the points moving as material
+/// points of their bodies (a tangent point as the point of the surface's body where it lies),
+///     L' = sum_k direction_k . (v_{k+1} - v_k),
+/// and a tension F applies F (direction_k - direction_{k-1}) at point k (direction_{-1} =
+/// direction_last = 0): F dL/dP's opposite at the vertices, F dL/dP at T1 and F dL/dS at T2 of each
+/// surface, whose power is -F L'.
+struct PolylinePoint {
+    Vec3 p_F = Vec3::Zero();
+    int vertex = -1;   ///< index into the vertices, or -1 for a tangent point
+    int surface = -1;  ///< index into the surfaces for a tangent point, else -1
+};
+struct PathPolyline {
+    std::vector<PolylinePoint> points;
+    std::vector<Vec3> directions;  ///< one per piece (points.size() - 1), unit or zero
+};
+
+/// The polyline of a path geometry computed from these vertices, into `out` (storage reused). A
+/// straight piece shorter than 1e-12 gets a zero direction.
+void calcPathPolyline(const PathGeometry& geometry, const PathVertex* vertices, int numVertices, PathPolyline& out);
 
 }  // namespace fsim::wrap

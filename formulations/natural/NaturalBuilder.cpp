@@ -151,7 +151,24 @@ BuildResult buildNaturalModel(const model::ModelDescription& desc, const BuildOp
                                              " muscles");
                 act = core::TimeFunction::constant(opt.activations[k]);
             }
-            m.addMuscle(mu.parameters, path, act);
+            const int ix = m.addMuscle(mu.parameters, path, act);
+            for (const model::MuscleWrap& w : mu.wraps) {
+                const model::WrapObject& o = desc.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
+                nc::PathWrap pw;
+                pw.shape = o.type == model::WrapType::Cylinder ? nc::PathWrap::Shape::Cylinder
+                           : o.type == model::WrapType::Sphere ? nc::PathWrap::Shape::Sphere
+                                                               : nc::PathWrap::Shape::Ellipsoid;
+                pw.translation = o.translation;
+                pw.rotation = o.rotation;
+                pw.radius = o.radius;
+                pw.length = o.length;
+                pw.dimensions = o.dimensions;
+                pw.quadrantAxis = o.quadrantAxis;
+                pw.quadrantSign = o.quadrantSign;
+                pw.rangeBegin = w.rangeBegin;
+                pw.rangeEnd = w.rangeEnd;
+                m.addMuscleWrap(ix, bodyName(desc, o.bodyIndex), pw);
+            }
         }
     } catch (const std::invalid_argument& e) {
         throw std::runtime_error(std::string("natural formulation: cannot build model '") + desc.name +

@@ -19,25 +19,6 @@ namespace fsim::formulations::natural {
 namespace {
 Vec3 toVec3(const nc::Vec3d& v) { return {v[0], v[1], v[2]}; }
 
-double pathLength(const model::Muscle& mu, const nc::Data& d) {
-    double L = 0;
-    for (std::size_t p = 0; p + 1 < mu.path.size(); ++p)
-        L += (nc::pointPosition(d, mu.path[p + 1].bodyIndex, mu.path[p + 1].location) -
-              nc::pointPosition(d, mu.path[p].bodyIndex, mu.path[p].location))
-                 .norm();
-    return L;
-}
-double pathSpeed(const model::Muscle& mu, const nc::Data& d) {
-    double Ld = 0;
-    for (std::size_t p = 0; p + 1 < mu.path.size(); ++p) {
-        const nc::Vec3d s = nc::pointPosition(d, mu.path[p + 1].bodyIndex, mu.path[p + 1].location) -
-                            nc::pointPosition(d, mu.path[p].bodyIndex, mu.path[p].location);
-        const nc::Vec3d sd = nc::pointVelocity(d, mu.path[p + 1].bodyIndex, mu.path[p + 1].location) -
-                             nc::pointVelocity(d, mu.path[p].bodyIndex, mu.path[p].location);
-        Ld += s.dot(sd) / s.norm();
-    }
-    return Ld;
-}
 }  // namespace
 
 NaturalFormulation::NaturalFormulation(const model::ModelDescription& desc)
@@ -193,10 +174,10 @@ Vec3 NaturalFormulation::calcPointVelocity(int body, const Vec3& p) const {
     return toVec3(nc::pointVelocity(*data_, body, p));
 }
 double NaturalFormulation::calcMuscleLength(int m) const {
-    return pathLength(desc_.muscles.at(static_cast<std::size_t>(m)), *data_);
+    return nc::musclePathLength(free_.model, *data_, m);
 }
 double NaturalFormulation::calcMuscleLengtheningSpeed(int m) const {
-    return pathSpeed(desc_.muscles.at(static_cast<std::size_t>(m)), *data_);
+    return nc::musclePathSpeed(free_.model, *data_, m);
 }
 
 double NaturalFormulation::calcMomentArm(int m, int k) const {
@@ -211,7 +192,7 @@ double NaturalFormulation::calcMomentArm(int m, int k) const {
     placeBodies(desc_, free_.model, q, u, qnc, qdnc);
     scratch_->q = data_->q;
     scratch_->qd = qdnc;
-    return -pathSpeed(desc_.muscles.at(static_cast<std::size_t>(m)), *scratch_);
+    return -nc::musclePathSpeed(free_.model, *scratch_, m);
 }
 
 MuscleSample NaturalFormulation::muscleSample(const nc::Data& d, int k, double a, const FatigueState& s) const {

@@ -114,8 +114,13 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     std::vector<std::vector<int>> muscleBodies(static_cast<std::size_t>(nm));
     for (int k = 0; k < nm; ++k) {
         auto& mb = muscleBodies[static_cast<std::size_t>(k)];
-        for (const model::PathPoint& p : desc_.muscles[static_cast<std::size_t>(k)].path)
+        const model::Muscle& mu = desc_.muscles[static_cast<std::size_t>(k)];
+        for (const model::PathPoint& p : mu.path)
             if (p.bodyIndex >= 0 && std::find(mb.begin(), mb.end(), p.bodyIndex) == mb.end()) mb.push_back(p.bodyIndex);
+        for (const model::MuscleWrap& w : mu.wraps) {
+            const int b = desc_.wrapObjects[static_cast<std::size_t>(w.objectIndex)].bodyIndex;
+            if (b >= 0 && std::find(mb.begin(), mb.end(), b) == mb.end()) mb.push_back(b);
+        }
         for (int b : mb)
             for (int i = 0; i < 12; ++i) {
                 jr.push_back(12 * b + i);

@@ -27,25 +27,21 @@ IdaMomentArms::IdaMomentArms(const SimbodyModel& m, const SimTK::State& s) : m_(
     const int nm = m.muscles.getNumMuscles();
     muscles_.resize(nm);
     int values = 0;
-    size_t maxPoints = 0;
+    auto level = [&](SimTK::MobilizedBodyIndex b) { return matter.getMobilizedBody(b).getLevelInMultibodyTree(); };
+    auto parent = [&](SimTK::MobilizedBodyIndex b) {
+        return matter.getMobilizedBody(b).getParentMobilizedBody().getMobilizedBodyIndex();
+    };
     for (int j = 0; j < nm; ++j) {
         Muscle& M = muscles_[j];
-        const std::vector<fsim::MusclePathPoint>& pts = m.muscles.getPath(j).getPoints();
-        M.firstPoint = int(pointBody_.size());
-        M.numPoints = int(pts.size());
-        maxPoints = std::max(maxPoints, pts.size());
-        for (const fsim::MusclePathPoint& p : pts) {
-            pointBody_.push_back(p.body);
-            pointStation_.push_back(p.p_BS);
-        }
-        // Lowest common ancestor of the points' bodies.
-        auto level = [&](SimTK::MobilizedBodyIndex b) { return matter.getMobilizedBody(b).getLevelInMultibodyTree(); };
-        auto parent = [&](SimTK::MobilizedBodyIndex b) {
-            return matter.getMobilizedBody(b).getParentMobilizedBody().getMobilizedBodyIndex();
-        };
-        SimTK::MobilizedBodyIndex lca = pts.front().body;
-        for (const fsim::MusclePathPoint& p : pts) {
-            SimTK::MobilizedBodyIndex a = lca, b = p.body;
+        const fsim::MusclePath& path = m.muscles.getPath(j);
+        for (const fsim::MusclePathPoint& p : path.getPoints()) M.bodies.push_back(p.body);
+        for (const fsim::MusclePathWrap& w : path.getWraps()) M.bodies.push_back(w.body);
+        std::sort(M.bodies.begin(), M.bodies.end());
+        M.bodies.erase(std::unique(M.bodies.begin(), M.bodies.end()), M.bodies.end());
+        // Lowest common ancestor of the path's bodies.
+        SimTK::MobilizedBodyIndex lca = M.bodies.front();
+        for (SimTK::MobilizedBodyIndex body : M.bodies) {
+            SimTK::MobilizedBodyIndex a = lca, b = body;
             while (level(a) > level(b)) a = parent(a);
             while (level(b) > level(a)) b = parent(b);
             while (a != b) {
@@ -54,29 +50,32 @@ IdaMomentArms::IdaMomentArms(const SimbodyModel& m, const SimTK::State& s) : m_(
             }
             lca = a;
         }
-        // Each point moves with the mobilities from its body up to the ancestor (exclusive).
-        std::vector<std::pair<int, int>> pointU;  // (point, u)
-        for (int i = 0; i < M.numPoints; ++i)
-            for (SimTK::MobilizedBodyIndex b = pts[i].body; b != lca; b = parent(b)) {
+        // Each body moves with the mobilities from it up to the ancestor (exclusive).
+        std::vector<std::vector<int>> bodyU(M.bodies.size());
+        for (size_t i = 0; i < M.bodies.size(); ++i)
+            for (SimTK::MobilizedBodyIndex b = M.bodies[i]; b != lca; b = parent(b)) {
                 const SimTK::MobilizedBody& B = matter.getMobilizedBody(b);
                 const int u0 = B.getFirstUIndex(s);
                 for (int k = 0; k < B.getNumU(s); ++k)
-                    if (isCoordinate[u0 + k]) pointU.emplace_back(i, u0 + k);
+                    if (isCoordinate[u0 + k]) {
+                        bodyU[i].push_back(u0 + k);
+                        M.u.push_back(u0 + k);
+                    }
             }
-        for (const auto& pu : pointU) M.u.push_back(pu.second);
         std::sort(M.u.begin(), M.u.end());
         M.u.erase(std::unique(M.u.begin(), M.u.end()), M.u.end());
-        for (const auto& pu : pointU) {
-            const int local = int(std::lower_bound(M.u.begin(), M.u.end(), pu.second) - M.u.begin());
-            M.terms.push_back(Term{pu.first, pu.second, local, int(uMobod_[pu.second])});
+        for (size_t i = 0; i < M.bodies.size(); ++i) {
+            M.firstTerm.push_back(int(M.terms.size()));
+            for (int u : bodyU[i]) {
+                const int local = int(std::lower_bound(M.u.begin(), M.u.end(), u) - M.u.begin());
+                M.terms.push_back(Term{u, local, int(uMobod_[u])});
+            }
         }
+        M.firstTerm.push_back(int(M.terms.size()));
         M.valueOffset = values;
         values += int(M.u.size());
     }
     values_.assign(values, 0.0);
-    p_GP_.assign(maxPoints, SimTK::Vec3(0));
-    e_G_.assign(maxPoints, SimTK::Vec3(0));
-    f_G_.assign(maxPoints, SimTK::Vec3(0));
     origin_.assign(nb, SimTK::Vec3(0));
     H_.assign(nu_, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
     hNeeded_.assign(nu_, 0);
@@ -98,23 +97,21 @@ void IdaMomentArms::update(const SimTK::State& s) {
         H_[u] = B.getHCol(s, SimTK::MobilizerUIndex(uLocal_[u]));
         origin_[uMobod_[u]] = B.getBodyOriginLocation(s);
     }
-    for (Muscle& M : muscles_) {
+    for (int j = 0; j < int(muscles_.size()); ++j) {
+        Muscle& M = muscles_[j];
         if (M.u.empty()) continue;
-        // The same geometry as the plugin's Position stage (FatigueMuscleSubsystem.cpp).
-        for (int i = 0; i < M.numPoints; ++i) {
-            const int k = M.firstPoint + i;
-            const SimTK::Transform& X_GB = matter.getMobilizedBody(pointBody_[k]).getBodyTransform(s);
-            p_GP_[i] = X_GB.p() + X_GB.R() * pointStation_[k];
-        }
-        fsim::path_geometry::calcLengthAndDirections(p_GP_.data(), M.numPoints, e_G_.data());
-        for (int i = 0; i < M.numPoints; ++i)
-            f_G_[i] = fsim::path_geometry::calcPointForce(e_G_.data(), M.numPoints, i, 1.0);
+        // The plugin's polyline at this State (its Position stage): points and tangent points.
+        const fsim::FatigueMuscleSubsystem::PathPolyline pl = m_.muscles.getPathPolyline(s, fsim::MuscleIndex(j));
         double* r = values_.data() + M.valueOffset;
         for (size_t l = 0; l < M.u.size(); ++l) r[l] = 0.0;
-        for (const Term& t : M.terms) {
-            const SimTK::SpatialVec& H = H_[t.u];
-            const SimTK::Vec3& f = f_G_[t.point];
-            r[t.local] += SimTK::dot(H[1], f) + SimTK::dot(H[0], (p_GP_[t.point] - origin_[t.mobod]) % f);
+        for (int i = 0; i < pl.count; ++i) {
+            const SimTK::Vec3 f = fsim::path_geometry::calcPointForce(pl.e_G, pl.count, i, 1.0);
+            const int b = int(std::lower_bound(M.bodies.begin(), M.bodies.end(), pl.body[i]) - M.bodies.begin());
+            for (int t = M.firstTerm[b]; t < M.firstTerm[b + 1]; ++t) {
+                const Term& term = M.terms[t];
+                const SimTK::SpatialVec& H = H_[term.u];
+                r[term.local] += SimTK::dot(H[1], f) + SimTK::dot(H[0], (pl.p_G[i] - origin_[term.mobod]) % f);
+            }
         }
     }
 }

@@ -4,21 +4,23 @@
 /// mobilities its tension can move, for the static-optimization frame builder (SimbodyIda.cpp;
 /// O(N) per frame on a chain, bench/formulations benchmark 3).
 ///
-/// A muscle's unit tension applies f_i = e_i - e_{i-1} at its path points P_i (MusclePath.h).
-/// These forces are internal: they sum to zero and so do their moments (every segment pulls its
-/// two ends along the line through them). Mobilizer A's generalised force per unit u_k is the
-/// power of the forces under the velocity field that u_k = 1 alone produces; with
-/// H_k = (w_k, v_k) the column of A's hinge matrix H_PB_G (MobilizedBody::getHCol), every body
-/// outboard of A moves rigidly with A's origin Ao:
+/// A muscle's unit tension applies f_i = e_i - e_{i-1} at the points P_i of its polyline (its
+/// path points and, where it wraps, the tangent points on the wrap's body; MusclePath.h,
+/// FatigueMuscleSubsystem::getPathPolyline). These forces are internal: they sum to zero and so do
+/// their moments. Mobilizer A's generalised force per unit u_k is the power of the forces under
+/// the velocity field that u_k = 1 alone produces; with H_k = (w_k, v_k) the column of A's hinge
+/// matrix H_PB_G (MobilizedBody::getHCol), every body outboard of A moves rigidly with A's
+/// origin Ao:
 ///
 ///   r_k = sum_{P_i outboard of A} f_i . (v_k + w_k x (p_Pi - p_Ao))
 ///       = sum_i  v_k . f_i + w_k . ((p_Pi - p_Ao) x f_i)
 ///
 /// which is exactly the row u_k of J^T F (FatigueMuscleSubsystem::calcMomentArm). For a
 /// mobilizer that is inboard of (or is the mobilizer of) the lowest common ancestor of all the
-/// points' bodies, every point is outboard and the sum vanishes: the muscle spans only the
-/// mobilities on the tree paths from its points' bodies up to (not including) that ancestor.
-/// The cost per muscle is O(path points x spanned mobilities), with no allocation per frame.
+/// path's bodies (its points' and its wraps'), every point is outboard and the sum vanishes: the
+/// muscle spans only the mobilities on the tree paths from those bodies up to (not including)
+/// that ancestor. The cost per muscle is O(polyline points x spanned mobilities), with no
+/// allocation per frame.
 ///
 /// Only mobilities that are description coordinates (CoordinateMap, tree joints) are reported,
 /// as the frame builder uses them.
@@ -47,14 +49,14 @@ public:
     const double* values(int j) const { return values_.data() + muscles_[j].valueOffset; }
 
 private:
-    struct Term {   // one (path point, spanned mobility) pair
-        int point;  // index into the muscle's points
+    struct Term {   // one (body, spanned mobility) pair
         int u;      // system u index
         int local;  // index into spannedU / values
         int mobod;  // the mobilizer owning u (its origin is the lever's base)
     };
     struct Muscle {
-        int firstPoint = 0, numPoints = 0;  // into pointBody_/pointStation_
+        std::vector<SimTK::MobilizedBodyIndex> bodies;  // the path's bodies (points and wraps)
+        std::vector<int> firstTerm;                     // per body, into terms (one more entry)
         std::vector<int> u;
         std::vector<Term> terms;
         int valueOffset = 0;
@@ -62,10 +64,7 @@ private:
     const SimbodyModel& m_;
     int nu_ = 0;
     std::vector<Muscle> muscles_;
-    std::vector<SimTK::MobilizedBodyIndex> pointBody_;
-    std::vector<SimTK::Vec3> pointStation_;
     // Per frame, preallocated.
-    std::vector<SimTK::Vec3> p_GP_, e_G_, f_G_;
     std::vector<SimTK::Vec3> origin_;                // per mobilized body
     std::vector<SimTK::SpatialVec> H_;               // per system u
     std::vector<char> hNeeded_;                      // per system u

@@ -47,6 +47,34 @@ std::vector<std::vector<double>> orthonormalBasis(const std::vector<std::vector<
 
 namespace {
 
+/// A description wrap object as the plugin's wrapping surface (MusclePath.h).
+fsim::MusclePathWrap toPathWrap(const model::WrapObject& o, const model::MuscleWrap& w) {
+    fsim::MusclePathWrap p;
+    switch (o.type) {
+        case model::WrapType::Cylinder:
+            p.shape = fsim::MusclePathWrap::Shape::Cylinder;
+            break;
+        case model::WrapType::Sphere:
+            p.shape = fsim::MusclePathWrap::Shape::Sphere;
+            break;
+        case model::WrapType::Ellipsoid:
+            p.shape = fsim::MusclePathWrap::Shape::Ellipsoid;
+            break;
+    }
+    SimTK::Mat33 R;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = o.rotation[r][c];
+    p.X_BW = SimTK::Transform(SimTK::Rotation(R, true), toVec3(o.translation));
+    p.radius = o.radius;
+    p.length = o.length;
+    p.dimensions = toVec3(o.dimensions);
+    p.quadrantAxis = o.quadrantAxis;
+    p.quadrantSign = o.quadrantSign;
+    p.rangeBegin = w.rangeBegin;
+    p.rangeEnd = w.rangeEnd;
+    return p;
+}
+
 std::string jointLabel(const model::ModelDescription& d, int j) { return "joint '" + d.joints[j].name + "'"; }
 
 SimTK::MassProperties massProperties(const model::Body& b) {
@@ -225,6 +253,8 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
         for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
+        for (const model::MuscleWrap& w : mu.wraps) path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
+                                                                 toPathWrap(desc.wrapObjects[w.objectIndex], w));
         const int ix = m.muscles.addMuscle(mu.parameters, path, mu.fatigue, mu.initialState);
         if (options.activationFunctions) m.muscles.setActivationFunction(ix, new TimeFunctionAdapter(mu.activation));
     }

@@ -159,6 +159,7 @@ void readMuscles(Reader& r, const YAML::Node& n) {
         readHillParameters(src, m, p);
         mu.tendonSlackLine = m.has("tendon_slack_length") ? lineOf(m.get("tendon_slack_length")) : mu.line;
         readPath(r, m, mu);
+        if (m.has("wraps")) readMuscleWraps(r, m.get("wraps"), m.field("wraps"), mu);
         readFatigue(src, m, mu);
         if (m.has("initial_state")) readInitialState(src, m, mu);
         if (m.has("activation")) {

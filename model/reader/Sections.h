@@ -4,7 +4,7 @@
 /// once a section's references can be resolved. A Reader holds the file, the description being
 /// filled and what later sections need from earlier ones; model/ModelLoader.cpp calls the
 /// sections in dependency order: analysis, bodies, joints, the joint graph, reaction penalties
-/// (they name joints), muscles, drivers (they need the muscles to know which joints are
+/// (they name joints), wrap objects, muscles, drivers (they need the muscles to know which joints are
 /// spanned), loads.
 
 #include "model/reader/YamlValues.h"
@@ -40,7 +40,10 @@ void readReactionPenalties(Reader& r, const YAML::Node& n);  // ReadAnalysis.cpp
 void readBodies(Reader& r, const YAML::Node& n);             // ReadBodies.cpp
 void readJoints(Reader& r, const YAML::Node& n);             // ReadJoints.cpp
 void buildJointGraph(Reader& r);                             // JointGraphBuilder.cpp
+void readWrapObjects(Reader& r, const YAML::Node& n);        // ReadWraps.cpp
 void readMuscles(Reader& r, const YAML::Node& n);            // ReadMuscles.cpp
+/// A muscle's `wraps` list (after its path, whose point numbers `range` refers to).
+void readMuscleWraps(const Reader& r, const YAML::Node& n, const std::string& field, Muscle& mu);  // ReadWraps.cpp
 void readDrivers(Reader& r, const YAML::Node& n);            // ReadDrivers.cpp
 void readLoads(Reader& r, const YAML::Node& n);              // ReadLoads.cpp
 
