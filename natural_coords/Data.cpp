@@ -73,6 +73,7 @@ Data::Data(const Model& model) {
     for (const Muscle& mu : model.muscles()) maxPath = std::max(maxPath, mu.path.size());
     pathPos.resize(maxPath);
     pathVel.resize(maxPath);
+    queryPos.resize(maxPath);
     for (const Muscle& mu : model.muscles()) wrapWork.push_back(makeMuscleWrapWork(mu));
 }
 

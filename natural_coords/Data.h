@@ -111,8 +111,11 @@ public:
     VecX rkQ, rkQd, rkK[4], rkKd[4];      ///< RK4 stages
     VecX qhatd, qhatdd;                   ///< trapezoidal-rule predictors
     std::vector<Vec3d> pathPos, pathVel;  ///< muscle path points
-    /// Per muscle: the wrapping workspace (PathWrapping.h; empty for a muscle without wraps).
-    std::vector<MuscleWrapWork> wrapWork;
+    /// Per muscle: the wrapping workspace (PathWrapping.h; empty for a muscle without wraps), and the
+    /// path points' positions for the queries on a const Data (musclePathLength, potentialEnergy):
+    /// scratch, so mutable, sized once.
+    mutable std::vector<MuscleWrapWork> wrapWork;
+    mutable std::vector<Vec3d> queryPos;
 };
 
 }  // namespace fsim::nc

@@ -159,34 +159,30 @@ void computeForces(const Model& model, Data& D) {
 
 double musclePathLength(const Model& model, const Data& D, int muscle) {
     const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
-    std::vector<Vec3d> pos;
-    for (const PathPoint& p : mu.path) pos.push_back(pointPosition(D, p.body, p.point));
-    if (mu.wraps.empty()) {
-        double L = 0;
-        for (std::size_t p = 0; p + 1 < pos.size(); ++p) L += (pos[p + 1] - pos[p]).norm();
-        return L;
-    }
-    MuscleWrapWork w = makeMuscleWrapWork(mu);
-    return calcWrappedPath(mu, D.q, pos.data(), w);
+    const std::size_t k = mu.path.size();
+    for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
+    if (!mu.wraps.empty()) return calcWrappedPath(mu, D.q, D.queryPos.data(), D.wrapWork[muscle]);
+    double L = 0;
+    for (std::size_t p = 0; p + 1 < k; ++p) L += (D.queryPos[p + 1] - D.queryPos[p]).norm();
+    return L;
 }
 
 double musclePathSpeed(const Model& model, const Data& D, int muscle) {
     const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
-    std::vector<Vec3d> pos;
-    for (const PathPoint& p : mu.path) pos.push_back(pointPosition(D, p.body, p.point));
-    MuscleWrapWork w = makeMuscleWrapWork(mu);
+    const std::size_t k = mu.path.size();
+    for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
+    double Ld = 0;
     if (mu.wraps.empty()) {
-        double Ld = 0;
-        for (std::size_t p = 0; p + 1 < pos.size(); ++p) {
-            const Vec3d d = pos[p + 1] - pos[p];
+        for (std::size_t p = 0; p + 1 < k; ++p) {
+            const Vec3d d = D.queryPos[p + 1] - D.queryPos[p];
             Ld += d.dot(pointVelocity(D, mu.path[p + 1].body, mu.path[p + 1].point) -
                         pointVelocity(D, mu.path[p].body, mu.path[p].point)) /
                   d.norm();
         }
         return Ld;
     }
-    calcWrappedPath(mu, D.q, pos.data(), w);
-    double Ld = 0;
+    MuscleWrapWork& w = D.wrapWork[muscle];
+    calcWrappedPath(mu, D.q, D.queryPos.data(), w);
     for (std::size_t p = 0; p + 1 < w.points.size(); ++p)
         Ld += w.polyline.directions[p].dot(pointVelocity(D, w.points[p + 1].body, w.points[p + 1].local) -
                                            pointVelocity(D, w.points[p].body, w.points[p].local));

@@ -34,7 +34,7 @@ const double* muscleUnitTension(const Data& data, int muscle, int body);
 int muscleSlot(const Data& data, int muscle, int body);
 
 /// Length L [m] and lengthening speed L' [m/s] of muscle `muscle` at (data.q, data.qd), with its
-/// wraps (PathWrapping.h); for queries (they allocate), computeForces has its own loop.
+/// wraps (PathWrapping.h); they reuse Data's scratch (no allocation), like computeForces.
 double musclePathLength(const Model& model, const Data& data, int muscle);
 double musclePathSpeed(const Model& model, const Data& data, int muscle);
 

@@ -230,6 +230,7 @@ public:
     SimTK::Array_<SimTK::Vec3> getPathPointLocations(const SimTK::State& s, int m) const {
         return getPathPointLocations(s, index(m));
     }
+    PathPolyline getPathPolyline(const SimTK::State& s, int m) const { return getPathPolyline(s, index(m)); }
     double getLengtheningSpeed(const SimTK::State& s, int m) const { return getLengtheningSpeed(s, index(m)); }
     double getFiberVelocity(const SimTK::State& s, int m) const { return getFiberVelocity(s, index(m)); }
     double getPassiveForce(const SimTK::State& s, int m) const { return getPassiveForce(s, index(m)); }

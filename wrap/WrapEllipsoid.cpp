@@ -71,6 +71,44 @@ struct TangencyProblem {
     }
 };
 
+/// Damped Newton on the tangency residuals from z (finite-difference Jacobian); true when converged.
+bool solveTangency(const TangencyProblem& problem, double lScale, Eigen::Vector3d& z, Eigen::Vector3d& res, Vec3& T1,
+                   Vec3& T2, Vec3& t2) {
+    res = problem.calcResidual(z, T1, T2, t2);
+    bool converged = false;
+    for (int iter = 0; iter < 60 && !converged; ++iter) {
+        if (res.lpNorm<Eigen::Infinity>() < 1e-13) {
+            converged = true;
+            break;
+        }
+        Eigen::Matrix3d J;
+        for (int j = 0; j < 3; ++j) {
+            const double h = j < 2 ? 1e-6 : 1e-6 * lScale;
+            Eigen::Vector3d zp = z, zm = z;
+            zp[j] += h;
+            zm[j] -= h;
+            Vec3 a, b, c;
+            J.col(j) = (problem.calcResidual(zp, a, b, c) - problem.calcResidual(zm, a, b, c)) / (2 * h);
+        }
+        const Eigen::Vector3d step = J.fullPivLu().solve(-res);
+        // Damped step: halve until the residual falls.
+        double alpha = 1;
+        for (int k = 0; k < 20; ++k, alpha *= 0.5) {
+            const Eigen::Vector3d zt = z + alpha * step;
+            Vec3 a, b, c;
+            const Eigen::Vector3d rt = problem.calcResidual(zt, a, b, c);
+            if (rt.norm() < res.norm() || k == 19) {
+                z = zt;
+                res = problem.calcResidual(z, T1, T2, t2);
+                break;
+            }
+        }
+        if (alpha * step.norm() < 1e-15 * (1 + std::abs(z[2]) / lScale)) converged = res.norm() < 1e-9;
+        if (iter == 20 && res.norm() > 1e-6) break;  // stalled: Newton is quadratic near the solution
+    }
+    return converged;
+}
+
 }  // namespace
 
 WrapEllipsoid::WrapEllipsoid(const Vec3& dimensions, Quadrant quadrant, int geodesicSteps)
@@ -106,41 +144,21 @@ SegmentWrap WrapEllipsoid::calcWrap(const Vec3& p_WP, const Vec3& p_WS) const {
     }
     TangencyProblem problem{surface, m_dim, u0, tau, side, p_WP, p_WS, m_steps};
 
-    Eigen::Vector3d z(0, 0, l0);
+    // Newton from the image of the sphere's solution; where it stalls (a stationary point of the
+    // residual's norm away from the solution), again from a fixed list of nearby starts.
+    static const double kStarts[][3] = {{0, 0, 1},     {-0.3, 0, 1},    {0.3, 0, 1},    {0, -0.3, 1},
+                                        {0, 0.3, 1},   {-0.3, -0.3, 1}, {0.3, 0.3, 1},  {-0.3, 0.3, 1},
+                                        {0.3, -0.3, 1}, {0, 0, 4},      {0, 0, 0.5},    {0.3, 0, 4}};
+    Eigen::Vector3d z;
     Vec3 T1, T2, t2;
-    Eigen::Vector3d res = problem.calcResidual(z, T1, T2, t2);
-    const double lScale = m_dim.maxCoeff();
+    Eigen::Vector3d res;
     bool converged = false;
-    for (int iter = 0; iter < 60 && !converged; ++iter) {
-        if (res.lpNorm<Eigen::Infinity>() < 1e-13) {
-            converged = true;
-            break;
-        }
-        Eigen::Matrix3d J;
-        for (int j = 0; j < 3; ++j) {
-            const double h = j < 2 ? 1e-6 : 1e-6 * lScale;
-            Eigen::Vector3d zp = z, zm = z;
-            zp[j] += h;
-            zm[j] -= h;
-            Vec3 a, b, c;
-            J.col(j) = (problem.calcResidual(zp, a, b, c) - problem.calcResidual(zm, a, b, c)) / (2 * h);
-        }
-        const Eigen::Vector3d step = J.fullPivLu().solve(-res);
-        // Damped step: halve until the residual falls.
-        double alpha = 1;
-        for (int k = 0; k < 20; ++k, alpha *= 0.5) {
-            const Eigen::Vector3d zt = z + alpha * step;
-            Vec3 a, b, c;
-            const Eigen::Vector3d rt = problem.calcResidual(zt, a, b, c);
-            if (rt.norm() < res.norm() || k == 19) {
-                z = zt;
-                res = problem.calcResidual(z, T1, T2, t2);
-                break;
-            }
-        }
-        if (alpha * step.norm() < 1e-15 * (1 + std::abs(z[2]) / lScale)) converged = res.norm() < 1e-9;
+    for (const auto& start : kStarts) {
+        z = Eigen::Vector3d(start[0], start[1], start[2] * l0);
+        converged = solveTangency(problem, m_dim.maxCoeff(), z, res, T1, T2, t2) && z[2] >= 0 && t2.dot(p_WS - T2) > 0;
+        if (converged) break;
     }
-    if (!converged || !(z[2] >= 0) || t2.dot(p_WS - T2) <= 0) {
+    if (!converged) {
         std::ostringstream os;
         os.precision(17);
         os << "WrapEllipsoid: no shortest path found from P = (" << p_WP.transpose() << ") to S = (" << p_WS.transpose()

@@ -136,8 +136,8 @@ public:
     /// length l; the geodesic leaves T1 along T1 - P and is integrated (RK4, unit speed,
     /// x'' = -(x'^T D^-2 x') D^-2 x / |D^-2 x|^2 with D = diag(a,b,c)); residuals: T1 - P tangent
     /// at T1, S - T2 tangent at T2 and along the geodesic's arriving direction. The image of the
-    /// sphere solution is the starting guess. Throws std::runtime_error if Newton fails to
-    /// converge (it names the points).
+    /// sphere solution is the starting guess; where Newton stalls there, it restarts from a fixed
+    /// list of nearby starts. Throws std::runtime_error if none converges (it names the points).
     SegmentWrap calcWrap(const Vec3& p_WP, const Vec3& p_WS) const;
 
 private:

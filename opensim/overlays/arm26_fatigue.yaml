@@ -5,7 +5,7 @@
 name: arm26_fatigue
 description: arm26 (OpenSim) lifting a 20 N hand load through 60..120 deg of elbow flexion.
 osim: ../models/arm26/arm26.osim
-drop_wraps: true                  # the description has no wrap objects: the paths run straight
+# arm26's wrap objects are used as written (drop_wraps: true would run the paths straight)
 fatigue: {preset: elbow}          # every muscle: Frey-Law et al. (2012) elbow rates
 initial_state: {MA: 0, MR: 1, MF: 0}
 muscles:

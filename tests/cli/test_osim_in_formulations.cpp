@@ -97,3 +97,92 @@ TEST(OsimInFormulations, Arm26WithWrapsMatchesTheOsimKinematicsEverywhere) {
                     wrapped, clear, worstL, worstR);
     }
 }
+
+namespace {
+/// The mapped arm26 (with its wraps) in one formulation at pose q.
+double lengthAt(formulations::Formulation& f, const std::vector<double>& q, int muscle) {
+    f.setState(0.0, q, {0.0, 0.0});
+    return f.calcMuscleLength(muscle);
+}
+}  // namespace
+
+// With wrapping, in both formulations: the moment arm is -dL/dq by central differences (through
+// engagement and release: poses where the wrapping changes within the difference step are skipped,
+// and counted), both formulations agree to round-off, and L(q) is continuous where a wrap starts or
+// stops touching (the jump across the switch, located by bisection, shrinks with the step).
+TEST(OsimInFormulations, Arm26WrappedMomentArmsAreMinusDLdqAndLIsContinuousAtEngagement) {
+    const opensim::OsimModel m = opensim::readOsimFile(std::string(FSIM_OSIM_MODELS_DIR) + "/arm26/arm26.osim");
+    const opensim::OsimKinematics k(m);
+    const model::ModelDescription d = opensim::toModelDescription(m).description;
+    auto nat = formulations::makeFormulation(d, "natural");
+    auto sim = formulations::makeFormulation(d, "simbody");
+    const int nm = static_cast<int>(m.muscles.size());
+    double worstFd = 0, worstAgree = 0;
+    int checked = 0;
+    const int n = 7;
+    const double h = 1e-6;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            std::vector<double> q(2);
+            for (int c = 0; c < 2; ++c) {
+                const auto& r = m.coordinates[c].range;
+                q[c] = r[0] + (r[1] - r[0]) * ((c == 0 ? i : j) + 0.37) / n;
+            }
+            for (int mu = 0; mu < nm; ++mu) {
+                const int wrapped = k.calcMusclePath(m.muscles[mu], q).wrappedSegments;
+                for (int c = 0; c < 2; ++c) {
+                    std::vector<double> qp = q, qm = q;
+                    qp[c] += h;
+                    qm[c] -= h;
+                    if (k.calcMusclePath(m.muscles[mu], qp).wrappedSegments != wrapped ||
+                        k.calcMusclePath(m.muscles[mu], qm).wrappedSegments != wrapped)
+                        continue;
+                    for (formulations::Formulation* f : {nat.get(), sim.get()}) {
+                        const double fd = -(lengthAt(*f, qp, mu) - lengthAt(*f, qm, mu)) / (2 * h);
+                        f->setState(0.0, q, {0.0, 0.0});
+                        const double r = f->calcMomentArm(mu, c);
+                        EXPECT_NEAR(r, fd, 1e-8) << m.muscles[mu].name << " d/d" << m.coordinates[c].name;
+                        worstFd = std::max(worstFd, std::abs(r - fd));
+                    }
+                    nat->setState(0.0, q, {0.0, 0.0});
+                    sim->setState(0.0, q, {0.0, 0.0});
+                    const double dr = std::abs(nat->calcMomentArm(mu, c) - sim->calcMomentArm(mu, c));
+                    const double dl = std::abs(nat->calcMuscleLength(mu) - sim->calcMuscleLength(mu));
+                    EXPECT_LT(dr, 1e-12) << m.muscles[mu].name;
+                    EXPECT_LT(dl, 1e-12) << m.muscles[mu].name;
+                    worstAgree = std::max({worstAgree, dr, dl});
+                    ++checked;
+                }
+            }
+        }
+    EXPECT_GT(checked, n * n * nm);
+
+    // Engagement and release along the elbow at a fixed shoulder angle: every switch of every
+    // muscle's wrapping is located to 1e-12 rad, and L on its two sides differs by O(step).
+    int switches = 0;
+    double worstJump = 0;
+    const auto& er = m.coordinates[1].range;
+    const int steps = 200;
+    for (int mu = 0; mu < nm; ++mu) {
+        auto wrapsAt = [&](double e) { return k.calcMusclePath(m.muscles[mu], {0.3, e}).wrappedSegments; };
+        for (int s = 0; s < steps; ++s) {
+            double a = er[0] + (er[1] - er[0]) * s / steps, b = er[0] + (er[1] - er[0]) * (s + 1) / steps;
+            const int wa = wrapsAt(a);
+            if (wrapsAt(b) == wa) continue;
+            while (b - a > 1e-12) {
+                const double c = 0.5 * (a + b);
+                (wrapsAt(c) == wa ? a : b) = c;
+            }
+            ++switches;
+            for (formulations::Formulation* f : {nat.get(), sim.get()}) {
+                const double jump = std::abs(lengthAt(*f, {0.3, b}, mu) - lengthAt(*f, {0.3, a}, mu));
+                EXPECT_LT(jump, 1e-9) << m.muscles[mu].name << " at elbow " << a;
+                worstJump = std::max(worstJump, jump);
+            }
+        }
+    }
+    EXPECT_GT(switches, 0);
+    std::printf("%d wrapped moment arms: largest |r + dL/dq| %.1e m, formulations apart %.1e; %d engagements "
+                "and releases, largest jump in L %.1e m\n",
+                checked, worstFd, worstAgree, switches, worstJump);
+}

@@ -1,8 +1,8 @@
 // `fatiguesim ida` on the arm26 overlay (an .osim plus fatigue, drivers and a hand load): the natural
 // and Simbody formulations, built from the same imported description, end in the same fatigue state
 // of every muscle; the brachialis, given the paper's faster rates, fatigues more than the biceps
-// heads that share its work with the elbow rates; `ida` on an .osim whose wraps the description
-// cannot carry is refused naming the .osim's line and muscle; `fatiguesim validate` runs the overlay in
+// heads that share its work with the elbow rates; `ida` on the bare arm26.osim (its wraps included)
+// runs in both formulations to the same fatigue states; `fatiguesim validate` runs the overlay in
 // both formulations and every check passes.
 #include "../hardening/ToolRun.h"
 
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 using hardening::run;
@@ -43,16 +44,22 @@ TEST(OsimOverlayIda, BothFormulationsEndInTheSameFatigueStateOfEveryMuscle) {
     EXPECT_EQ(s["TRIlong"]["MF"].get<double>(), 0.0);  // the extensors stay at rest lifting a load
 }
 
-TEST(OsimOverlayIda, AnOsimWithWrapsAloneIsRefusedNamingTheMuscle) {
+TEST(OsimOverlayIda, TheBareArm26OsimRunsWithItsWrapsInBothFormulations) {
     const std::string osim = hardening::sourceDir() + "/opensim/models/arm26/arm26.osim";
-    const hardening::ToolRun r =
-        run("ida " + osim + " --duration 1 --out " + (hardening::scratch() / "arm26_plain").string());
-    EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find(osim + ":"), std::string::npos) << r.err;
-    EXPECT_NE(
-        r.err.find(": <Thelen2003Muscle name=\"TRIlong\">: wraps over TRI; the model description has no wrap objects"),
-        std::string::npos)
-        << r.err;
+    std::map<std::string, nlohmann::json> summary;
+    for (const char* f : {"natural", "simbody"}) {
+        const auto out = hardening::scratch() / (std::string("arm26_plain_") + f);
+        const hardening::ToolRun r =
+            run("ida " + osim + " --duration 1 --formulation " + f + " --out " + out.string());
+        ASSERT_EQ(r.status, 0) << r.err;
+        summary[f] = nlohmann::json::parse(hardening::readFile(out / "summary.json"));
+        EXPECT_EQ(summary[f]["status"], "completed") << f;
+        EXPECT_EQ(summary[f]["final_state"].size(), 6u) << f;
+    }
+    for (const auto& [muscle, state] : summary["natural"]["final_state"].items())
+        for (const char* k : {"MA", "MR", "MF"})
+            EXPECT_NEAR(state[k].get<double>(), summary["simbody"]["final_state"][muscle][k].get<double>(), 1e-8)
+                << muscle << " " << k;
 }
 
 TEST(OsimOverlayIda, ValidateRunsTheArm26OverlayInBothFormulationsAndEveryCheckPasses) {

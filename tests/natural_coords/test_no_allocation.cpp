@@ -1,6 +1,7 @@
 // "No allocation in the step loop": counts calls of the global operator new while forward-
 // dynamics steps (both integrators) and inverse-dynamics frames run on a model with every kind
-// of force (gravity, point forces in ground and body axes, a muscle with a via point).
+// of force (gravity, point forces in ground and body axes, a muscle with a via point, one wrapping
+// over a cylinder and an ellipsoid).
 #include "TestModels.h"
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Data.h"
@@ -56,6 +57,21 @@ Model armLike(bool driven) {
     mp.tendonSlackLength = 0.15;
     model.addMuscle(mp, {{"ground", {0.02, 0.05, 0}}, {"upper", {0.03, -0.2, 0}}, {"lower", {0.02, -0.04, 0}}},
                     TimeFunction::constant(0.2));
+    // An extensor over a cylinder at the elbow and an ellipsoid on the upper arm: the wrapped path.
+    mp.name = "extensor";
+    const int ext = model.addMuscle(
+        mp, {{"ground", {-0.02, 0.05, 0}}, {"upper", {-0.03, -0.2, 0}}, {"lower", {-0.02, -0.04, 0}}},
+        TimeFunction::constant(0.1));
+    PathWrap cylinder;
+    cylinder.radius = 0.025;
+    cylinder.length = 0.1;
+    cylinder.translation = {0, -0.3, 0};
+    model.addMuscleWrap(ext, "upper", cylinder);
+    PathWrap ellipsoid;
+    ellipsoid.shape = PathWrap::Shape::Ellipsoid;
+    ellipsoid.dimensions = {0.03, 0.05, 0.04};
+    ellipsoid.translation = {-0.01, -0.1, 0};
+    model.addMuscleWrap(ext, "upper", ellipsoid);
     return model;
 }
 

@@ -71,6 +71,21 @@ TEST(OsimOverlay, TheArm26ExampleTakesItsModelFromTheOsimAndItsFatigueFromTheOve
     ASSERT_EQ(d.loads.size(), 1u);
     EXPECT_EQ(d.loads[0].force[1], -20.0);
     EXPECT_EQ(d.analysis.frameRate, 25.0);
+    // arm26's wraps are used: four wrap objects, seven PathWraps, none left out.
+    EXPECT_EQ(d.wrapObjects.size(), 4u);
+    size_t wraps = 0;
+    for (const auto& mu : d.muscles) wraps += mu.wraps.size();
+    EXPECT_EQ(wraps, 7u);
+    EXPECT_EQ(std::count_if(o.leftOut.begin(), o.leftOut.end(),
+                            [](const std::string& s) { return s.find("wrap over") != std::string::npos; }),
+              0);
+}
+
+TEST(OsimOverlay, DropWrapsRunsThePathsStraightAndListsEveryDroppedWrap) {
+    const std::string t = overlayText();
+    const OverlayModel o = parseOverlay(replaced(t, "\nosim: ", "\ndrop_wraps: true\nosim: "), kOverlay);
+    EXPECT_TRUE(o.description.wrapObjects.empty());
+    for (const auto& mu : o.description.muscles) EXPECT_TRUE(mu.wraps.empty()) << mu.parameters.name;
     EXPECT_EQ(std::count_if(o.leftOut.begin(), o.leftOut.end(),
                             [](const std::string& s) { return s.find("wrap over") != std::string::npos; }),
               7);
@@ -119,12 +134,6 @@ TEST(OsimOverlay, BadOverlaysAreRefusedWithTheOverlaysFileLineAndField) {
         EXPECT_EQ(e.field(), "lods");
     }
 
-    bad = replaced(t, "drop_wraps: true", "drop_wraps: false");
-    EXPECT_EQ(errorOf(bad).rfind(kOverlay + ":" + std::to_string(lineOf(bad, "osim:")) +
-                                     ": osim: " + loadOverlayFile(kOverlay).osimFile + ":",
-                                 0),
-              0u);
-    EXPECT_NE(errorOf(bad).find("wraps over TRI; the model description has no wrap objects"), std::string::npos);
 
     bad = replaced(t, "arm26/arm26.osim", "arm26/arm62.osim");
     EXPECT_EQ(errorOf(bad).rfind(kOverlay + ":" + std::to_string(lineOf(bad, "osim:")) + ": osim: ", 0), 0u);

@@ -1,7 +1,7 @@
 // arm26.osim carried into the model description: the same bodies, elbow and BRA as the hand-written
 // elbow.yaml (which copies arm26's numbers), every approximation listed; what the description cannot
-// express (arm26's wraps unless dropped, gait2354's six-axis pelvis and moving knee, 2D_gait's planar
-// joint) refused with file, line, element and reason.
+// express (gait2354's six-axis pelvis and moving knee, 2D_gait's planar joint) refused with file,
+// line, element and reason; arm26's wrap objects and PathWraps carried as written.
 #include "model/ModelLoader.h"
 #include "opensim/OsimReader.h"
 #include "opensim/OsimToDescription.h"
@@ -71,11 +71,55 @@ TEST(OsimToDescription, Arm26WithWrapsDroppedMatchesTheHandWrittenElbowModel) {
     EXPECT_EQ(count("Thelen constants"), 6);
 }
 
+TEST(OsimToDescription, Arm26WrapObjectsAndPathWrapsAreCarriedAsWritten) {
+    const OsimModel m = readOsimFile(kModels + "/arm26/arm26.osim");
+    const DescriptionMapping d = toModelDescription(m);
+    const fm::ModelDescription& a = d.description;
+    // Every active wrap object some PathWrap names, with its body, frame, dimensions and quadrant.
+    ASSERT_EQ(a.wrapObjects.size(), 4u);
+    for (const fm::WrapObject& w : a.wrapObjects) {
+        const WrapObject* o = m.findWrapObject(w.name);
+        ASSERT_NE(o, nullptr) << w.name;
+        EXPECT_EQ(w.body, o->body) << w.name;
+        EXPECT_EQ(w.type, o->kind == WrapKind::Cylinder  ? fm::WrapType::Cylinder
+                          : o->kind == WrapKind::Sphere ? fm::WrapType::Sphere
+                                                        : fm::WrapType::Ellipsoid);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(w.translation[k], o->offset.translation[k]) << w.name;
+            EXPECT_NEAR(w.orientation[k], o->offset.orientation[k], 1e-15) << w.name;
+            EXPECT_EQ(w.dimensions[k], o->dimensions[k]) << w.name;
+        }
+        EXPECT_EQ(w.radius, o->radius) << w.name;
+        EXPECT_EQ(w.length, o->length) << w.name;
+    }
+    // arm26's quadrants: x, z, -y, all.
+    const auto quadrant = [&](const char* name) {
+        const fm::WrapObject& w = a.wrapObjects[a.findWrapObject(name)];
+        return std::make_pair(w.quadrantAxis, w.quadrantSign);
+    };
+    EXPECT_EQ(quadrant("TRIlongglen"), std::make_pair(0, 1));
+    EXPECT_EQ(quadrant("TRIlonghh"), std::make_pair(2, 1));
+    EXPECT_EQ(quadrant("BIClonghh"), std::make_pair(1, -1));
+    EXPECT_EQ(quadrant("TRI"), std::make_pair(-1, 0));
+    // Seven PathWraps, in the file's order, with their ranges.
+    int pathWraps = 0;
+    for (size_t k = 0; k < m.muscles.size(); ++k) {
+        const fm::Muscle& mu = a.muscles[k];
+        ASSERT_EQ(mu.wraps.size(), m.muscles[k].path.wraps.size()) << mu.parameters.name;
+        for (size_t w = 0; w < mu.wraps.size(); ++w) {
+            const PathWrap& pw = m.muscles[k].path.wraps[w];
+            EXPECT_EQ(mu.wraps[w].object, pw.wrapObject);
+            EXPECT_EQ(mu.wraps[w].rangeBegin, pw.range[0] > 0 ? pw.range[0] : -1);
+            EXPECT_EQ(mu.wraps[w].rangeEnd, pw.range[1] > 0 ? pw.range[1] : -1);
+            ++pathWraps;
+        }
+    }
+    EXPECT_EQ(pathWraps, 7);
+    EXPECT_TRUE(std::none_of(d.leftOut.begin(), d.leftOut.end(),
+                             [](const std::string& s) { return s.find("wrap") != std::string::npos; }));
+}
+
 TEST(OsimToDescription, RefusesWhatTheDescriptionCannotExpress) {
-    const OsimModel arm = readOsimFile(kModels + "/arm26/arm26.osim");
-    EXPECT_EQ(mappingError(arm, false),
-              arm.file + ":" + std::to_string(arm.muscles[0].line) +
-                  ": <Thelen2003Muscle name=\"TRIlong\">: wraps over TRI; the model description has no wrap objects");
     const OsimModel gait = readOsimFile(kModels + "/gait2354/subject01.osim");
     const Joint& pelvis = gait.joints[0];
     EXPECT_EQ(mappingError(gait, true), gait.file + ":" + std::to_string(pelvis.line) + ": <CustomJoint name=\"" +

@@ -1,5 +1,5 @@
 """fatiguesim.load_model on OpenSim models: the bundled arm26 fatigue overlay loads with the file's
-muscles, the bare .osim is refused for its wrap objects, the overlay's IDA agrees between the two formulations, and a
+muscles, the bare .osim loads with its wrapped muscles, the overlay's IDA agrees between the two formulations, and a
 corrupted .osim raises OsimError naming the file, line and element."""
 
 import os
@@ -21,13 +21,11 @@ def test_arm26_overlay_loads_with_the_files_six_muscles():
     assert names == sorted(["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"])
 
 
-def test_the_bare_arm26_osim_is_refused_for_its_wrap_objects_naming_the_muscle():
-    """The model description has no wrap objects: an .osim whose muscles wrap is refused (the
-    overlay says drop_wraps: true to run it with straight paths)."""
-    with pytest.raises(fs.OsimError) as info:
-        fs.load_model(ARM26)
-    assert str(info.value).startswith(f"{ARM26}:")
-    assert '<Thelen2003Muscle name="TRIlong">: wraps over' in str(info.value)
+def test_the_bare_arm26_osim_loads_with_its_wrapped_muscles():
+    """arm26's muscles wrap over its cylinders and ellipsoids; the .osim alone loads with the
+    paper's rates (no overlay needed)."""
+    m = fs.load_model(ARM26)
+    assert sorted(mu.name for mu in m.muscles) == sorted(["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"])
 
 
 def test_arm26_overlay_runs_the_same_ida_in_both_formulations():

@@ -89,3 +89,28 @@ TEST(WrapEllipsoid, RefusesBadDimensions) {
     EXPECT_THROW(WrapEllipsoid(Vec3(0.1, 0.1, std::nan(""))), std::invalid_argument);
     EXPECT_THROW(WrapEllipsoid(Vec3(0.1, 0.1, 0.1), {}, 2), std::invalid_argument);
 }
+
+// A pose of arm26's TRIlonghh where Newton from the sphere's image stalls (a stationary point of the
+// residual's norm): the restarts find the wrapped path, tangent to the surface at both tangent
+// points, with the length converging under refinement.
+TEST(WrapEllipsoid, AStalledStartIsRecoveredByTheRestarts) {
+    const Vec3 dim(0.035, 0.02, 0.02);
+    const Vec3 P(-0.041745527161359694, 0.024253208527476002, -0.0059132079339932128);
+    const Vec3 S(0.055956683912619876, -0.092999584740299762, 0.028101887189919184);
+    const SegmentWrap w = WrapEllipsoid(dim, Quadrant::parse("z")).calcWrap(P, S);
+    ASSERT_TRUE(w.wraps);
+    ASSERT_TRUE(w.straightLineIntersects);
+    // Tangency at both ends: the straight pieces lie in the tangent planes.
+    auto normal = [&](const Vec3& x) { return Vec3(x.cwiseQuotient(dim.cwiseProduct(dim))).normalized(); };
+    EXPECT_LT(std::abs(normal(w.p_WT1).dot((P - w.p_WT1).normalized())), 1e-9);
+    EXPECT_LT(std::abs(normal(w.p_WT2).dot((S - w.p_WT2).normalized())), 1e-9);
+    // On the surface.
+    EXPECT_NEAR(w.p_WT1.cwiseQuotient(dim).norm(), 1.0, 1e-12);
+    EXPECT_NEAR(w.p_WT2.cwiseQuotient(dim).norm(), 1.0, 1e-12);
+    // Longer than the straight line through the surface.
+    EXPECT_GT(w.length, (S - P).norm());
+    std::vector<double> L;
+    for (int steps : {50, 100, 200}) L.push_back(WrapEllipsoid(dim, Quadrant::parse("z"), steps).calcWrap(P, S).length);
+    EXPECT_LT(std::abs(L[2] - L[1]), std::abs(L[1] - L[0]) / 8 + 1e-14);
+    EXPECT_NEAR(w.length, L[2], 1e-14);
+}
