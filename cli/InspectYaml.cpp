@@ -92,6 +92,13 @@ json toJson(const model::ModelDescription& d, const Pose& p, const std::string& 
         for (const auto& pt : mu.path)
             x["path"]["points"].push_back({{"body", pt.body}, {"location_m", pt.location}, {"point", pt.pointName}});
         x["path"]["wraps"] = json::array();
+        for (const auto& w : mu.wraps) {
+            const model::WrapObject& o = d.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
+            x["path"]["wraps"].push_back({{"wrap_object", o.name},
+                                          {"type", model::toString(o.type)},
+                                          {"body", o.body},
+                                          {"range", {w.rangeBegin, w.rangeEnd}}});
+        }
         json arms = json::object();
         for (size_t c = 0; c < p.layout.size(); ++c)
             if (std::abs(p.momentArm[m][c]) > 1e-9) arms[p.layout[c].label] = p.momentArm[m][c];
@@ -130,6 +137,12 @@ void printText(const model::ModelDescription& d, const Pose& p, const std::strin
         for (size_t i = 0; i < d.muscles[m].path.size(); ++i)
             fmt::print("      point {}: on {} at {}\n", i + 1, d.muscles[m].path[i].body,
                        vec(d.muscles[m].path[i].location));
+        for (const auto& w : d.muscles[m].wraps) {
+            const model::WrapObject& o = d.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
+            fmt::print("      wraps over {} ({} on {}{})\n", o.name, model::toString(o.type), o.body,
+                       w.rangeBegin < 0 && w.rangeEnd < 0 ? ""
+                                                          : fmt::format(", points {} to {}", w.rangeBegin, w.rangeEnd));
+        }
         std::string arms;
         for (size_t c = 0; c < p.layout.size(); ++c)
             if (std::abs(p.momentArm[m][c]) > 1e-9)

@@ -2,7 +2,8 @@
 #
 # FATIGUESIM_COMPONENTS is a ;-list of layers, or `all` (the default). Each named layer brings the
 # layers it depends on (FSIM_LAYER_NEEDS_<layer> below), so -DFATIGUESIM_COMPONENTS=plugin
-# configures muscle and plugin and needs only Simbody (and GoogleTest when FSIM_BUILD_TESTS is on).
+# configures muscle, wrap and plugin and needs only Simbody and Eigen (and GoogleTest when
+# FSIM_BUILD_TESTS is on).
 # A layer that a configured one needs but FSIM_SKIP_LAYERS leaves out is an error naming both.
 
 # Layers, lowest first, and what each needs: read from cmake/layers.txt, the one table of layers

@@ -12,7 +12,7 @@ namespace fsim::opensim {
 
 model::ModelDescription loadAnyModelFile(const std::string& path) {
     if (path.size() > 5 && path.compare(path.size() - 5, 5, ".osim") == 0)
-        return toModelDescription(readOsimFile(path)).description;
+        return toModelDescription(readOsimFile(path), false, true).description;
     std::ifstream in(path, std::ios::binary);
     if (!in) return model::loadModelFile(path);  // its error for a file that cannot be opened
     std::ostringstream text;

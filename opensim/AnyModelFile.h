@@ -1,7 +1,8 @@
 #pragma once
 /// @file AnyModelFile.h
 /// One entry point for every kind of model file a user hands to the toolkit: an OpenSim `.osim`
-/// (mapped with the default fatigue rates, OsimToDescription.h), a YAML overlay that adds fatigue,
+/// (mapped with the default fatigue rates and every coordinate held at its default value,
+/// OsimToDescription.h), a YAML overlay that adds fatigue,
 /// drivers and loads to an `.osim` (a top-level `osim:` key, OsimOverlay.h), or the project's own
 /// YAML model file (model/README.md).
 

@@ -164,7 +164,7 @@ std::string wrapObjectText(const OsimModel& m, const WrapObject& w) {
 
 }  // namespace
 
-DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
+DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps, bool holdDefaultPose) {
     DescriptionMapping out;
     std::ostringstream y;
     y << "name: " << (m.name.empty() ? "osim" : m.name) << "\n";
@@ -262,6 +262,17 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
             }
             if (!wraps.empty()) y << "    wraps:\n" << wraps;
         }
+    }
+    if (holdDefaultPose) {
+        // Every coordinate held at its default value: a static posture for an .osim run alone.
+        std::string drivers;
+        for (const Joint& j : m.joints)
+            for (size_t k = 0; k < j.coordinates.size(); ++k) {
+                const Coordinate& c = *m.findCoordinate(j.coordinates[k]);
+                drivers += "  - {joint: " + j.name + ", coordinate: " + std::to_string(k) +
+                           ", angle: {type: constant, value_deg: " + num(c.defaultValue * kDeg) + "}}\n";
+            }
+        if (!drivers.empty()) y << "drivers:\n" << drivers;
     }
     if (!m.coordinateActuators.empty())
         out.leftOut.push_back(std::to_string(m.coordinateActuators.size()) + " coordinate actuators not mapped");

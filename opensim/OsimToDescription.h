@@ -48,7 +48,9 @@ struct DescriptionMapping {
     std::string modelText;             ///< the model file given to the loader (for inspection)
 };
 
-/// Throws OsimMappingError for what the description cannot express (see above).
-DescriptionMapping toModelDescription(const OsimModel& model, bool dropWraps = false);
+/// Throws OsimMappingError for what the description cannot express (see above). `holdDefaultPose`
+/// adds one constant driver per coordinate at its default_value (what `fatiguesim ida MODEL.osim`
+/// runs without an overlay: the posture held, muscles bearing the load of every joint they span).
+DescriptionMapping toModelDescription(const OsimModel& model, bool dropWraps = false, bool holdDefaultPose = false);
 
 }  // namespace fsim::opensim

@@ -122,12 +122,19 @@ TEST(InspectCommand, AnOverlayShowsItsFatigueAndWhatItsOsimLeftOut) {
         EXPECT_EQ(mu["fatigue"]["preset"], bra ? "paper" : "elbow");
         EXPECT_EQ(mu["fatigue"]["F_per_s"].get<double>(), bra ? 0.016 : 0.00912);  // paper Table 1; Frey-Law elbow
     }
+    // arm26's wraps are carried, not left out: TRIlong wraps over TRI, TRIlonghh and TRIlongglen.
     const auto& left = j["osim"]["left_out"];
     EXPECT_EQ(std::count_if(
                   left.begin(), left.end(),
                   [](const nlohmann::json& s) { return s.get<std::string>().find("wrap over") != std::string::npos; }),
-              7);
+              0);
+    const auto& tri = j["muscles"][0];
+    ASSERT_EQ(tri["name"], "TRIlong");
+    ASSERT_EQ(tri["path"]["wraps"].size(), 3u);
+    EXPECT_EQ(tri["path"]["wraps"][0]["wrap_object"], "TRI");
+    EXPECT_EQ(tri["path"]["wraps"][0]["type"], "cylinder");
     const hardening::ToolRun text = run("inspect " + overlay);
     ASSERT_EQ(text.status, 0) << text.err;
     EXPECT_NE(text.out.find("TRIlong: pennation 12 deg dropped"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("wraps over TRIlonghh (ellipsoid on r_humerus)"), std::string::npos) << text.out;
 }

@@ -154,9 +154,9 @@ TEST(Package, DebianPackageDependsAndServesConsumers) {
 }
 
 // The plugin alone, as a user who wants only it configures the project: the build must find
-// Simbody and nothing of the optimizer, the model reader or the command line, and its install
-// must serve the same consumers.
-TEST(Package, PluginComponentAloneNeedsOnlySimbody) {
+// Simbody and Eigen (its wrapping surfaces, wrap/) and nothing of the optimizer, the model reader
+// or the command line, and its install must serve the same consumers.
+TEST(Package, PluginComponentAloneNeedsOnlySimbodyAndEigen) {
     const fs::path work = freshDir("plugin-only");
     const fs::path build = work / "build", prefix = work / "prefix", log = work / "build.log";
     ASSERT_EQ(run("cmake -S '" + std::string(FSIM_SOURCE_DIR) + "' -B '" + build.string() +
@@ -165,7 +165,7 @@ TEST(Package, PluginComponentAloneNeedsOnlySimbody) {
                   log),
               0)
         << readFile(log);
-    EXPECT_NE(readFile(log).find("layers muscle plugin\n"), std::string::npos) << readFile(log);
+    EXPECT_NE(readFile(log).find("layers muscle wrap plugin\n"), std::string::npos) << readFile(log);
     const std::string cache = readFile(build / "CMakeCache.txt");
     for (const char* other : {"yaml-cpp_DIR", "CLI11_DIR", "fmt_DIR", "nlohmann_json_DIR", "pybind11_DIR", "IPOPT"})
         EXPECT_EQ(cache.find(other), std::string::npos) << "the plugin-only build looked for " << other;
@@ -173,6 +173,7 @@ TEST(Package, PluginComponentAloneNeedsOnlySimbody) {
     ASSERT_EQ(run("cmake --install '" + build.string() + "' --prefix '" + prefix.string() + "'", log), 0)
         << readFile(log);
     EXPECT_TRUE(fs::exists(prefix / "include/fatiguesim/plugin/FatigueMuscleSubsystem.h"));
+    EXPECT_TRUE(fs::exists(prefix / "include/fatiguesim/wrap/WrapPath.h"));
     EXPECT_FALSE(fs::exists(prefix / "include/fatiguesim/ida"));
     checkConsumers(prefix, work);
 }
