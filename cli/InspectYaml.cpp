@@ -139,9 +139,9 @@ void printText(const model::ModelDescription& d, const Pose& p, const std::strin
                        vec(d.muscles[m].path[i].location));
         for (const auto& w : d.muscles[m].wraps) {
             const model::WrapObject& o = d.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
-            fmt::print("      wraps over {} ({} on {}{})\n", o.name, model::toString(o.type), o.body,
-                       w.rangeBegin < 0 && w.rangeEnd < 0 ? ""
-                                                          : fmt::format(", points {} to {}", w.rangeBegin, w.rangeEnd));
+            fmt::print(
+                "      wraps over {} ({} on {}{})\n", o.name, model::toString(o.type), o.body,
+                w.rangeBegin < 0 && w.rangeEnd < 0 ? "" : fmt::format(", points {} to {}", w.rangeBegin, w.rangeEnd));
         }
         std::string arms;
         for (size_t c = 0; c < p.layout.size(); ++c)

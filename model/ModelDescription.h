@@ -189,11 +189,11 @@ struct MuscleWrap {
 struct Muscle {
     /// Name, F0, l_opt, l_s, v_max, specific tension and the Hill curve set (HillMuscle.h).
     MuscleParameters parameters;
-    std::vector<PathPoint> path;  ///< origin, via points, insertion (>= 2)
+    std::vector<PathPoint> path;    ///< origin, via points, insertion (>= 2)
     std::vector<MuscleWrap> wraps;  ///< applied in this order, each to a segment no earlier one took
-    FatigueParameters fatigue;    ///< rates [1/s]
-    std::string fatiguePreset;    ///< preset the rates came from ("" if given explicitly)
-    FatigueState initialState;    ///< (M_A, M_R, M_F) at the start time
+    FatigueParameters fatigue;      ///< rates [1/s]
+    std::string fatiguePreset;      ///< preset the rates came from ("" if given explicitly)
+    FatigueState initialState;      ///< (M_A, M_R, M_F) at the start time
     /// Activation for forward dynamics (`simulate`), dimensionless in [0, 1].
     TimeFunction activation = TimeFunction::constant(0.0);
     int line = 0;

@@ -29,7 +29,8 @@ ModelDescription readModel(const std::string& sourceName, const YAML::Node& root
     MapReader top(r.src, root, "");
     // Misspelt sections are reported first: a misspelt `muscels` must not surface as a confusing
     // error about drivers that no muscle spans.
-    top.allow({"name", "description", "gravity", "analysis", "bodies", "joints", "wrap_objects", "muscles", "drivers", "loads"});
+    top.allow({"name", "description", "gravity", "analysis", "bodies", "joints", "wrap_objects", "muscles", "drivers",
+               "loads"});
     top.finish();
     if (top.has("name")) r.model.name = name(r.src, top.get("name"), "name");
     if (top.has("description")) r.model.description = text(r.src, top.get("description"), "description");

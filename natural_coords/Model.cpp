@@ -239,7 +239,8 @@ std::vector<int> Muscle::bodies() const {
 }
 
 void Model::addMuscleWrap(int muscle, const std::string& body, PathWrap w) {
-    if (muscle < 0 || muscle >= numMuscles()) throw std::invalid_argument("addMuscleWrap: no muscle " + std::to_string(muscle));
+    if (muscle < 0 || muscle >= numMuscles())
+        throw std::invalid_argument("addMuscleWrap: no muscle " + std::to_string(muscle));
     w.body = bodyIndex(body);
     try {
         makeSurface(w);

@@ -43,8 +43,7 @@ MuscleWrapWork makeMuscleWrapWork(const Muscle& mu) {
     return w;
 }
 
-double calcWrappedPath(const Muscle& mu, const Eigen::VectorXd& q, const Eigen::Vector3d* pathPos,
-                       MuscleWrapWork& w) {
+double calcWrappedPath(const Muscle& mu, const Eigen::VectorXd& q, const Eigen::Vector3d* pathPos, MuscleWrapWork& w) {
     const int n = static_cast<int>(mu.path.size());
     for (int i = 0; i < n; ++i) w.vertices[i] = {pathPos[i], i + 1};
     auto frame = [&](int body, Eigen::Matrix3d& E, Eigen::Vector3d& r) {

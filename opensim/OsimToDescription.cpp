@@ -153,7 +153,9 @@ std::string wrapObjectText(const OsimModel& m, const WrapObject& w) {
     std::ostringstream y;
     const Vector3d angles = toEigen(w.offset.orientation) * kDeg;
     y << "  - name: " << w.name << "\n    type: "
-      << (w.kind == WrapKind::Cylinder ? "cylinder" : w.kind == WrapKind::Sphere ? "sphere" : "ellipsoid")
+      << (w.kind == WrapKind::Cylinder ? "cylinder"
+          : w.kind == WrapKind::Sphere ? "sphere"
+                                       : "ellipsoid")
       << "\n    body: " << w.body << "\n    translation: " << vec(toEigen(w.offset.translation))
       << "\n    orientation_deg: " << vec(angles) << "\n    quadrant: \"" << quadrant << "\"\n";
     if (w.kind == WrapKind::Ellipsoid) y << "    dimensions: " << vec(toEigen(w.dimensions)) << "\n";
@@ -251,7 +253,8 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps, bool h
             std::string wraps;
             for (const PathWrap& w : mu.path.wraps) {
                 if (!m.findWrapObject(w.wrapObject)->active) {
-                    out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject + " skipped (the object is inactive)");
+                    out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject +
+                                          " skipped (the object is inactive)");
                     continue;
                 }
                 wraps += "      - {object: " + w.wrapObject;

@@ -277,9 +277,8 @@ int FatigueMuscleSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
     const PositionCache& pc = getPositionCache(s);
     for (int m = 0; m < int(muscles_.size()); ++m)
         for (int i = 0, k = muscles_[m].firstEff; i + 1 < pc.effCount[m]; ++i, ++k)
-            geometry.push_back(SimTK::DecorativeLine(pc.effP_GP[k], pc.effP_GP[k + 1])
-                                   .setColor(SimTK::Red)
-                                   .setLineThickness(3));
+            geometry.push_back(
+                SimTK::DecorativeLine(pc.effP_GP[k], pc.effP_GP[k + 1]).setColor(SimTK::Red).setLineThickness(3));
     return 0;
 }
 

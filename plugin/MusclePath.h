@@ -50,8 +50,8 @@ struct MusclePathWrap {
     Shape shape = Shape::Cylinder;
     SimTK::MobilizedBodyIndex body;
     SimTK::Transform X_BW;
-    double radius = 0, length = 0;        ///< cylinder (radius, length), sphere (radius)
-    SimTK::Vec3 dimensions{0, 0, 0};      ///< ellipsoid semi-axes along W's x, y, z
+    double radius = 0, length = 0;    ///< cylinder (radius, length), sphere (radius)
+    SimTK::Vec3 dimensions{0, 0, 0};  ///< ellipsoid semi-axes along W's x, y, z
     int quadrantAxis = -1, quadrantSign = 0;
     int rangeBegin = -1, rangeEnd = -1;
 };

@@ -46,9 +46,9 @@ MuscleWrapWork makeMuscleWrapWork(const MusclePath& path) {
 }
 
 double calcWrappedPath(MuscleWrapWork& w, const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                       const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody,
-                       const SimTK::Vec3* p_BP_G, int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP,
-                       SimTK::Vec3* effP_BP_G, SimTK::Vec3* effE_G, int& effCount) {
+                       const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody, const SimTK::Vec3* p_BP_G,
+                       int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G,
+                       SimTK::Vec3* effE_G, int& effCount) {
     for (int i = 0; i < n; ++i) w.vertices[i] = {toEigen(p_GP[i]), i + 1};
     const int ns = int(w.surfaces.size());
     for (int k = 0; k < ns; ++k) {

@@ -17,7 +17,7 @@ namespace fsim::plugin_detail {
 
 /// One muscle's wrapping workspace: sized once, reused at every position realization.
 struct MuscleWrapWork {
-    std::vector<wrap::PlacedSurface> surfaces;       ///< placed in Ground at each realization
+    std::vector<wrap::PlacedSurface> surfaces;  ///< placed in Ground at each realization
     std::vector<SimTK::MobilizedBodyIndex> surfaceBody;
     std::vector<SimTK::Transform> X_BW;
     std::vector<wrap::PathVertex> vertices;
@@ -34,8 +34,8 @@ MuscleWrapWork makeMuscleWrapWork(const MusclePath& path);
 /// n + 2 * wraps points); returns L and sets effCount. std::runtime_error from wrap/ when an
 /// ellipsoid's shortest path is not found.
 double calcWrappedPath(MuscleWrapWork& work, const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                       const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody,
-                       const SimTK::Vec3* p_BP_G, int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP,
-                       SimTK::Vec3* effP_BP_G, SimTK::Vec3* effE_G, int& effCount);
+                       const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody, const SimTK::Vec3* p_BP_G,
+                       int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G,
+                       SimTK::Vec3* effE_G, int& effCount);
 
 }  // namespace fsim::plugin_detail

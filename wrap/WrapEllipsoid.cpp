@@ -146,9 +146,9 @@ SegmentWrap WrapEllipsoid::calcWrap(const Vec3& p_WP, const Vec3& p_WS) const {
 
     // Newton from the image of the sphere's solution; where it stalls (a stationary point of the
     // residual's norm away from the solution), again from a fixed list of nearby starts.
-    static const double kStarts[][3] = {{0, 0, 1},     {-0.3, 0, 1},    {0.3, 0, 1},    {0, -0.3, 1},
-                                        {0, 0.3, 1},   {-0.3, -0.3, 1}, {0.3, 0.3, 1},  {-0.3, 0.3, 1},
-                                        {0.3, -0.3, 1}, {0, 0, 4},      {0, 0, 0.5},    {0.3, 0, 4}};
+    static const double kStarts[][3] = {{0, 0, 1},      {-0.3, 0, 1},    {0.3, 0, 1},   {0, -0.3, 1},
+                                        {0, 0.3, 1},    {-0.3, -0.3, 1}, {0.3, 0.3, 1}, {-0.3, 0.3, 1},
+                                        {0.3, -0.3, 1}, {0, 0, 4},       {0, 0, 0.5},   {0.3, 0, 4}};
     Eigen::Vector3d z;
     Vec3 T1, T2, t2;
     Eigen::Vector3d res;

@@ -173,9 +173,7 @@ Vec3 NaturalFormulation::calcPointLocation(int body, const Vec3& p) const {
 Vec3 NaturalFormulation::calcPointVelocity(int body, const Vec3& p) const {
     return toVec3(nc::pointVelocity(*data_, body, p));
 }
-double NaturalFormulation::calcMuscleLength(int m) const {
-    return nc::musclePathLength(free_.model, *data_, m);
-}
+double NaturalFormulation::calcMuscleLength(int m) const { return nc::musclePathLength(free_.model, *data_, m); }
 double NaturalFormulation::calcMuscleLengtheningSpeed(int m) const {
     return nc::musclePathSpeed(free_.model, *data_, m);
 }

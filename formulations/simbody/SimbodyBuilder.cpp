@@ -253,8 +253,9 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
         for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
-        for (const model::MuscleWrap& w : mu.wraps) path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
-                                                                 toPathWrap(desc.wrapObjects[w.objectIndex], w));
+        for (const model::MuscleWrap& w : mu.wraps)
+            path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
+                         toPathWrap(desc.wrapObjects[w.objectIndex], w));
         const int ix = m.muscles.addMuscle(mu.parameters, path, mu.fatigue, mu.initialState);
         if (options.activationFunctions) m.muscles.setActivationFunction(ix, new TimeFunctionAdapter(mu.activation));
     }

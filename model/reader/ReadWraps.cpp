@@ -49,11 +49,10 @@ void readWrapObjects(Reader& r, const YAML::Node& n) {
         w.name = name(src, m.need("name"), m.field("name"));
         if (r.model.findWrapObject(w.name) >= 0)
             src.fail(m.get("name"), m.field("name"), "duplicate wrap object name '" + w.name + "'");
-        w.type = choice<WrapType>(src, m.need("type"), m.field("type"),
-                                  {{"cylinder", WrapType::Cylinder},
-                                   {"sphere", WrapType::Sphere},
-                                   {"ellipsoid", WrapType::Ellipsoid}},
-                                  "wrap object type");
+        w.type = choice<WrapType>(
+            src, m.need("type"), m.field("type"),
+            {{"cylinder", WrapType::Cylinder}, {"sphere", WrapType::Sphere}, {"ellipsoid", WrapType::Ellipsoid}},
+            "wrap object type");
         w.bodyIndex = r.bodyRef(m.need("body"), m.field("body"), true);
         w.body = w.bodyIndex == kGround ? "ground" : r.model.bodies[w.bodyIndex].name;
         if (m.has("translation")) w.translation = vec3(src, m.get("translation"), m.field("translation"));

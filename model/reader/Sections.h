@@ -44,8 +44,8 @@ void readWrapObjects(Reader& r, const YAML::Node& n);        // ReadWraps.cpp
 void readMuscles(Reader& r, const YAML::Node& n);            // ReadMuscles.cpp
 /// A muscle's `wraps` list (after its path, whose point numbers `range` refers to).
 void readMuscleWraps(const Reader& r, const YAML::Node& n, const std::string& field, Muscle& mu);  // ReadWraps.cpp
-void readDrivers(Reader& r, const YAML::Node& n);            // ReadDrivers.cpp
-void readLoads(Reader& r, const YAML::Node& n);              // ReadLoads.cpp
+void readDrivers(Reader& r, const YAML::Node& n);                                                  // ReadDrivers.cpp
+void readLoads(Reader& r, const YAML::Node& n);                                                    // ReadLoads.cpp
 
 /// How a time function's values are written: with a "_deg" suffix and converted to rad, or as is.
 struct ValueUnit {

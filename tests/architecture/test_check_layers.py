@@ -88,7 +88,7 @@ with tempfile.TemporaryDirectory() as tmp:
     root = pathlib.Path(tmp) / "readme"
     shutil.copytree(base, root)
     readme = root / "README.md"
-    readme.write_text(readme.read_text().replace("| muscle, Simbody |", "| muscle, natural_coords, Simbody |", 1))
+    readme.write_text(readme.read_text().replace("| muscle, wrap, Simbody, Eigen |", "| muscle, natural_coords, wrap, Simbody, Eigen |", 1))
     code, out = run(root)
     expect(code == 1 and "layout table says plugin/ depends on muscle, natural_coords" in out,
            "a README row that disagrees must fail", out)

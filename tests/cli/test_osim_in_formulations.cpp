@@ -84,9 +84,8 @@ TEST(OsimInFormulations, Arm26WithWrapsMatchesTheOsimKinematicsEverywhere) {
                     worstL = std::max(worstL, std::abs(L - st.length));
                     for (int c = 0; c < 2; ++c) {
                         const double r = f->calcMomentArm(static_cast<int>(mu), c);
-                        EXPECT_NEAR(r, -st.dL_dq[c], 1e-9)
-                            << name << " " << m.muscles[mu].name << " d/d" << m.coordinates[c].name << " at " << q[0]
-                            << ", " << q[1];
+                        EXPECT_NEAR(r, -st.dL_dq[c], 1e-9) << name << " " << m.muscles[mu].name << " d/d"
+                                                           << m.coordinates[c].name << " at " << q[0] << ", " << q[1];
                         worstR = std::max(worstR, std::abs(r + st.dL_dq[c]));
                     }
                 }
@@ -182,7 +181,8 @@ TEST(OsimInFormulations, Arm26WrappedMomentArmsAreMinusDLdqAndLIsContinuousAtEng
         }
     }
     EXPECT_GT(switches, 0);
-    std::printf("%d wrapped moment arms: largest |r + dL/dq| %.1e m, formulations apart %.1e; %d engagements "
-                "and releases, largest jump in L %.1e m\n",
-                checked, worstFd, worstAgree, switches, worstJump);
+    std::printf(
+        "%d wrapped moment arms: largest |r + dL/dq| %.1e m, formulations apart %.1e; %d engagements "
+        "and releases, largest jump in L %.1e m\n",
+        checked, worstFd, worstAgree, switches, worstJump);
 }

@@ -49,8 +49,7 @@ TEST(OsimOverlayIda, TheBareArm26OsimRunsWithItsWrapsInBothFormulations) {
     std::map<std::string, nlohmann::json> summary;
     for (const char* f : {"natural", "simbody"}) {
         const auto out = hardening::scratch() / (std::string("arm26_plain_") + f);
-        const hardening::ToolRun r =
-            run("ida " + osim + " --duration 1 --formulation " + f + " --out " + out.string());
+        const hardening::ToolRun r = run("ida " + osim + " --duration 1 --formulation " + f + " --out " + out.string());
         ASSERT_EQ(r.status, 0) << r.err;
         summary[f] = nlohmann::json::parse(hardening::readFile(out / "summary.json"));
         EXPECT_EQ(summary[f]["status"], "completed") << f;

@@ -33,38 +33,38 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 const char* kWrapped =
-    "bodies:\n"                                                                        // 1
-    "  - {name: arm, mass: 1.5, inertia: [0.01, 0.002, 0.01]}\n"                       // 2
-    "  - {name: forearm, mass: 1.2, inertia: [0.008, 0.001, 0.008]}\n"                 // 3
-    "joints:\n"                                                                        // 4
-    "  - {name: shoulder, type: revolute, parent: ground, child: arm}\n"               // 5
-    "  - name: elbow\n"                                                                // 6
-    "    type: revolute\n"                                                             // 7
-    "    parent: arm\n"                                                                // 8
-    "    child: forearm\n"                                                             // 9
-    "    parent_frame: {location: [0, -0.3, 0], axis: [0, 0, 1]}\n"                    // 10
-    "wrap_objects:\n"                                                                  // 11
-    "  - name: condyle\n"                                                              // 12
-    "    type: cylinder\n"                                                             // 13
-    "    body: arm\n"                                                                  // 14
-    "    translation: [0, -0.3, 0]\n"                                                  // 15
-    "    orientation_deg: [0, 0, 90]\n"                                                // 16
-    "    radius: 0.02\n"                                                               // 17
-    "    length: 0.1\n"                                                                // 18
-    "    quadrant: \"-x\"\n"                                                           // 19
-    "  - {name: head, type: ellipsoid, body: arm, dimensions: [0.03, 0.04, 0.05]}\n"   // 20
-    "  - {name: ball, type: sphere, body: ground, radius: 0.01}\n"                     // 21
-    "muscles:\n"                                                                       // 22
-    "  - name: extensor\n"                                                             // 23
-    "    max_isometric_force: 1000\n"                                                  // 24
-    "    optimal_fiber_length: 0.1\n"                                                  // 25
-    "    path:\n"                                                                      // 26
-    "      - {body: arm, location: [0.02, -0.1, 0]}\n"                                 // 27
-    "      - {body: arm, location: [0.02, -0.2, 0]}\n"                                 // 28
-    "      - {body: forearm, location: [0.02, -0.05, 0]}\n"                            // 29
-    "    wraps:\n"                                                                     // 30
-    "      - {object: condyle, range: [2, 3]}\n"                                       // 31
-    "      - {object: head}\n";                                                        // 32
+    "bodies:\n"                                                                       // 1
+    "  - {name: arm, mass: 1.5, inertia: [0.01, 0.002, 0.01]}\n"                      // 2
+    "  - {name: forearm, mass: 1.2, inertia: [0.008, 0.001, 0.008]}\n"                // 3
+    "joints:\n"                                                                       // 4
+    "  - {name: shoulder, type: revolute, parent: ground, child: arm}\n"              // 5
+    "  - name: elbow\n"                                                               // 6
+    "    type: revolute\n"                                                            // 7
+    "    parent: arm\n"                                                               // 8
+    "    child: forearm\n"                                                            // 9
+    "    parent_frame: {location: [0, -0.3, 0], axis: [0, 0, 1]}\n"                   // 10
+    "wrap_objects:\n"                                                                 // 11
+    "  - name: condyle\n"                                                             // 12
+    "    type: cylinder\n"                                                            // 13
+    "    body: arm\n"                                                                 // 14
+    "    translation: [0, -0.3, 0]\n"                                                 // 15
+    "    orientation_deg: [0, 0, 90]\n"                                               // 16
+    "    radius: 0.02\n"                                                              // 17
+    "    length: 0.1\n"                                                               // 18
+    "    quadrant: \"-x\"\n"                                                          // 19
+    "  - {name: head, type: ellipsoid, body: arm, dimensions: [0.03, 0.04, 0.05]}\n"  // 20
+    "  - {name: ball, type: sphere, body: ground, radius: 0.01}\n"                    // 21
+    "muscles:\n"                                                                      // 22
+    "  - name: extensor\n"                                                            // 23
+    "    max_isometric_force: 1000\n"                                                 // 24
+    "    optimal_fiber_length: 0.1\n"                                                 // 25
+    "    path:\n"                                                                     // 26
+    "      - {body: arm, location: [0.02, -0.1, 0]}\n"                                // 27
+    "      - {body: arm, location: [0.02, -0.2, 0]}\n"                                // 28
+    "      - {body: forearm, location: [0.02, -0.05, 0]}\n"                           // 29
+    "    wraps:\n"                                                                    // 30
+    "      - {object: condyle, range: [2, 3]}\n"                                      // 31
+    "      - {object: head}\n";                                                       // 32
 
 }  // namespace
 
@@ -119,9 +119,7 @@ TEST(ModelWraps, MistakesNameFileLineAndField) {
     expectError(replaced(t, "{object: head}", "{object: condyle}"), 32, "muscles[0].wraps[1].object",
                 "already wraps over 'condyle'");
     expectError(replaced(t, "range: [2, 3]", "range: [2, 4]"), 31, "muscles[0].wraps[0].range", "from 1 to 3");
-    expectError(replaced(t, "range: [2, 3]", "range: [3, 2]"), 31, "muscles[0].wraps[0].range",
-                "must come before");
+    expectError(replaced(t, "range: [2, 3]", "range: [3, 2]"), 31, "muscles[0].wraps[0].range", "must come before");
     expectError(replaced(t, "range: [2, 3]", "range: [2]"), 31, "muscles[0].wraps[0].range", "[first, last]");
-    expectError(replaced(t, "{object: head}", "{object: head, side: left}"), 32, "muscles[0].wraps[1].side",
-                "unknown");
+    expectError(replaced(t, "{object: head}", "{object: head, side: left}"), 32, "muscles[0].wraps[1].side", "unknown");
 }

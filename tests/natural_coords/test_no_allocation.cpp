@@ -59,9 +59,9 @@ Model armLike(bool driven) {
                     TimeFunction::constant(0.2));
     // An extensor over a cylinder at the elbow and an ellipsoid on the upper arm: the wrapped path.
     mp.name = "extensor";
-    const int ext = model.addMuscle(
-        mp, {{"ground", {-0.02, 0.05, 0}}, {"upper", {-0.03, -0.2, 0}}, {"lower", {-0.02, -0.04, 0}}},
-        TimeFunction::constant(0.1));
+    const int ext =
+        model.addMuscle(mp, {{"ground", {-0.02, 0.05, 0}}, {"upper", {-0.03, -0.2, 0}}, {"lower", {-0.02, -0.04, 0}}},
+                        TimeFunction::constant(0.1));
     PathWrap cylinder;
     cylinder.radius = 0.025;
     cylinder.length = 0.1;

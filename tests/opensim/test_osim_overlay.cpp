@@ -134,7 +134,6 @@ TEST(OsimOverlay, BadOverlaysAreRefusedWithTheOverlaysFileLineAndField) {
         EXPECT_EQ(e.field(), "lods");
     }
 
-
     bad = replaced(t, "arm26/arm26.osim", "arm26/arm62.osim");
     EXPECT_EQ(errorOf(bad).rfind(kOverlay + ":" + std::to_string(lineOf(bad, "osim:")) + ": osim: ", 0), 0u);
 

@@ -81,7 +81,7 @@ TEST(OsimToDescription, Arm26WrapObjectsAndPathWrapsAreCarriedAsWritten) {
         const WrapObject* o = m.findWrapObject(w.name);
         ASSERT_NE(o, nullptr) << w.name;
         EXPECT_EQ(w.body, o->body) << w.name;
-        EXPECT_EQ(w.type, o->kind == WrapKind::Cylinder  ? fm::WrapType::Cylinder
+        EXPECT_EQ(w.type, o->kind == WrapKind::Cylinder ? fm::WrapType::Cylinder
                           : o->kind == WrapKind::Sphere ? fm::WrapType::Sphere
                                                         : fm::WrapType::Ellipsoid);
         for (int k = 0; k < 3; ++k) {

@@ -42,8 +42,8 @@ struct WrappedArm {
         MusclePath path(model.matter.Ground(), SimTK::Vec3(-0.05, 0.12, 0.02), model.link2,
                         SimTK::Vec3(0.18, 0.01, -0.01));
         path.addViaPoint(model.link1, SimTK::Vec3(0.15, 0.04, 0.005));
-        path.addWrap(model.link1, cylinder(0.03, 0.2, SimTK::Transform(SimTK::Rotation(0.1, SimTK::XAxis),
-                                                                         SimTK::Vec3(0.3, 0, 0))));
+        path.addWrap(model.link1,
+                     cylinder(0.03, 0.2, SimTK::Transform(SimTK::Rotation(0.1, SimTK::XAxis), SimTK::Vec3(0.3, 0, 0))));
         path.addWrap(model.matter.Ground(),
                      ellipsoid(SimTK::Vec3(0.04, 0.03, 0.05),
                                SimTK::Transform(SimTK::Rotation(0.3, SimTK::ZAxis), SimTK::Vec3(0.03, 0.1, 0.0))));
