@@ -6,7 +6,7 @@
 /// is an example.
 ///
 ///     osim: ../models/arm26/arm26.osim   # required, relative to this file
-///     drop_wraps: true                   # default false: a PathWrap is refused (OsimToDescription.h)
+///     drop_wraps: true                   # default false: the wraps are carried (OsimToDescription.h)
 ///     fatigue: {preset: elbow}           # every muscle; default the paper's rates
 ///     initial_state: {MA: 0, MR: 1, MF: 0}
 ///     muscles:                           # per muscle, over the two above

@@ -13,15 +13,20 @@
 ///   translations constant (`revolute`; the constant translation moves the parent frame's
 ///   origin): every joint of arm26;
 /// - coordinates' default values (initial angles) and ranges;
-/// - muscles' F0, l_opt, l_s, v_max and fixed path points.
+/// - muscles' F0, l_opt, l_s, v_max and fixed path points;
+/// - wrap objects (WrapCylinder, WrapSphere, WrapEllipsoid: body, translation, xyz_body_rotation,
+///   radius, length, dimensions, quadrant; the active ones a PathWrap names) as `wrap_objects`, and
+///   each muscle's PathWraps in order with their `range` as its `wraps` (a PathWrap over an
+///   inactive object is skipped, as OsimKinematics does).
 ///
 /// Refused (OsimMappingError naming the file, line, element and reason): PlanarJoints, CustomJoints
 /// with more than one rotating axis, a rotation that is not the coordinate itself or a translation
 /// that moves with a coordinate (gait2354's knees), translational coordinates, coupler constraints,
-/// conditional and moving path points, a body without mass, and PathWraps unless `dropWraps`.
+/// conditional and moving path points, a body without mass, a PathWrap naming no wrap object and a
+/// quadrant OpenSim does not know.
 ///
-/// Carried over approximately, each listed in `leftOut`: wrap objects (when dropped: the paths run
-/// straight, so moment arms differ wherever a wrap engages), pennation (the description's muscles
+/// Carried over approximately, each listed in `leftOut`: wrap objects when `dropWraps` (the paths
+/// run straight, so moment arms differ wherever a wrap engages), pennation (the description's muscles
 /// have none), Thelen curve constants that are neither of the description's two sets (the nearer
 /// set is used), DeGroote-Fregly curves (the Thelen set stands for them), coordinate actuators and
 /// contact forces (not mapped). Fatigue parameters are the paper's (the description's default).
