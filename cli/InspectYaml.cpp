@@ -89,8 +89,14 @@ json toJson(const model::ModelDescription& d, const Pose& p, const std::string& 
                         {"LR_per_s", mu.fatigue.LR},
                         {"preset", mu.fatiguePreset}};
         x["initial_state"] = {{"MA", mu.initialState.MA}, {"MR", mu.initialState.MR}, {"MF", mu.initialState.MF}};
-        for (const auto& pt : mu.path)
-            x["path"]["points"].push_back({{"body", pt.body}, {"location_m", pt.location}, {"point", pt.pointName}});
+        for (const auto& pt : mu.path) {
+            json jp = {{"body", pt.body}, {"location_m", pt.location}, {"point", pt.pointName}};
+            if (pt.isConditional())
+                jp["active_when"] = {{"joint", d.joints[static_cast<std::size_t>(pt.conditionJoint)].name},
+                                     {"coordinate", pt.conditionCoordinate},
+                                     {"range_deg", {pt.activeLo * kDeg, pt.activeHi * kDeg}}};
+            x["path"]["points"].push_back(jp);
+        }
         x["path"]["wraps"] = json::array();
         for (const auto& w : mu.wraps) {
             const model::WrapObject& o = d.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
@@ -134,9 +140,14 @@ void printText(const model::ModelDescription& d, const Pose& p, const std::strin
             mu.fatigue.F, mu.fatigue.R, mu.fatigue.LD, mu.fatigue.LR,
             mu.fatiguePreset.empty() ? "" : " (preset " + mu.fatiguePreset + ")", mu.initialState.MA,
             mu.initialState.MR, mu.initialState.MF);
-        for (size_t i = 0; i < d.muscles[m].path.size(); ++i)
-            fmt::print("      point {}: on {} at {}\n", i + 1, d.muscles[m].path[i].body,
-                       vec(d.muscles[m].path[i].location));
+        for (size_t i = 0; i < d.muscles[m].path.size(); ++i) {
+            const model::PathPoint& pt = d.muscles[m].path[i];
+            fmt::print("      point {}: on {} at {}{}\n", i + 1, pt.body, vec(pt.location),
+                       pt.isConditional() ? fmt::format(" (while {} coordinate {} is in [{:.4g}, {:.4g}] deg)",
+                                                        d.joints[static_cast<std::size_t>(pt.conditionJoint)].name,
+                                                        pt.conditionCoordinate, pt.activeLo * kDeg, pt.activeHi * kDeg)
+                                          : "");
+        }
         for (const auto& w : d.muscles[m].wraps) {
             const model::WrapObject& o = d.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
             fmt::print(

@@ -147,6 +147,13 @@ struct PathPoint {
     int bodyIndex = kGround;
     Vec3 location{0, 0, 0};  ///< [m], body frame
     std::string pointName;   ///< the named point it came from, if any
+    /// A conditional point (OpenSim's ConditionalPathPoint; file `active_when`): part of the path
+    /// only while coordinate `conditionCoordinate` of tree joint `conditionJoint` (a revolute or
+    /// universal joint) lies in [activeLo, activeHi] [rad]. -1: always part of the path.
+    int conditionJoint = -1;
+    int conditionCoordinate = 0;
+    double activeLo = 0.0, activeHi = 0.0;
+    bool isConditional() const { return conditionJoint >= 0; }
 };
 
 /// A wrapping surface fixed on a body (model file `wrap_objects`). Its own frame W has its origin

@@ -30,6 +30,16 @@ inline void addPointLoadBlock(double* blocks, int slot, const Vec3& p, const Vec
 }
 }  // namespace
 
+/// Which points of a path are part of it now (a conditional point's angle inside its range).
+static void setActivePoints(const Model& model, const Data& D, const Muscle& mu, MuscleWrapWork& w) {
+    for (std::size_t p = 0; p < mu.path.size(); ++p) {
+        const PathPoint& pt = mu.path[p];
+        if (pt.conditionJoint < 0) continue;
+        const double a = jointAngle(model, D, pt.conditionJoint, pt.conditionCoordinate);
+        w.active[p] = a >= pt.activeLo && a <= pt.activeHi;
+    }
+}
+
 void multiplyMass(const Model& model, const VecX& v, VecX& out) {
     const auto& bodies = model.bodies();
     for (int b = 0; b < model.numBodies(); ++b) {
@@ -92,9 +102,12 @@ void computeForces(const Model& model, Data& D) {
         const int* slot = D.pathPointSlot.data() + D.pathPointStart[mi];
         double* ut = D.unitTensionBlocks.data();
         std::fill(ut + 12 * s0, ut + 12 * s1, 0.0);
-        if (!mu.wraps.empty()) {
-            // The wrapped polyline (PathWrapping.h): a zero direction along each surface.
+        const bool general = mu.hasGeneralPath();
+        if (general) {
+            // The polyline of the active points and tangent points (PathWrapping.h): a zero
+            // direction along each surface.
             MuscleWrapWork& w = D.wrapWork[mi];
+            setActivePoints(model, D, mu, w);
             try {
                 L = calcWrappedPath(mu, D.q, D.pathPos.data(), w);
             } catch (const std::runtime_error& e) {
@@ -112,7 +125,7 @@ void computeForces(const Model& model, Data& D) {
                 addPointLoadBlock(ut, muscleSlot(D, mi, bp.body), bp.local, uOut - uIn);
             }
         }
-        for (std::size_t p = 0; p + 1 < k && mu.wraps.empty(); ++p) {
+        for (std::size_t p = 0; p + 1 < k && !general; ++p) {
             const Vec3d d = D.pathPos[p + 1] - D.pathPos[p];
             const double len = d.norm();
             if (!(len > 0))
@@ -161,7 +174,10 @@ double musclePathLength(const Model& model, const Data& D, int muscle) {
     const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
     const std::size_t k = mu.path.size();
     for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
-    if (!mu.wraps.empty()) return calcWrappedPath(mu, D.q, D.queryPos.data(), D.wrapWork[muscle]);
+    if (mu.hasGeneralPath()) {
+        setActivePoints(model, D, mu, D.wrapWork[muscle]);
+        return calcWrappedPath(mu, D.q, D.queryPos.data(), D.wrapWork[muscle]);
+    }
     double L = 0;
     for (std::size_t p = 0; p + 1 < k; ++p) L += (D.queryPos[p + 1] - D.queryPos[p]).norm();
     return L;
@@ -172,7 +188,7 @@ double musclePathSpeed(const Model& model, const Data& D, int muscle) {
     const std::size_t k = mu.path.size();
     for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
     double Ld = 0;
-    if (mu.wraps.empty()) {
+    if (!mu.hasGeneralPath()) {
         for (std::size_t p = 0; p + 1 < k; ++p) {
             const Vec3d d = D.queryPos[p + 1] - D.queryPos[p];
             Ld += d.dot(pointVelocity(D, mu.path[p + 1].body, mu.path[p + 1].point) -
@@ -182,6 +198,7 @@ double musclePathSpeed(const Model& model, const Data& D, int muscle) {
         return Ld;
     }
     MuscleWrapWork& w = D.wrapWork[muscle];
+    setActivePoints(model, D, mu, w);
     calcWrappedPath(mu, D.q, D.queryPos.data(), w);
     for (std::size_t p = 0; p + 1 < w.points.size(); ++p)
         Ld += w.polyline.directions[p].dot(pointVelocity(D, w.points[p + 1].body, w.points[p + 1].local) -

@@ -222,7 +222,7 @@ int Model::addMuscle(const MuscleParameters& params, const std::vector<std::pair
     if (path.size() < 2)
         throw std::invalid_argument("muscle '" + params.name + "': a path needs at least 2 points (origin, insertion)");
     Muscle m{HillMuscle(params), {}, activation, {}};
-    for (const auto& p : path) m.path.push_back(PathPoint{bodyIndex(p.first), p.second});
+    for (const auto& p : path) m.path.push_back(PathPoint{bodyIndex(p.first), p.second, -1, 0, 0, 0});
     muscles_.push_back(std::move(m));
     return static_cast<int>(muscles_.size()) - 1;
 }
@@ -236,6 +236,34 @@ std::vector<int> Muscle::bodies() const {
     std::sort(b.begin(), b.end());
     b.erase(std::unique(b.begin(), b.end()), b.end());
     return b;
+}
+
+bool Muscle::hasGeneralPath() const {
+    if (!wraps.empty()) return true;
+    for (const PathPoint& p : path)
+        if (p.conditionJoint >= 0) return true;
+    return false;
+}
+
+void Model::setPathPointCondition(int muscle, int point, const std::string& joint, int coordinate, double lo,
+                                  double hi) {
+    if (muscle < 0 || muscle >= numMuscles())
+        throw std::invalid_argument("setPathPointCondition: no muscle " + std::to_string(muscle));
+    Muscle& mu = muscles_[muscle];
+    if (point <= 0 || point + 1 >= static_cast<int>(mu.path.size()))
+        throw std::invalid_argument("muscle '" + mu.name() + "': only a via point may be conditional");
+    const int j = jointIndex(joint);
+    const JointType t = joints_[j].type;
+    const int nc = t == JointType::Revolute ? 1 : t == JointType::Universal ? 2 : 0;
+    if (coordinate < 0 || coordinate >= nc)
+        throw std::invalid_argument("muscle '" + mu.name() + "': joint '" + joint + "' has no angle " +
+                                    std::to_string(coordinate) + " (revolute: 0; universal: 0, 1)");
+    if (!(lo < hi)) throw std::invalid_argument("muscle '" + mu.name() + "': a condition's range needs lo < hi");
+    PathPoint& p = mu.path[point];
+    p.conditionJoint = j;
+    p.conditionCoordinate = coordinate;
+    p.activeLo = lo;
+    p.activeHi = hi;
 }
 
 void Model::addMuscleWrap(int muscle, const std::string& body, PathWrap w) {

@@ -133,10 +133,16 @@ struct PointForce {
     bool inBodyAxes = false;
 };
 
-/// A path point: a body (or ground) and the point's coordinates in that body's frame [m].
+/// A path point: a body (or ground) and the point's coordinates in that body's frame [m]. A
+/// conditional point (Model::setPathPointCondition) is part of the path only while angle
+/// `conditionCoordinate` of joint `conditionJoint` (jointAngle, Constraints.h) lies in
+/// [activeLo, activeHi] [rad].
 struct PathPoint {
     int body = kGround;
     Vec3 point{0, 0, 0};
+    int conditionJoint = -1;  ///< -1: always part of the path
+    int conditionCoordinate = 0;
+    double activeLo = 0, activeHi = 0;
 };
 
 /// A wrapping surface of a muscle path (wrap/WrapSurface.h, wrap/WrapPath.h): a cylinder, sphere
@@ -161,6 +167,8 @@ struct Muscle {
     TimeFunction activation;      ///< used by forward dynamics; [0, 1]
     std::vector<PathWrap> wraps;  ///< wrapping surfaces, applied in this order
     const std::string& name() const { return physics.getName(); }
+    /// True when the path has wraps or conditional points (the polyline of PathWrapping.h).
+    bool hasGeneralPath() const;
     /// The bodies the path's forces act on (its points' and its wraps'), ascending, ground left out.
     std::vector<int> bodies() const;
 };
@@ -206,6 +214,10 @@ public:
     int addMuscle(const MuscleParameters& params, const std::vector<std::pair<std::string, Vec3>>& path,
                   const TimeFunction& activation = TimeFunction::constant(0.0));
 
+    /// Makes via point `point` of muscle `muscle` conditional on angle `coordinate` of the named
+    /// revolute or universal joint lying in [lo, hi] [rad]. Throws std::invalid_argument for the
+    /// origin or insertion, another joint type, or lo >= hi.
+    void setPathPointCondition(int muscle, int point, const std::string& joint, int coordinate, double lo, double hi);
     /// Adds a wrapping surface to muscle `muscle` on the named body (or "ground"); the wrapped
     /// path is wrap/WrapPath.h's (Forces.h). Throws std::invalid_argument naming the muscle for a
     /// non-positive dimension or a cylinder's quadrant along its axis.

@@ -34,6 +34,8 @@ MuscleWrapWork makeMuscleWrapWork(const Muscle& mu) {
     }
     const std::size_t n = mu.path.size(), np = n + 2 * mu.wraps.size();
     w.vertices.resize(n);
+    w.vertexPoint.resize(n);
+    w.active.assign(n, 1);
     w.geometry.segments.reserve(n);
     w.geometry.surfaceOfSegment.reserve(n);
     w.geometry.dL_dVertex.reserve(n);
@@ -45,7 +47,12 @@ MuscleWrapWork makeMuscleWrapWork(const Muscle& mu) {
 
 double calcWrappedPath(const Muscle& mu, const Eigen::VectorXd& q, const Eigen::Vector3d* pathPos, MuscleWrapWork& w) {
     const int n = static_cast<int>(mu.path.size());
-    for (int i = 0; i < n; ++i) w.vertices[i] = {pathPos[i], i + 1};
+    int nv = 0;
+    for (int i = 0; i < n; ++i) {
+        if (!w.active[i]) continue;
+        w.vertices[nv] = {pathPos[i], i + 1};
+        w.vertexPoint[nv++] = i;
+    }
     auto frame = [&](int body, Eigen::Matrix3d& E, Eigen::Vector3d& r) {
         if (body < 0) {
             E.setIdentity();
@@ -66,13 +73,14 @@ double calcWrappedPath(const Muscle& mu, const Eigen::VectorXd& q, const Eigen::
         w.surfaces[k].R_FW = E * R_BW;
         w.surfaces[k].p_FW = r + E * toE(pw.translation);
     }
-    wrap::calcPathGeometry(w.vertices.data(), n, w.surfaces.data(), ns, w.geometry);
-    wrap::calcPathPolyline(w.geometry, w.vertices.data(), n, w.polyline);
+    wrap::calcPathGeometry(w.vertices.data(), nv, w.surfaces.data(), ns, w.geometry);
+    wrap::calcPathPolyline(w.geometry, w.vertices.data(), nv, w.polyline);
     w.points.resize(w.polyline.points.size());
     for (std::size_t k = 0; k < w.polyline.points.size(); ++k) {
         const wrap::PolylinePoint& pp = w.polyline.points[k];
         if (pp.vertex >= 0) {
-            w.points[k] = {mu.path[pp.vertex].body, mu.path[pp.vertex].point};
+            const PathPoint& p = mu.path[static_cast<std::size_t>(w.vertexPoint[pp.vertex])];
+            w.points[k] = {p.body, p.point};
             continue;
         }
         const int body = mu.wraps[pp.surface].body;

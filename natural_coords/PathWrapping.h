@@ -24,10 +24,13 @@ struct PolylineBodyPoint {
     Vec3 local{0, 0, 0};  ///< body-frame coordinates [m]
 };
 
-/// One muscle's wrapping workspace, sized once (Data's constructor), reused every evaluation.
+/// One muscle's workspace for a path with wraps or conditional points, sized once (Data's
+/// constructor), reused every evaluation.
 struct MuscleWrapWork {
     std::vector<wrap::PlacedSurface> surfaces;
-    std::vector<wrap::PathVertex> vertices;
+    std::vector<wrap::PathVertex> vertices;  ///< the active points (room for all)
+    std::vector<int> vertexPoint;            ///< per active point, its index in the path
+    std::vector<char> active;                ///< per path point, set by the caller
     wrap::PathGeometry geometry;
     wrap::PathPolyline polyline;
     std::vector<PolylineBodyPoint> points;  ///< parallel to polyline.points
@@ -35,8 +38,9 @@ struct MuscleWrapWork {
 
 MuscleWrapWork makeMuscleWrapWork(const Muscle& muscle);
 
-/// The wrapped path of `muscle` for body coordinates q [12 nb]: its path points' ground
-/// positions `pathPos` given; fills work.polyline and work.points and returns L [m].
+/// The path of `muscle` (wraps, conditional points) for body coordinates q [12 nb]: its path
+/// points' ground positions `pathPos` given and work.active saying which points are part of the
+/// path; fills work.polyline and work.points and returns L [m].
 /// std::runtime_error from wrap/ when an ellipsoid's shortest path is not found.
 double calcWrappedPath(const Muscle& muscle, const Eigen::VectorXd& q, const Eigen::Vector3d* pathPos,
                        MuscleWrapWork& work);

@@ -141,6 +141,20 @@ std::string curveSet(const Muscle& mu, std::vector<std::string>& leftOut) {
     return best;
 }
 
+/// A ConditionalPathPoint's `active_when`: the joint owning its coordinate, the coordinate's place
+/// in that joint and the range in degrees.
+std::string conditionText(const OsimModel& m, const PathPoint& p) {
+    const Coordinate* c = m.findCoordinate(p.coordinate);
+    if (!c) throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) + "no coordinate '" + p.coordinate + "'");
+    for (const Joint& j : m.joints)
+        for (size_t k = 0; k < j.coordinates.size(); ++k)
+            if (j.coordinates[k] == c->name)
+                return "{joint: " + j.name + ", coordinate: " + std::to_string(k) + ", range_deg: [" +
+                       num(p.range[0] * kDeg) + ", " + num(p.range[1] * kDeg) + "]}";
+    throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) + "coordinate '" + p.coordinate +
+                           "' belongs to no joint");
+}
+
 /// One `wrap_objects` entry: the object's type, body, frame and dimensions, its quadrant in the
 /// canonical spelling (an unknown one is refused at its line).
 std::string wrapObjectText(const OsimModel& m, const WrapObject& w) {
@@ -244,10 +258,12 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps, bool h
         if (vmax != mu.properties.end()) y << "    max_contraction_velocity: " << num(vmax->second) << "\n";
         y << "    path:\n";
         for (const PathPoint& p : mu.path.points) {
-            if (p.kind != PathPointKind::Fixed)
+            if (p.kind == PathPointKind::Moving)
                 throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) +
-                                       "the model description's path points are fixed on their body");
-            y << "      - {body: " << p.body << ", location: " << vec(toEigen(p.location)) << "}\n";
+                                       "the model description's path points do not move on their body");
+            y << "      - {body: " << p.body << ", location: " << vec(toEigen(p.location));
+            if (p.kind == PathPointKind::Conditional) y << ", active_when: " << conditionText(m, p);
+            y << "}\n";
         }
         if (!dropWraps && !mu.path.wraps.empty()) {
             std::string wraps;

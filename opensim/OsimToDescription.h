@@ -13,7 +13,8 @@
 ///   translations constant (`revolute`; the constant translation moves the parent frame's
 ///   origin): every joint of arm26;
 /// - coordinates' default values (initial angles) and ranges;
-/// - muscles' F0, l_opt, l_s, v_max and fixed path points;
+/// - muscles' F0, l_opt, l_s, v_max and fixed path points; ConditionalPathPoints as `active_when`
+///   (the joint owning the coordinate, the coordinate's place in it, the range);
 /// - wrap objects (WrapCylinder, WrapSphere, WrapEllipsoid: body, translation, xyz_body_rotation,
 ///   radius, length, dimensions, quadrant; the active ones a PathWrap names) as `wrap_objects`, and
 ///   each muscle's PathWraps in order with their `range` as its `wraps` (a PathWrap over an
@@ -22,7 +23,7 @@
 /// Refused (OsimMappingError naming the file, line, element and reason): PlanarJoints, CustomJoints
 /// with more than one rotating axis, a rotation that is not the coordinate itself or a translation
 /// that moves with a coordinate (gait2354's knees), translational coordinates, coupler constraints,
-/// conditional and moving path points, a body without mass, a PathWrap naming no wrap object and a
+/// moving path points, a body without mass, a PathWrap naming no wrap object and a
 /// quadrant OpenSim does not know.
 ///
 /// Carried over approximately, each listed in `leftOut`: wrap objects when `dropWraps` (the paths

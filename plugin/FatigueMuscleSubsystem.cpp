@@ -51,6 +51,10 @@ MuscleIndex FatigueMuscleSubsystem::Guts::addMuscle(const MuscleParameters& mp, 
             throw std::invalid_argument(muscleMessage(name, os.str()));
         }
     }
+    for (const MusclePathPoint& p : path.getPoints())
+        if (p.conditionQ >= 0 && !(p.conditionMobod.isValid() && p.conditionMobod < matter.getNumBodies()))
+            throw std::invalid_argument(
+                muscleMessage(name, "a conditional point follows a mobilizer that is not in this system"));
     plugin_detail::MuscleWrapWork work;
     try {
         work = plugin_detail::makeMuscleWrapWork(path);
@@ -61,6 +65,7 @@ MuscleIndex FatigueMuscleSubsystem::Guts::addMuscle(const MuscleParameters& mp, 
     MuscleDef def{HillMuscle(mp), FatigueModel(fp, name), initial, path, 0.0, nullptr};
     def.firstPoint = int(pointBody_.size());
     def.numPoints = path.getNumPoints();
+    def.generalPath = path.getNumWraps() > 0 || path.hasConditions();
     def.firstEff = totalEff_;
     def.maxEff = def.numPoints + 2 * path.getNumWraps();
     def.wrapWork = std::move(work);

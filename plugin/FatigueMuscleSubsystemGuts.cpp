@@ -156,7 +156,7 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::Stat
         const MuscleDef& d = muscles_[m];
         pc.length[m] =
             path_geometry::calcLengthAndDirections(&pc.p_GP[d.firstPoint], d.numPoints, &pc.e_G[d.firstPoint]);
-        if (d.path.getNumWraps() == 0) {
+        if (!d.generalPath) {
             for (int i = 0; i < d.numPoints; ++i) {
                 pc.effBody[d.firstEff + i] = pointBody_[d.firstPoint + i];
                 pc.effP_GP[d.firstEff + i] = pc.p_GP[d.firstPoint + i];

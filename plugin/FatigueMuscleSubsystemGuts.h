@@ -76,7 +76,8 @@ struct MuscleDef {
     double tauActivation = 0.01, tauDeactivation = 0.04;  // [s]
     int firstPoint = 0;
     int numPoints = 0;
-    int firstEff = 0;  // polyline slots (points + 2 per wrap) in the position cache
+    bool generalPath = false;  // wraps or conditional points: the polyline of MuscleWrapping.h
+    int firstEff = 0;          // polyline slots (points + 2 per wrap) in the position cache
     int maxEff = 0;
     MuscleWrapWork wrapWork{};  // the prototype copied into each State's cache
 };

@@ -14,7 +14,7 @@ MusclePath& MusclePath::addPoint(const SimTK::MobilizedBody& body, const SimTK::
     // An empty handle has no index: keep it, the subsystem reports it with the muscle's name.
     const SimTK::MobilizedBodyIndex index =
         (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex() : body.getMobilizedBodyIndex();
-    points_.push_back(MusclePathPoint{index, p_BS});
+    points_.push_back(MusclePathPoint{index, p_BS, {}, -1, 0, 0});
     bodies_.push_back(body);
     return *this;
 }
@@ -23,9 +23,29 @@ MusclePath& MusclePath::addViaPoint(const SimTK::MobilizedBody& body, const SimT
     if (points_.size() < 2) throw std::logic_error("MusclePath::addViaPoint: give the origin and insertion first");
     const SimTK::MobilizedBodyIndex index =
         (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex() : body.getMobilizedBodyIndex();
-    points_.insert(points_.end() - 1, MusclePathPoint{index, p_BS});
+    points_.insert(points_.end() - 1, MusclePathPoint{index, p_BS, {}, -1, 0, 0});
     bodies_.insert(bodies_.end() - 1, body);
     return *this;
+}
+
+MusclePath& MusclePath::setCondition(int i, const SimTK::MobilizedBody& mobod, int which, double lo, double hi) {
+    if (i <= 0 || i + 1 >= int(points_.size()))
+        throw std::invalid_argument("MusclePath::setCondition: only a via point may be conditional");
+    if (!(lo < hi)) throw std::invalid_argument("MusclePath::setCondition: the range needs lo < hi");
+    if (mobod.isEmptyHandle() || !mobod.isInSubsystem() || which < 0)
+        throw std::invalid_argument("MusclePath::setCondition: no such mobilizer coordinate");
+    MusclePathPoint& p = points_[i];
+    p.conditionMobod = mobod.getMobilizedBodyIndex();
+    p.conditionQ = which;
+    p.activeLo = lo;
+    p.activeHi = hi;
+    return *this;
+}
+
+bool MusclePath::hasConditions() const {
+    for (const MusclePathPoint& p : points_)
+        if (p.conditionQ >= 0) return true;
+    return false;
 }
 
 MusclePath& MusclePath::addWrap(const SimTK::MobilizedBody& body, MusclePathWrap wrap) {

@@ -35,10 +35,15 @@
 
 namespace fsim {
 
-/// One path point: station p_BS (in the body frame B) fixed on a mobilized body.
+/// One path point: station p_BS (in the body frame B) fixed on a mobilized body. A conditional
+/// point (MusclePath::setCondition) is part of the path only while generalized coordinate
+/// `conditionQ` of mobilizer `conditionMobod` lies in [activeLo, activeHi].
 struct MusclePathPoint {
     SimTK::MobilizedBodyIndex body;
     SimTK::Vec3 p_BS;
+    SimTK::MobilizedBodyIndex conditionMobod;
+    int conditionQ = -1;  ///< -1: always part of the path
+    double activeLo = 0, activeHi = 0;
 };
 
 /// A wrapping surface on a mobilized body: frame W at X_BW in the body (its origin the surface's
@@ -77,6 +82,10 @@ public:
     /// A wrapping surface on `body` (applied in the order added; the surface's values are checked
     /// when the muscle is added to a subsystem).
     MusclePath& addWrap(const SimTK::MobilizedBody& body, MusclePathWrap wrap);
+    /// Makes point `i` (not the origin or the insertion) conditional: part of the path only while
+    /// q `which` of `mobod` lies in [lo, hi]. Throws std::invalid_argument otherwise or if lo >= hi.
+    MusclePath& setCondition(int i, const SimTK::MobilizedBody& mobod, int which, double lo, double hi);
+    bool hasConditions() const;
     int getNumWraps() const { return int(wraps_.size()); }
     const std::vector<MusclePathWrap>& getWraps() const { return wraps_; }
     const std::vector<SimTK::MobilizedBody>& getWrapBodies() const { return wrapBodies_; }

@@ -36,6 +36,8 @@ MuscleWrapWork makeMuscleWrapWork(const MusclePath& path) {
     }
     const int n = path.getNumPoints();
     w.vertices.resize(n);
+    w.vertexPoint.resize(n);
+    w.points = path.getPoints();
     // Reserve the largest sizes once, so that the realizations do not allocate.
     w.geometry.segments.reserve(n);
     w.geometry.surfaceOfSegment.reserve(n);
@@ -49,7 +51,16 @@ double calcWrappedPath(MuscleWrapWork& w, const SimTK::SimbodyMatterSubsystem& m
                        const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody, const SimTK::Vec3* p_BP_G,
                        int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G,
                        SimTK::Vec3* effE_G, int& effCount) {
-    for (int i = 0; i < n; ++i) w.vertices[i] = {toEigen(p_GP[i]), i + 1};
+    int nv = 0;
+    for (int i = 0; i < n; ++i) {
+        const MusclePathPoint& p = w.points[i];
+        if (p.conditionQ >= 0) {
+            const double q = matter.getMobilizedBody(p.conditionMobod).getOneQ(s, SimTK::MobilizerQIndex(p.conditionQ));
+            if (q < p.activeLo || q > p.activeHi) continue;
+        }
+        w.vertices[nv] = {toEigen(p_GP[i]), i + 1};
+        w.vertexPoint[nv++] = i;
+    }
     const int ns = int(w.surfaces.size());
     for (int k = 0; k < ns; ++k) {
         const SimTK::Transform X_GW = matter.getMobilizedBody(w.surfaceBody[k]).getBodyTransform(s) * w.X_BW[k];
@@ -58,15 +69,16 @@ double calcWrappedPath(MuscleWrapWork& w, const SimTK::SimbodyMatterSubsystem& m
             for (int c = 0; c < 3; ++c) w.surfaces[k].R_FW(r, c) = R(r, c);
         w.surfaces[k].p_FW = toEigen(X_GW.p());
     }
-    wrap::calcPathGeometry(w.vertices.data(), n, w.surfaces.data(), ns, w.geometry);
-    wrap::calcPathPolyline(w.geometry, w.vertices.data(), n, w.polyline);
+    wrap::calcPathGeometry(w.vertices.data(), nv, w.surfaces.data(), ns, w.geometry);
+    wrap::calcPathPolyline(w.geometry, w.vertices.data(), nv, w.polyline);
     effCount = int(w.polyline.points.size());
     for (int k = 0; k < effCount; ++k) {
         const wrap::PolylinePoint& pp = w.polyline.points[k];
         if (pp.vertex >= 0) {
-            effBody[k] = pointBody[pp.vertex];
-            effP_GP[k] = p_GP[pp.vertex];
-            effP_BP_G[k] = p_BP_G[pp.vertex];
+            const int i = w.vertexPoint[pp.vertex];
+            effBody[k] = pointBody[i];
+            effP_GP[k] = p_GP[i];
+            effP_BP_G[k] = p_BP_G[i];
         } else {
             const SimTK::MobilizedBodyIndex b = w.surfaceBody[pp.surface];
             effBody[k] = b;

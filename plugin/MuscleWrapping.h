@@ -15,12 +15,15 @@
 
 namespace fsim::plugin_detail {
 
-/// One muscle's wrapping workspace: sized once, reused at every position realization.
+/// One muscle's workspace for a path with wraps or conditional points: sized once, reused at every
+/// position realization.
 struct MuscleWrapWork {
     std::vector<wrap::PlacedSurface> surfaces;  ///< placed in Ground at each realization
     std::vector<SimTK::MobilizedBodyIndex> surfaceBody;
     std::vector<SimTK::Transform> X_BW;
-    std::vector<wrap::PathVertex> vertices;
+    std::vector<wrap::PathVertex> vertices;  ///< the active points (room for all)
+    std::vector<int> vertexPoint;            ///< per active point, its index in the path
+    std::vector<MusclePathPoint> points;     ///< the path's points with their conditions
     wrap::PathGeometry geometry;
     wrap::PathPolyline polyline;
 };
@@ -30,7 +33,8 @@ struct MuscleWrapWork {
 MuscleWrapWork makeMuscleWrapWork(const MusclePath& path);
 
 /// The wrapped path of one muscle: from its n points (p_GP in Ground, on bodies pointBody with
-/// body-origin-to-point vectors p_BP_G) to its polyline, written to the eff* arrays (room for
+/// body-origin-to-point vectors p_BP_G), those of them active at `s` (a conditional point's
+/// coordinate inside its range), to its polyline, written to the eff* arrays (room for
 /// n + 2 * wraps points); returns L and sets effCount. std::runtime_error from wrap/ when an
 /// ellipsoid's shortest path is not found.
 double calcWrappedPath(MuscleWrapWork& work, const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,

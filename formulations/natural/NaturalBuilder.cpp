@@ -152,6 +152,13 @@ BuildResult buildNaturalModel(const model::ModelDescription& desc, const BuildOp
                 act = core::TimeFunction::constant(opt.activations[k]);
             }
             const int ix = m.addMuscle(mu.parameters, path, act);
+            for (std::size_t i = 0; i < mu.path.size(); ++i) {
+                const model::PathPoint& p = mu.path[i];
+                if (p.isConditional())
+                    m.setPathPointCondition(ix, static_cast<int>(i),
+                                            desc.joints[static_cast<std::size_t>(p.conditionJoint)].name,
+                                            p.conditionCoordinate, p.activeLo, p.activeHi);
+            }
             for (const model::MuscleWrap& w : mu.wraps) {
                 const model::WrapObject& o = desc.wrapObjects[static_cast<std::size_t>(w.objectIndex)];
                 nc::PathWrap pw;

@@ -253,6 +253,14 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
         for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
+        for (size_t i = 0; i < mu.path.size(); ++i) {
+            const model::PathPoint& p = mu.path[i];
+            if (!p.isConditional()) continue;
+            // A tree joint's coordinate is its mobilizer's q, forward or reversed (the loader
+            // refuses closure joints here).
+            path.setCondition(int(i), m.matter.getMobilizedBody(m.jointMobod[p.conditionJoint]), p.conditionCoordinate,
+                              p.activeLo, p.activeHi);
+        }
         for (const model::MuscleWrap& w : mu.wraps)
             path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
                          toPathWrap(desc.wrapObjects[w.objectIndex], w));

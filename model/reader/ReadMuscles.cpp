@@ -54,7 +54,41 @@ void readHillParameters(const Source& src, MapReader& m, MuscleParameters& p) {
     }
 }
 
-/// path: >= 2 points {body, location}, no two consecutive points coinciding on one body.
+/// active_when: {joint, coordinate, range_deg}: a tree joint's revolute or universal angle.
+void readCondition(const Reader& r, const YAML::Node& n, const std::string& field, PathPoint& pt) {
+    const Source& src = r.src;
+    MapReader a(src, n, field);
+    YAML::Node jn;
+    std::string jointName;
+    pt.conditionJoint = r.needJoint(a, jn, jointName);
+    const Joint& j = r.model.joints[pt.conditionJoint];
+    if (j.type != JointType::Revolute && j.type != JointType::Universal)
+        src.fail(jn, a.field("joint"),
+                 "a conditional point follows a revolute or universal joint's angle; '" + jointName + "' is " +
+                     j.typeName());
+    for (int c : r.model.graph.closureJoints)
+        if (c == pt.conditionJoint)
+            src.fail(jn, a.field("joint"),
+                     "'" + jointName + "' closes a loop; a conditional point follows a tree joint's angle");
+    if (a.has("coordinate")) {
+        const YAML::Node cn = a.get("coordinate");
+        pt.conditionCoordinate = integer(src, cn, a.field("coordinate"));
+        const int nc = coordinateCount(j.type);
+        if (pt.conditionCoordinate < 0 || pt.conditionCoordinate >= nc)
+            src.fail(cn, a.field("coordinate"),
+                     "joint '" + jointName + "' has coordinates 0 to " + std::to_string(nc - 1) + ", got " +
+                         std::to_string(pt.conditionCoordinate));
+    }
+    const YAML::Node rn = a.need("range_deg");
+    const std::vector<double> v = numberList(src, rn, a.field("range_deg"));
+    if (v.size() != 2 || !(v[0] < v[1])) src.fail(rn, a.field("range_deg"), "expected [lo, hi] with lo < hi [deg]");
+    pt.activeLo = v[0] * kDeg;
+    pt.activeHi = v[1] * kDeg;
+    a.finish();
+}
+
+/// path: >= 2 points {body, location[, active_when]}, no two consecutive fixed points coinciding
+/// on one body.
 void readPath(const Reader& r, MapReader& m, Muscle& mu) {
     const Source& src = r.src;
     const YAML::Node pn = m.need("path");
@@ -69,9 +103,16 @@ void readPath(const Reader& r, MapReader& m, Muscle& mu) {
         pt.bodyIndex = r.bodyRef(q.need("body"), q.field("body"), true);
         pt.body = pt.bodyIndex == kGround ? "ground" : r.model.bodies[pt.bodyIndex].name;
         pt.location = location(src, q.need("location"), q.field("location"), r.bodyPtr(pt.bodyIndex), &pt.pointName);
+        if (q.has("active_when")) {
+            if (k == 0 || k + 1 == pn.size())
+                src.fail(q.get("active_when"), q.field("active_when"),
+                         "the origin and the insertion are always part of the path (only via points may be "
+                         "conditional)");
+            readCondition(r, q.get("active_when"), q.field("active_when"), pt);
+        }
         q.finish();
-        if (!mu.path.empty() && mu.path.back().bodyIndex == pt.bodyIndex &&
-            norm(minus(mu.path.back().location, pt.location)) < 1e-12)
+        if (!mu.path.empty() && !pt.isConditional() && !mu.path.back().isConditional() &&
+            mu.path.back().bodyIndex == pt.bodyIndex && norm(minus(mu.path.back().location, pt.location)) < 1e-12)
             src.fail(pn[k], pp,
                      "coincides with the previous path point (a zero-length segment has no "
                      "direction)");

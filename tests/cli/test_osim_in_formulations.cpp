@@ -186,3 +186,50 @@ TEST(OsimInFormulations, Arm26WrappedMomentArmsAreMinusDLdqAndLIsContinuousAtEng
         "and releases, largest jump in L %.1e m\n",
         checked, worstFd, worstAgree, switches, worstJump);
 }
+
+// ConditionalPathPoints carried as `active_when`: arm26 with TRIlat's third point made conditional on
+// the elbow (active in [0.6, 1.8] rad) and BIClong's fifth on the shoulder ([-0.5, 0.8] rad) has, in
+// both formulations, OsimKinematics' lengths at every pose of a sweep (wrapped or not, the point
+// in or out), and its moment arms wherever the point does not switch within the difference step.
+TEST(OsimInFormulations, Arm26WithConditionalPointsMatchesTheOsimKinematics) {
+    opensim::OsimModel m = opensim::readOsimFile(std::string(FSIM_OSIM_MODELS_DIR) + "/arm26/arm26.osim");
+    auto makeConditional = [&](const char* muscle, size_t point, const char* coordinate, double lo, double hi) {
+        for (auto& mu : m.muscles)
+            if (mu.name == muscle) {
+                auto& p = mu.path.points.at(point);
+                p.kind = opensim::PathPointKind::Conditional;
+                p.coordinate = coordinate;
+                p.range = {lo, hi};
+            }
+    };
+    makeConditional("TRIlat", 2, "r_elbow_flex", 0.6, 1.8);
+    makeConditional("BIClong", 4, "r_shoulder_elev", -0.5, 0.8);
+    const opensim::OsimKinematics k(m);
+    const model::ModelDescription d = opensim::toModelDescription(m).description;
+    ASSERT_TRUE(d.muscles[d.findMuscle("TRIlat")].path[2].isConditional());
+    ASSERT_TRUE(d.muscles[d.findMuscle("BIClong")].path[4].isConditional());
+    for (const char* name : {"natural", "simbody"}) {
+        auto f = formulations::makeFormulation(d, name);
+        int compared = 0;
+        const int n = 9;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                std::vector<double> q(2);
+                for (int c = 0; c < 2; ++c) {
+                    const auto& r = m.coordinates[c].range;
+                    q[c] = r[0] + (r[1] - r[0]) * ((c == 0 ? i : j) + 0.5) / n;
+                }
+                f->setState(0.0, q, {0.0, 0.0});
+                for (size_t mu = 0; mu < m.muscles.size(); ++mu) {
+                    const opensim::MusclePathState st = k.calcMusclePath(m.muscles[mu], q);
+                    EXPECT_NEAR(f->calcMuscleLength(static_cast<int>(mu)), st.length, 1e-12)
+                        << name << " " << m.muscles[mu].name << " at " << q[0] << ", " << q[1];
+                    for (int c = 0; c < 2; ++c)
+                        EXPECT_NEAR(f->calcMomentArm(static_cast<int>(mu), c), -st.dL_dq[c], 1e-12)
+                            << name << " " << m.muscles[mu].name << " d/d" << m.coordinates[c].name;
+                    ++compared;
+                }
+            }
+        EXPECT_EQ(compared, n * n * 6);
+    }
+}

@@ -27,3 +27,7 @@ target_compile_definitions(test_muscle_geometry_check PRIVATE FSIM_SOURCE_DIR="$
 fsim_add_test(NAME test_full_body_model LABEL formulations SOURCES test_full_body_model.cpp
   LIBS fsim_formulations)
 target_compile_definitions(test_full_body_model PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A conditional via point switched by the elbow angle, in both formulations, against hand geometry.
+fsim_add_test(NAME test_conditional_points LABEL formulations SOURCES test_conditional_points.cpp
+  LIBS fsim_formulations)

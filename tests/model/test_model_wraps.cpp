@@ -123,3 +123,51 @@ TEST(ModelWraps, MistakesNameFileLineAndField) {
     expectError(replaced(t, "range: [2, 3]", "range: [2]"), 31, "muscles[0].wraps[0].range", "[first, last]");
     expectError(replaced(t, "{object: head}", "{object: head, side: left}"), 32, "muscles[0].wraps[1].side", "unknown");
 }
+
+namespace {
+const char* kConditional =
+    "bodies:\n"                                                                   // 1
+    "  - {name: arm, mass: 1.5, inertia: [0.01, 0.002, 0.01]}\n"                  // 2
+    "  - {name: forearm, mass: 1.2, inertia: [0.008, 0.001, 0.008]}\n"            // 3
+    "joints:\n"                                                                   // 4
+    "  - {name: shoulder, type: revolute, parent: ground, child: arm}\n"          // 5
+    "  - {name: elbow, type: revolute, parent: arm, child: forearm}\n"            // 6
+    "  - {name: lid, type: revolute, parent: forearm, child: arm}\n"              // 7
+    "muscles:\n"                                                                  // 8
+    "  - name: flexor\n"                                                          // 9
+    "    max_isometric_force: 1000\n"                                             // 10
+    "    optimal_fiber_length: 0.1\n"                                             // 11
+    "    path:\n"                                                                 // 12
+    "      - {body: arm, location: [0.02, -0.1, 0]}\n"                            // 13
+    "      - body: arm\n"                                                         // 14
+    "        location: [0.03, -0.2, 0]\n"                                         // 15
+    "        active_when: {joint: elbow, coordinate: 0, range_deg: [20, 120]}\n"  // 16
+    "      - {body: forearm, location: [0.02, -0.05, 0]}\n";                      // 17
+}  // namespace
+
+TEST(ModelConditionalPoints, ValuesAreTheFilesAndMistakesNameFileLineAndField) {
+    const std::string t = replaced(kConditional, "  - {name: lid, type: revolute, parent: forearm, child: arm}\n", "");
+    const ModelDescription d = parseModel(t, "conditional.yaml");
+    const PathPoint& p = d.muscles[0].path[1];
+    ASSERT_TRUE(p.isConditional());
+    EXPECT_EQ(p.conditionJoint, d.findJoint("elbow"));
+    EXPECT_EQ(p.conditionCoordinate, 0);
+    EXPECT_NEAR(p.activeLo, 20 * kDeg, 1e-16);
+    EXPECT_NEAR(p.activeHi, 120 * kDeg, 1e-16);
+    EXPECT_FALSE(d.muscles[0].path[0].isConditional());
+
+    expectError(replaced(t, "joint: elbow, coordinate", "joint: elbw, coordinate"), 15,
+                "muscles[0].path[1].active_when.joint", "unknown joint 'elbw'; did you mean 'elbow'?");
+    expectError(replaced(t, "coordinate: 0, range", "coordinate: 1, range"), 15,
+                "muscles[0].path[1].active_when.coordinate", "has coordinates 0 to 0");
+    expectError(replaced(t, "[20, 120]", "[120, 20]"), 15, "muscles[0].path[1].active_when.range_deg", "lo < hi");
+    expectError(replaced(t, "range_deg: [20, 120]", "rnge_deg: [20, 120]"), 15,
+                "muscles[0].path[1].active_when.rnge_deg", "range_deg");
+    expectError(
+        replaced(t, "      - {body: arm, location: [0.02, -0.1, 0]}\n",
+                 "      - {body: arm, location: [0.02, -0.1, 0], active_when: {joint: elbow, range_deg: [0, 1]}}\n"),
+        12, "muscles[0].path[0].active_when", "only via points may be conditional");
+    // A closure joint (lid closes the loop arm-forearm) has no tree coordinate to follow.
+    const std::string loop = replaced(kConditional, "joint: elbow, coordinate", "joint: lid, coordinate");
+    expectError(loop, 16, "muscles[0].path[1].active_when.joint", "'lid' closes a loop");
+}

@@ -155,3 +155,11 @@ TEST(OsimToDescription, AMovingKneeCentreIsRefusedNamingTheSplineAndCoordinate) 
               std::string::npos)
         << err;
 }
+
+TEST(OsimToDescription, AMovingPathPointIsRefusedNamingItsLine) {
+    OsimModel m = readOsimFile(kModels + "/arm26/arm26.osim");
+    PathPoint& p = m.muscles[0].path.points[1];
+    p.kind = PathPointKind::Moving;
+    EXPECT_EQ(mappingError(m, false), m.file + ":" + std::to_string(p.line) + ": <MovingPathPoint name=\"" + p.name +
+                                          "\">: the model description's path points do not move on their body");
+}
