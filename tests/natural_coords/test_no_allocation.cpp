@@ -1,7 +1,7 @@
 // "No allocation in the step loop": counts calls of the global operator new while forward-
 // dynamics steps (both integrators) and inverse-dynamics frames run on a model with every kind
 // of force (gravity, point forces in ground and body axes, a muscle with a via point, one wrapping
-// over a cylinder and an ellipsoid).
+// over a cylinder and an ellipsoid, a conditional via point).
 #include "TestModels.h"
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Data.h"
@@ -72,6 +72,8 @@ Model armLike(bool driven) {
     ellipsoid.dimensions = {0.03, 0.05, 0.04};
     ellipsoid.translation = {-0.01, -0.1, 0};
     model.addMuscleWrap(ext, "upper", ellipsoid);
+    // The flexor's via point only while the elbow is inside [0.9, 1.2] rad (the frames cross it).
+    model.setPathPointCondition(0, 1, "elbow", 0, 0.9, 1.2);
     return model;
 }
 
