@@ -154,6 +154,15 @@ struct PathPoint {
     int conditionCoordinate = 0;
     double activeLo = 0.0, activeHi = 0.0;
     bool isConditional() const { return conditionJoint >= 0; }
+    /// A moving point (OpenSim's MovingPathPoint; file `moving`): its location's components are
+    /// functions of coordinate `movingCoordinate` of tree joint `movingJoint` (a revolute or
+    /// universal joint): locationFunctions[k] evaluated at the angle [rad] gives component k [m]
+    /// (a constant, or a natural cubic spline of the angle: core::TimeFunction with the angle in
+    /// place of the time). -1: fixed at `location`.
+    int movingJoint = -1;
+    int movingCoordinate = 0;
+    std::array<TimeFunction, 3> locationFunctions;
+    bool isMoving() const { return movingJoint >= 0; }
 };
 
 /// A wrapping surface fixed on a body (model file `wrap_objects`). Its own frame W has its origin

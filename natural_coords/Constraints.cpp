@@ -173,4 +173,56 @@ double jointAngle(const Model& model, const Data& D, int joint, int coordinate) 
     return 0.0;
 }
 
+double jointAngleGradient(const Model& model, const Data& D, int joint, int coordinate, double* gParent,
+                          double* gChild) {
+    const Joint& j = model.joints()[joint];
+    auto col = [](const Mat33& R, int c) { return Vec3{R[0][c], R[1][c], R[2][c]}; };
+    // angle = atan2(A . B, A . C): A = E_X alpha on body X, B = E_Y beta and C = E_Y gamma on body Y.
+    int X, Y;
+    Vec3 alpha, beta, gamma;
+    double *gX, *gY;
+    if (j.type == JointType::Revolute || (j.type == JointType::Universal && coordinate == 0)) {
+        const int a = j.type == JointType::Revolute ? 0 : 1;
+        X = j.child;
+        Y = j.parent;
+        alpha = col(j.axesInChild, a);
+        beta = col(j.axesInParent, a == 0 ? 1 : 2);
+        gamma = col(j.axesInParent, a == 0 ? 0 : 1);
+        gX = gChild;
+        gY = gParent;
+    } else if (j.type == JointType::Universal && coordinate == 1) {
+        X = j.parent;
+        Y = j.child;
+        alpha = col(j.axesInParent, 0);
+        beta = col(j.axesInChild, 2);
+        gamma = col(j.axesInChild, 0);
+        gX = gParent;
+        gY = gChild;
+    } else {
+        throw std::invalid_argument("jointAngleGradient: joint '" + j.name + "' has no angle " +
+                                    std::to_string(coordinate));
+    }
+    const Vec3d A = direction(D, X, alpha), B = direction(D, Y, beta), C = direction(D, Y, gamma);
+    const double s = A.dot(B), c = A.dot(C), n2 = s * s + c * c;
+    const Vec3d dA = (c * B - s * C) / n2;  // d angle / d A
+    double rate = 0;
+    if (X >= 0) {
+        for (int k = 0; k < 3; ++k) gX[k] = 0;
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) {
+                gX[3 + 3 * i + k] = alpha[i] * dA[k];
+                rate += gX[3 + 3 * i + k] * D.qd[12 * X + 3 + 3 * i + k];
+            }
+    }
+    if (Y >= 0) {
+        for (int k = 0; k < 3; ++k) gY[k] = 0;
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) {
+                gY[3 + 3 * i + k] = (c * beta[i] - s * gamma[i]) * A[k] / n2;
+                rate += gY[3 + 3 * i + k] * D.qd[12 * Y + 3 + 3 * i + k];
+            }
+    }
+    return rate;
+}
+
 }  // namespace fsim::nc

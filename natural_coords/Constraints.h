@@ -38,6 +38,11 @@ const double* rowGradient(const Data& data, int row, int body);
 /// Joint angle `coordinate` of joint j [rad] from the configuration (see Model.h), in (-pi, pi];
 /// 0 for spherical and weld joints (no angles defined).
 double jointAngle(const Model& model, const Data& data, int joint, int coordinate = 0);
+/// The gradient of that angle with respect to the natural coordinates of the joint's parent and
+/// child bodies (12 values each; left untouched for ground), and its rate d angle/dt from data.qd.
+/// Revolute and universal joints only (std::invalid_argument otherwise).
+double jointAngleGradient(const Model& model, const Data& data, int joint, int coordinate, double* gParent,
+                          double* gChild);
 
 /// Global position [m] of a body point (body kGround: the point itself), and its velocity.
 Vec3d pointPosition(const Data& data, int body, const Vec3& p);

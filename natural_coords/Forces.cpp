@@ -30,14 +30,37 @@ inline void addPointLoadBlock(double* blocks, int slot, const Vec3& p, const Vec
 }
 }  // namespace
 
-/// Which points of a path are part of it now (a conditional point's angle inside its range).
-static void setActivePoints(const Model& model, const Data& D, const Muscle& mu, MuscleWrapWork& w) {
+/// A general path's points now: which are part of it (a conditional point's angle inside its
+/// range), where each is on its body (a moving point's functions of its angle) and in ground.
+static void preparePath(const Model& model, const Data& D, const Muscle& mu, MuscleWrapWork& w, Vec3d* pos) {
     for (std::size_t p = 0; p < mu.path.size(); ++p) {
         const PathPoint& pt = mu.path[p];
-        if (pt.conditionJoint < 0) continue;
-        const double a = jointAngle(model, D, pt.conditionJoint, pt.conditionCoordinate);
-        w.active[p] = a >= pt.activeLo && a <= pt.activeHi;
+        if (pt.conditionJoint >= 0) {
+            const double a = jointAngle(model, D, pt.conditionJoint, pt.conditionCoordinate);
+            w.active[p] = a >= pt.activeLo && a <= pt.activeHi;
+        }
+        if (pt.movingJoint >= 0) {
+            const double a = jointAngle(model, D, pt.movingJoint, pt.movingCoordinate);
+            for (int k = 0; k < 3; ++k) w.local[p][k] = pt.location[k].value(a);
+        }
+        pos[p] = pointPosition(D, pt.body, w.local[p]);
     }
+}
+
+/// Velocity of a point of a general path's polyline; for a moving point also E dlocation/dangle
+/// (into dG) and the angle's gradient on the joint's bodies (into gP, gC), else dG = 0.
+static Vec3d polylinePointVelocity(const Model& model, const Data& D, const Muscle& mu, const PolylineBodyPoint& bp,
+                                   Vec3d& dG, double* gP, double* gC) {
+    Vec3d v = pointVelocity(D, bp.body, bp.local);
+    dG.setZero();
+    if (bp.pathPoint < 0) return v;
+    const PathPoint& pt = mu.path[static_cast<std::size_t>(bp.pathPoint)];
+    if (pt.movingJoint < 0) return v;
+    const double a = jointAngle(model, D, pt.movingJoint, pt.movingCoordinate);
+    const Vec3 d{pt.location[0].evaluate(a, 1), pt.location[1].evaluate(a, 1), pt.location[2].evaluate(a, 1)};
+    dG = direction(D, bp.body, d);
+    const double rate = jointAngleGradient(model, D, pt.movingJoint, pt.movingCoordinate, gP, gC);
+    return v + rate * dG;
 }
 
 void multiplyMass(const Model& model, const VecX& v, VecX& out) {
@@ -107,7 +130,7 @@ void computeForces(const Model& model, Data& D) {
             // The polyline of the active points and tangent points (PathWrapping.h): a zero
             // direction along each surface.
             MuscleWrapWork& w = D.wrapWork[mi];
-            setActivePoints(model, D, mu, w);
+            preparePath(model, D, mu, w, D.pathPos.data());
             try {
                 L = calcWrappedPath(mu, D.q, D.pathPos.data(), w);
             } catch (const std::runtime_error& e) {
@@ -115,14 +138,29 @@ void computeForces(const Model& model, Data& D) {
             }
             const std::size_t np = w.points.size();
             Vec3d vPrev = Vec3d::Zero();
+            double gP[12], gC[12];
             for (std::size_t p = 0; p < np; ++p) {
                 const PolylineBodyPoint& bp = w.points[p];
-                const Vec3d v = pointVelocity(D, bp.body, bp.local);
+                Vec3d dG;
+                const Vec3d v = polylinePointVelocity(model, D, mu, bp, dG, gP, gC);
                 const Vec3d uOut = p + 1 < np ? w.polyline.directions[p] : Vec3d::Zero();
                 const Vec3d uIn = p > 0 ? w.polyline.directions[p - 1] : Vec3d::Zero();
                 if (p > 0) Ld += uIn.dot(v - vPrev);
                 vPrev = v;
-                addPointLoadBlock(ut, muscleSlot(D, mi, bp.body), bp.local, uOut - uIn);
+                const Vec3d f = uOut - uIn;
+                addPointLoadBlock(ut, muscleSlot(D, mi, bp.body), bp.local, f);
+                if (dG.squaredNorm() > 0) {
+                    // The force at a moving point also acts through its angle: (f . dG) dangle/dq.
+                    const PathPoint& pt = mu.path[static_cast<std::size_t>(bp.pathPoint)];
+                    const double scale = f.dot(dG);
+                    for (int side = 0; side < 2; ++side) {
+                        const int b = pt.movingJointBodies[side];
+                        const int slot = muscleSlot(D, mi, b);
+                        if (slot < 0) continue;
+                        const double* g = side == 0 ? gP : gC;
+                        for (int i = 0; i < 12; ++i) ut[12 * slot + i] += scale * g[i];
+                    }
+                }
             }
         }
         for (std::size_t p = 0; p + 1 < k && !general; ++p) {
@@ -175,7 +213,7 @@ double musclePathLength(const Model& model, const Data& D, int muscle) {
     const std::size_t k = mu.path.size();
     for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
     if (mu.hasGeneralPath()) {
-        setActivePoints(model, D, mu, D.wrapWork[muscle]);
+        preparePath(model, D, mu, D.wrapWork[muscle], D.queryPos.data());
         return calcWrappedPath(mu, D.q, D.queryPos.data(), D.wrapWork[muscle]);
     }
     double L = 0;
@@ -198,11 +236,15 @@ double musclePathSpeed(const Model& model, const Data& D, int muscle) {
         return Ld;
     }
     MuscleWrapWork& w = D.wrapWork[muscle];
-    setActivePoints(model, D, mu, w);
+    preparePath(model, D, mu, w, D.queryPos.data());
     calcWrappedPath(mu, D.q, D.queryPos.data(), w);
-    for (std::size_t p = 0; p + 1 < w.points.size(); ++p)
-        Ld += w.polyline.directions[p].dot(pointVelocity(D, w.points[p + 1].body, w.points[p + 1].local) -
-                                           pointVelocity(D, w.points[p].body, w.points[p].local));
+    double gP[12], gC[12];
+    Vec3d dG, vPrev = Vec3d::Zero();
+    for (std::size_t p = 0; p < w.points.size(); ++p) {
+        const Vec3d v = polylinePointVelocity(model, D, mu, w.points[p], dG, gP, gC);
+        if (p > 0) Ld += w.polyline.directions[p - 1].dot(v - vPrev);
+        vPrev = v;
+    }
     return Ld;
 }
 

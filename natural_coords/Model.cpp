@@ -222,7 +222,8 @@ int Model::addMuscle(const MuscleParameters& params, const std::vector<std::pair
     if (path.size() < 2)
         throw std::invalid_argument("muscle '" + params.name + "': a path needs at least 2 points (origin, insertion)");
     Muscle m{HillMuscle(params), {}, activation, {}};
-    for (const auto& p : path) m.path.push_back(PathPoint{bodyIndex(p.first), p.second, -1, 0, 0, 0});
+    for (const auto& p : path)
+        m.path.push_back(PathPoint{bodyIndex(p.first), p.second, -1, 0, 0, 0, -1, 0, {}, {kGround, kGround}});
     muscles_.push_back(std::move(m));
     return static_cast<int>(muscles_.size()) - 1;
 }
@@ -233,6 +234,10 @@ std::vector<int> Muscle::bodies() const {
         if (p.body >= 0) b.push_back(p.body);
     for (const PathWrap& w : wraps)
         if (w.body >= 0) b.push_back(w.body);
+    for (const PathPoint& p : path)
+        if (p.movingJoint >= 0)
+            for (int jb : p.movingJointBodies)
+                if (jb >= 0) b.push_back(jb);
     std::sort(b.begin(), b.end());
     b.erase(std::unique(b.begin(), b.end()), b.end());
     return b;
@@ -241,8 +246,28 @@ std::vector<int> Muscle::bodies() const {
 bool Muscle::hasGeneralPath() const {
     if (!wraps.empty()) return true;
     for (const PathPoint& p : path)
-        if (p.conditionJoint >= 0) return true;
+        if (p.conditionJoint >= 0 || p.movingJoint >= 0) return true;
     return false;
+}
+
+void Model::setPathPointMoving(int muscle, int point, const std::string& joint, int coordinate,
+                               const std::array<TimeFunction, 3>& location) {
+    if (muscle < 0 || muscle >= numMuscles())
+        throw std::invalid_argument("setPathPointMoving: no muscle " + std::to_string(muscle));
+    Muscle& mu = muscles_[muscle];
+    if (point < 0 || point >= static_cast<int>(mu.path.size()))
+        throw std::invalid_argument("muscle '" + mu.name() + "': no path point " + std::to_string(point));
+    const int j = jointIndex(joint);
+    const JointType t = joints_[j].type;
+    const int nc = t == JointType::Revolute ? 1 : t == JointType::Universal ? 2 : 0;
+    if (coordinate < 0 || coordinate >= nc)
+        throw std::invalid_argument("muscle '" + mu.name() + "': joint '" + joint + "' has no angle " +
+                                    std::to_string(coordinate) + " (revolute: 0; universal: 0, 1)");
+    PathPoint& p = mu.path[point];
+    p.movingJoint = j;
+    p.movingCoordinate = coordinate;
+    p.location = location;
+    p.movingJointBodies = {joints_[j].parent, joints_[j].child};
 }
 
 void Model::setPathPointCondition(int muscle, int point, const std::string& joint, int coordinate, double lo,

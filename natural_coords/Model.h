@@ -143,6 +143,12 @@ struct PathPoint {
     int conditionJoint = -1;  ///< -1: always part of the path
     int conditionCoordinate = 0;
     double activeLo = 0, activeHi = 0;
+    /// A moving point (Model::setPathPointMoving): `point` component k = location[k](angle
+    /// `movingCoordinate` of joint `movingJoint`), the angle in place of a TimeFunction's time.
+    int movingJoint = -1;  ///< -1: fixed at `point`
+    int movingCoordinate = 0;
+    std::array<TimeFunction, 3> location;
+    std::array<int, 2> movingJointBodies{kGround, kGround};  ///< that joint's parent and child
 };
 
 /// A wrapping surface of a muscle path (wrap/WrapSurface.h, wrap/WrapPath.h): a cylinder, sphere
@@ -167,7 +173,7 @@ struct Muscle {
     TimeFunction activation;      ///< used by forward dynamics; [0, 1]
     std::vector<PathWrap> wraps;  ///< wrapping surfaces, applied in this order
     const std::string& name() const { return physics.getName(); }
-    /// True when the path has wraps or conditional points (the polyline of PathWrapping.h).
+    /// True when the path has wraps, conditional or moving points (the polyline of PathWrapping.h).
     bool hasGeneralPath() const;
     /// The bodies the path's forces act on (its points' and its wraps'), ascending, ground left out.
     std::vector<int> bodies() const;
@@ -218,6 +224,13 @@ public:
     /// revolute or universal joint lying in [lo, hi] [rad]. Throws std::invalid_argument for the
     /// origin or insertion, another joint type, or lo >= hi.
     void setPathPointCondition(int muscle, int point, const std::string& joint, int coordinate, double lo, double hi);
+    /// Makes point `point` of muscle `muscle` move on its body: its coordinates are location[k] of
+    /// angle `coordinate` of the named revolute or universal joint [rad -> m]. Its velocity has the
+    /// term E dlocation/dangle angle', and a tension's force F at it also acts through the angle:
+    /// (F . E dlocation/dangle) dangle/dq on the joint's two bodies (Forces.h). Throws
+    /// std::invalid_argument for another joint type or a missing coordinate.
+    void setPathPointMoving(int muscle, int point, const std::string& joint, int coordinate,
+                            const std::array<TimeFunction, 3>& location);
     /// Adds a wrapping surface to muscle `muscle` on the named body (or "ground"); the wrapped
     /// path is wrap/WrapPath.h's (Forces.h). Throws std::invalid_argument naming the muscle for a
     /// non-positive dimension or a cylinder's quadrant along its axis.

@@ -36,6 +36,8 @@ MuscleWrapWork makeMuscleWrapWork(const Muscle& mu) {
     w.vertices.resize(n);
     w.vertexPoint.resize(n);
     w.active.assign(n, 1);
+    w.local.resize(n);
+    for (std::size_t i = 0; i < n; ++i) w.local[i] = mu.path[i].point;
     w.geometry.segments.reserve(n);
     w.geometry.surfaceOfSegment.reserve(n);
     w.geometry.dL_dVertex.reserve(n);
@@ -79,8 +81,8 @@ double calcWrappedPath(const Muscle& mu, const Eigen::VectorXd& q, const Eigen::
     for (std::size_t k = 0; k < w.polyline.points.size(); ++k) {
         const wrap::PolylinePoint& pp = w.polyline.points[k];
         if (pp.vertex >= 0) {
-            const PathPoint& p = mu.path[static_cast<std::size_t>(w.vertexPoint[pp.vertex])];
-            w.points[k] = {p.body, p.point};
+            const int i = w.vertexPoint[pp.vertex];
+            w.points[k] = {mu.path[static_cast<std::size_t>(i)].body, w.local[static_cast<std::size_t>(i)], i};
             continue;
         }
         const int body = mu.wraps[pp.surface].body;
@@ -88,7 +90,7 @@ double calcWrappedPath(const Muscle& mu, const Eigen::VectorXd& q, const Eigen::
         Eigen::Vector3d r;
         frame(body, E, r);
         const Eigen::Vector3d local = E.lu().solve(pp.p_F - r);
-        w.points[k] = {body, {local[0], local[1], local[2]}};
+        w.points[k] = {body, {local[0], local[1], local[2]}, -1};
     }
     return w.geometry.length;
 }

@@ -22,6 +22,7 @@ wrap::Surface makeSurface(const PathWrap& w);
 struct PolylineBodyPoint {
     int body = kGround;
     Vec3 local{0, 0, 0};  ///< body-frame coordinates [m]
+    int pathPoint = -1;   ///< the path point it is, or -1 for a tangent point
 };
 
 /// One muscle's workspace for a path with wraps or conditional points, sized once (Data's
@@ -31,6 +32,7 @@ struct MuscleWrapWork {
     std::vector<wrap::PathVertex> vertices;  ///< the active points (room for all)
     std::vector<int> vertexPoint;            ///< per active point, its index in the path
     std::vector<char> active;                ///< per path point, set by the caller
+    std::vector<Vec3> local;                 ///< per path point: its body coordinates now (caller)
     wrap::PathGeometry geometry;
     wrap::PathPolyline polyline;
     std::vector<PolylineBodyPoint> points;  ///< parallel to polyline.points
@@ -39,8 +41,9 @@ struct MuscleWrapWork {
 MuscleWrapWork makeMuscleWrapWork(const Muscle& muscle);
 
 /// The path of `muscle` (wraps, conditional points) for body coordinates q [12 nb]: its path
-/// points' ground positions `pathPos` given and work.active saying which points are part of the
-/// path; fills work.polyline and work.points and returns L [m].
+/// points' ground positions `pathPos` given, work.active saying which points are part of the
+/// path and work.local where each one is on its body; fills work.polyline and work.points and
+/// returns L [m].
 /// std::runtime_error from wrap/ when an ellipsoid's shortest path is not found.
 double calcWrappedPath(const Muscle& muscle, const Eigen::VectorXd& q, const Eigen::Vector3d* pathPos,
                        MuscleWrapWork& work);

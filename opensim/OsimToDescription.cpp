@@ -155,6 +155,70 @@ std::string conditionText(const OsimModel& m, const PathPoint& p) {
                            "' belongs to no joint");
 }
 
+/// The joint owning a coordinate and the coordinate's place in it.
+std::pair<const Joint*, int> ownerOf(const OsimModel& m, const std::string& coordinate) {
+    for (const Joint& j : m.joints)
+        for (size_t k = 0; k < j.coordinates.size(); ++k)
+            if (j.coordinates[k] == coordinate) return {&j, static_cast<int>(k)};
+    return {nullptr, 0};
+}
+
+/// A MovingPathPoint's `moving`: its coordinate's joint and place, and each component as a number
+/// (Constant) or a natural cubic spline of the angle: exact through two samples for a
+/// LinearFunction, else through 121 samples over the coordinate's range (the largest deviation at
+/// the midpoints is listed in leftOut when above 1e-12 m).
+std::string movingText(const OsimModel& m, const PathPoint& p, std::vector<std::string>& leftOut,
+                       const std::string& muscle) {
+    const std::string at = where(m, p.line, toString(p.kind), p.name);
+    const std::string& cn = p.locationCoordinates[0];
+    for (int k = 1; k < 3; ++k)
+        if (p.locationCoordinates[k] != cn)
+            throw OsimMappingError(at + "its components follow different coordinates (" + cn + ", " +
+                                   p.locationCoordinates[k] + "); the description's moving point follows one");
+    const Coordinate* c = m.findCoordinate(cn);
+    const auto owner = ownerOf(m, cn);
+    if (!c || !owner.first) throw OsimMappingError(at + "coordinate '" + cn + "' belongs to no joint");
+    std::string text = "{joint: " + owner.first->name + ", coordinate: " + std::to_string(owner.second);
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const FunctionPtr& f = p.locationFunctions[k];
+        text += std::string(", ") + axes[k] + ": ";
+        if (f->getTypeName() == "Constant") {
+            text += num(f->calcValue(0));
+            continue;
+        }
+        const bool linear = f->getTypeName() == "LinearFunction";
+        const int n = linear ? 2 : 121;
+        const double lo = c->range[0], hi = c->range[1];
+        std::vector<double> xs, ys;
+        std::string angles, values;
+        for (int i = 0; i < n; ++i) {
+            const double x = lo + (hi - lo) * i / (n - 1);
+            xs.push_back(x);
+            ys.push_back(f->calcValue(x));
+            angles += (i ? ", " : "") + num(x * kDeg);
+            values += (i ? ", " : "") + num(ys.back());
+        }
+        text += "{angles_deg: [" + angles + "], values: [" + values + "]}";
+        if (!linear) {
+            const model::TimeFunction g = model::TimeFunction::spline(xs, ys);
+            double worst = 0;
+            for (int i = 0; i + 1 < n; ++i) {
+                const double x = 0.5 * (xs[i] + xs[i + 1]);
+                worst = std::max(worst, std::abs(g.value(x) - f->calcValue(x)));
+            }
+            if (worst > 1e-12) {
+                std::ostringstream s;
+                s << std::setprecision(2) << muscle << ": " << p.name << " " << axes[k] << " (" << f->describe()
+                  << ") carried as a natural cubic spline through 121 samples over " << cn << "'s range, within "
+                  << worst << " m";
+                leftOut.push_back(s.str());
+            }
+        }
+    }
+    return text + "}";
+}
+
 /// One `wrap_objects` entry: the object's type, body, frame and dimensions, its quadrant in the
 /// canonical spelling (an unknown one is refused at its line).
 std::string wrapObjectText(const OsimModel& m, const WrapObject& w) {
@@ -258,9 +322,10 @@ DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps, bool h
         if (vmax != mu.properties.end()) y << "    max_contraction_velocity: " << num(vmax->second) << "\n";
         y << "    path:\n";
         for (const PathPoint& p : mu.path.points) {
-            if (p.kind == PathPointKind::Moving)
-                throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) +
-                                       "the model description's path points do not move on their body");
+            if (p.kind == PathPointKind::Moving) {
+                y << "      - {body: " << p.body << ", moving: " << movingText(m, p, out.leftOut, mu.name) << "}\n";
+                continue;
+            }
             y << "      - {body: " << p.body << ", location: " << vec(toEigen(p.location));
             if (p.kind == PathPointKind::Conditional) y << ", active_when: " << conditionText(m, p);
             y << "}\n";

@@ -14,7 +14,10 @@
 ///   origin): every joint of arm26;
 /// - coordinates' default values (initial angles) and ranges;
 /// - muscles' F0, l_opt, l_s, v_max and fixed path points; ConditionalPathPoints as `active_when`
-///   (the joint owning the coordinate, the coordinate's place in it, the range);
+///   (the joint owning the coordinate, the coordinate's place in it, the range); MovingPathPoints
+///   as `moving` (a Constant component as a number, a LinearFunction exactly, any other function
+///   as the natural cubic spline through 121 samples over its coordinate's range, the deviation
+///   listed in `leftOut`);
 /// - wrap objects (WrapCylinder, WrapSphere, WrapEllipsoid: body, translation, xyz_body_rotation,
 ///   radius, length, dimensions, quadrant; the active ones a PathWrap names) as `wrap_objects`, and
 ///   each muscle's PathWraps in order with their `range` as its `wraps` (a PathWrap over an
@@ -23,7 +26,7 @@
 /// Refused (OsimMappingError naming the file, line, element and reason): PlanarJoints, CustomJoints
 /// with more than one rotating axis, a rotation that is not the coordinate itself or a translation
 /// that moves with a coordinate (gait2354's knees), translational coordinates, coupler constraints,
-/// moving path points, a body without mass, a PathWrap naming no wrap object and a
+/// a MovingPathPoint whose components follow different coordinates, a body without mass, a PathWrap naming no wrap object and a
 /// quadrant OpenSim does not know.
 ///
 /// Carried over approximately, each listed in `leftOut`: wrap objects when `dropWraps` (the paths

@@ -52,9 +52,10 @@ MuscleIndex FatigueMuscleSubsystem::Guts::addMuscle(const MuscleParameters& mp, 
         }
     }
     for (const MusclePathPoint& p : path.getPoints())
-        if (p.conditionQ >= 0 && !(p.conditionMobod.isValid() && p.conditionMobod < matter.getNumBodies()))
+        if ((p.conditionQ >= 0 && !(p.conditionMobod.isValid() && p.conditionMobod < matter.getNumBodies())) ||
+            (p.movingQ >= 0 && !(p.movingMobod.isValid() && p.movingMobod < matter.getNumBodies())))
             throw std::invalid_argument(
-                muscleMessage(name, "a conditional point follows a mobilizer that is not in this system"));
+                muscleMessage(name, "a conditional or moving point follows a mobilizer that is not in this system"));
     plugin_detail::MuscleWrapWork work;
     try {
         work = plugin_detail::makeMuscleWrapWork(path);
@@ -65,7 +66,7 @@ MuscleIndex FatigueMuscleSubsystem::Guts::addMuscle(const MuscleParameters& mp, 
     MuscleDef def{HillMuscle(mp), FatigueModel(fp, name), initial, path, 0.0, nullptr};
     def.firstPoint = int(pointBody_.size());
     def.numPoints = path.getNumPoints();
-    def.generalPath = path.getNumWraps() > 0 || path.hasConditions();
+    def.generalPath = path.getNumWraps() > 0 || path.hasConditions() || path.hasMovingPoints();
     def.firstEff = totalEff_;
     def.maxEff = def.numPoints + 2 * path.getNumWraps();
     def.wrapWork = std::move(work);
@@ -73,6 +74,7 @@ MuscleIndex FatigueMuscleSubsystem::Guts::addMuscle(const MuscleParameters& mp, 
     for (const MusclePathPoint& p : path.getPoints()) {
         pointBody_.push_back(p.body);
         pointStation_.push_back(p.p_BS);
+        pointDefs_.push_back(p);
     }
     muscles_.push_back(std::move(def));
     invalidateSubsystemTopologyCache();
@@ -268,13 +270,17 @@ double FatigueMuscleSubsystem::Guts::calcMomentArm(const SimTK::State& s, int m,
     // Unit tension: the generalized force it produces on u_j is -dL'/du_j = the moment arm.
     SimTK::Vector_<SimTK::SpatialVec> F_G(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
     const int ne = pc.effCount[m];
+    double moving = 0;  // a moving point's force on the mobility it follows
+    const int u = mobod.getFirstUIndex(s) + which;
     for (int i = 0; i < ne; ++i) {
         const int k = d.firstEff + i;
         const SimTK::Vec3 f_G = path_geometry::calcPointForce(&pc.effE_G[d.firstEff], ne, i, 1.0);
         F_G[pc.effBody[k]] += SimTK::SpatialVec(pc.effP_BP_G[k] % f_G, f_G);
+        if (pc.effU[k] == u) moving += SimTK::dot(f_G, pc.effDp_G[k]);
     }
     SimTK::Vector f;
     matter.multiplyBySystemJacobianTranspose(s, F_G, f);
+    f[u] += moving;
     return f[mobod.getFirstUIndex(s) + which];
 }
 
@@ -427,7 +433,8 @@ FatigueMuscleSubsystem::PathPolyline FatigueMuscleSubsystem::getPathPolyline(con
     FSIM_CHECKED(Position, "getPathPolyline");
     const MuscleDef& d = g.getDef(m);
     const PositionCache& pc = g.getPositionCache(s);
-    return PathPolyline{pc.effCount[m], &pc.effBody[d.firstEff], &pc.effP_GP[d.firstEff], &pc.effE_G[d.firstEff]};
+    return PathPolyline{pc.effCount[m],         &pc.effBody[d.firstEff], &pc.effP_GP[d.firstEff],
+                        &pc.effE_G[d.firstEff], &pc.effDp_G[d.firstEff], &pc.effU[d.firstEff]};
 }
 
 double FatigueMuscleSubsystem::getLengtheningSpeed(const SimTK::State& s, MuscleIndex m) const {

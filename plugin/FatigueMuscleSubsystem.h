@@ -169,6 +169,10 @@ public:
         const SimTK::MobilizedBodyIndex* body = nullptr;
         const SimTK::Vec3* p_G = nullptr;
         const SimTK::Vec3* e_G = nullptr;
+        /// A moving point's dp_G/dq (Ground) and the system u it follows (-1 for the others): the
+        /// force f at it also acts on that mobility with f . dp_G.
+        const SimTK::Vec3* dp_G = nullptr;
+        const int* u = nullptr;
     };
     PathPolyline getPathPolyline(const SimTK::State& state, MuscleIndex muscle) const;
     /// @}

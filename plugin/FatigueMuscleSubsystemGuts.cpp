@@ -106,6 +106,10 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemTopologyImpl(SimTK::State& s) 
     pc.effP_GP.resize(totalEff_);
     pc.effP_BP_G.resize(totalEff_);
     pc.effE_G.resize(totalEff_);
+    pc.effDp_G.assign(totalEff_, SimTK::Vec3(0));
+    pc.effU.assign(totalEff_, -1);
+    pc.dp_G.assign(np, SimTK::Vec3(0));
+    pc.pointU.assign(np, -1);
     pc.effCount.assign(nm, 0);
     for (const MuscleDef& d : muscles_) pc.wrapWork.push_back(d.wrapWork);
     positionCX_ = allocateCacheEntry(s, SimTK::Stage::Position, new SimTK::Value<PositionCache>(pc));
@@ -149,7 +153,21 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::Stat
     const int np = int(pointBody_.size());
     for (int k = 0; k < np; ++k) {
         const SimTK::Transform& X_GB = matter.getMobilizedBody(pointBody_[k]).getBodyTransform(s);
-        pc.p_BP_G[k] = X_GB.R() * pointStation_[k];
+        const MusclePathPoint& pd = pointDefs_[k];
+        if (pd.movingQ < 0) {
+            pc.p_BP_G[k] = X_GB.R() * pointStation_[k];
+        } else {
+            const SimTK::MobilizedBody& mb = matter.getMobilizedBody(pd.movingMobod);
+            const double q = mb.getOneQ(s, SimTK::MobilizerQIndex(pd.movingQ));
+            SimTK::Vec3 station, dstation;
+            for (int c = 0; c < 3; ++c) {
+                station[c] = pd.location[c]->value(q);
+                dstation[c] = pd.location[c]->derivative(q);
+            }
+            pc.p_BP_G[k] = X_GB.R() * station;
+            pc.dp_G[k] = X_GB.R() * dstation;
+            pc.pointU[k] = mb.getFirstUIndex(s) + pd.movingQ;
+        }
         pc.p_GP[k] = X_GB.p() + pc.p_BP_G[k];
     }
     for (int m = 0; m < int(muscles_.size()); ++m) {
@@ -168,8 +186,9 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::Stat
             try {
                 pc.length[m] = plugin_detail::calcWrappedPath(
                     pc.wrapWork[m], matter, s, &pc.p_GP[d.firstPoint], &pointBody_[d.firstPoint],
-                    &pc.p_BP_G[d.firstPoint], d.numPoints, &pc.effBody[d.firstEff], &pc.effP_GP[d.firstEff],
-                    &pc.effP_BP_G[d.firstEff], &pc.effE_G[d.firstEff], pc.effCount[m]);
+                    &pc.p_BP_G[d.firstPoint], &pc.dp_G[d.firstPoint], &pc.pointU[d.firstPoint], d.numPoints,
+                    &pc.effBody[d.firstEff], &pc.effP_GP[d.firstEff], &pc.effP_BP_G[d.firstEff], &pc.effE_G[d.firstEff],
+                    &pc.effDp_G[d.firstEff], &pc.effU[d.firstEff], pc.effCount[m]);
             } catch (const std::runtime_error& e) {
                 fail<std::runtime_error>(muscleMessage(d.hill.getName(), e.what()));
             }
@@ -191,7 +210,8 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemVelocityImpl(const SimTK::Stat
         for (int i = 0; i < pc.effCount[m]; ++i) {
             const int k = d.firstEff + i;
             const SimTK::SpatialVec& V_GB = matter.getMobilizedBody(pc.effBody[k]).getBodyVelocity(s);
-            const SimTK::Vec3 v_GP = V_GB[1] + V_GB[0] % pc.effP_BP_G[k];
+            SimTK::Vec3 v_GP = V_GB[1] + V_GB[0] % pc.effP_BP_G[k];
+            if (pc.effU[k] >= 0) v_GP += pc.effDp_G[k] * s.getU()[pc.effU[k]];
             if (i > 0) speed += SimTK::dot(pc.effE_G[k - 1], v_GP - v_prev);
             v_prev = v_GP;
         }
@@ -265,6 +285,8 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemDynamicsImpl(const SimTK::Stat
             const int k = d.firstEff + i;
             const SimTK::Vec3 f_G = path_geometry::calcPointForce(e_G, ne, i, F);
             F_G[pc.effBody[k]] += SimTK::SpatialVec(pc.effP_BP_G[k] % f_G, f_G);
+            if (pc.effU[k] >= 0)
+                mbs.updMobilityForces(s, SimTK::Stage::Dynamics)[pc.effU[k]] += SimTK::dot(f_G, pc.effDp_G[k]);
         }
     }
     markCacheValueRealized(s, dynamicsCX_);

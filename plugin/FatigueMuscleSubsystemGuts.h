@@ -48,8 +48,11 @@ struct PositionCache {
     std::vector<double> length;       // per muscle
     // The path as the forces see it (MusclePath.h): points and tangent points, flattened with
     // room MuscleDef::maxEff per muscle (offsets MuscleDef::firstEff), effCount used per muscle.
+    std::vector<SimTK::Vec3> dp_G;  // per point: R_GB dp_BS/dq of a moving point, else 0
+    std::vector<int> pointU;        // per point: the system u a moving point follows, else -1
     std::vector<SimTK::MobilizedBodyIndex> effBody;
-    std::vector<SimTK::Vec3> effP_GP, effP_BP_G, effE_G;
+    std::vector<SimTK::Vec3> effP_GP, effP_BP_G, effE_G, effDp_G;
+    std::vector<int> effU;
     std::vector<int> effCount;
     std::vector<MuscleWrapWork> wrapWork;  // per muscle (empty for a muscle without wraps)
 };
@@ -76,7 +79,7 @@ struct MuscleDef {
     double tauActivation = 0.01, tauDeactivation = 0.04;  // [s]
     int firstPoint = 0;
     int numPoints = 0;
-    bool generalPath = false;  // wraps or conditional points: the polyline of MuscleWrapping.h
+    bool generalPath = false;  // wraps, conditional or moving points: the polyline of MuscleWrapping.h
     int firstEff = 0;          // polyline slots (points + 2 per wrap) in the position cache
     int maxEff = 0;
     MuscleWrapWork wrapWork{};  // the prototype copied into each State's cache
@@ -163,6 +166,7 @@ private:
     std::vector<MuscleDef> muscles_;
     std::vector<SimTK::MobilizedBodyIndex> pointBody_;  // flattened over all muscles
     std::vector<SimTK::Vec3> pointStation_;
+    std::vector<MusclePathPoint> pointDefs_;  // flattened like pointBody_: conditions, moving points
     int totalEff_ = 0;
 
     // Topology-stage indices (mutable: filled in by the const realizeTopology, Simbody style).

@@ -14,7 +14,7 @@ MusclePath& MusclePath::addPoint(const SimTK::MobilizedBody& body, const SimTK::
     // An empty handle has no index: keep it, the subsystem reports it with the muscle's name.
     const SimTK::MobilizedBodyIndex index =
         (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex() : body.getMobilizedBodyIndex();
-    points_.push_back(MusclePathPoint{index, p_BS, {}, -1, 0, 0});
+    points_.push_back(MusclePathPoint{index, p_BS, {}, -1, 0, 0, {}, -1, {}});
     bodies_.push_back(body);
     return *this;
 }
@@ -23,7 +23,7 @@ MusclePath& MusclePath::addViaPoint(const SimTK::MobilizedBody& body, const SimT
     if (points_.size() < 2) throw std::logic_error("MusclePath::addViaPoint: give the origin and insertion first");
     const SimTK::MobilizedBodyIndex index =
         (body.isEmptyHandle() || !body.isInSubsystem()) ? SimTK::MobilizedBodyIndex() : body.getMobilizedBodyIndex();
-    points_.insert(points_.end() - 1, MusclePathPoint{index, p_BS, {}, -1, 0, 0});
+    points_.insert(points_.end() - 1, MusclePathPoint{index, p_BS, {}, -1, 0, 0, {}, -1, {}});
     bodies_.insert(bodies_.end() - 1, body);
     return *this;
 }
@@ -45,6 +45,26 @@ MusclePath& MusclePath::setCondition(int i, const SimTK::MobilizedBody& mobod, i
 bool MusclePath::hasConditions() const {
     for (const MusclePathPoint& p : points_)
         if (p.conditionQ >= 0) return true;
+    return false;
+}
+
+MusclePath& MusclePath::setMoving(int i, const SimTK::MobilizedBody& mobod, int which,
+                                  std::array<std::shared_ptr<const CoordinateFunction>, 3> location) {
+    if (i < 0 || i >= int(points_.size())) throw std::invalid_argument("MusclePath::setMoving: no such point");
+    if (mobod.isEmptyHandle() || !mobod.isInSubsystem() || which < 0)
+        throw std::invalid_argument("MusclePath::setMoving: no such mobilizer coordinate");
+    for (const auto& f : location)
+        if (!f) throw std::invalid_argument("MusclePath::setMoving: a location function is missing");
+    MusclePathPoint& p = points_[i];
+    p.movingMobod = mobod.getMobilizedBodyIndex();
+    p.movingQ = which;
+    p.location = std::move(location);
+    return *this;
+}
+
+bool MusclePath::hasMovingPoints() const {
+    for (const MusclePathPoint& p : points_)
+        if (p.movingQ >= 0) return true;
     return false;
 }
 

@@ -31,9 +31,20 @@
 #include <SimTKcommon.h>
 #include <simbody/internal/MobilizedBody.h>
 
+#include <array>
+#include <memory>
 #include <vector>
 
 namespace fsim {
+
+/// A scalar function of one generalized coordinate: a moving point's location component [m] as a
+/// function of q (MusclePath::setMoving).
+class CoordinateFunction {
+public:
+    virtual ~CoordinateFunction() = default;
+    virtual double value(double q) const = 0;
+    virtual double derivative(double q) const = 0;  ///< d value / dq
+};
 
 /// One path point: station p_BS (in the body frame B) fixed on a mobilized body. A conditional
 /// point (MusclePath::setCondition) is part of the path only while generalized coordinate
@@ -44,6 +55,12 @@ struct MusclePathPoint {
     SimTK::MobilizedBodyIndex conditionMobod;
     int conditionQ = -1;  ///< -1: always part of the path
     double activeLo = 0, activeHi = 0;
+    /// A moving point (MusclePath::setMoving): p_BS component k = location[k](q), q generalized
+    /// coordinate `movingQ` of mobilizer `movingMobod` (whose q' is its u, as for a pin or a
+    /// universal joint).
+    SimTK::MobilizedBodyIndex movingMobod;
+    int movingQ = -1;  ///< -1: fixed at p_BS
+    std::array<std::shared_ptr<const CoordinateFunction>, 3> location;
 };
 
 /// A wrapping surface on a mobilized body: frame W at X_BW in the body (its origin the surface's
@@ -86,6 +103,13 @@ public:
     /// q `which` of `mobod` lies in [lo, hi]. Throws std::invalid_argument otherwise or if lo >= hi.
     MusclePath& setCondition(int i, const SimTK::MobilizedBody& mobod, int which, double lo, double hi);
     bool hasConditions() const;
+    /// Makes point `i` move on its body: p_BS component k = location[k](q `which` of `mobod`), a
+    /// mobilizer with q' = u (pin, universal). Its velocity then has the term (dp_BS/dq) u, and a
+    /// tension's force F at it does work on that mobility too: the generalized force F . R_GB
+    /// dp_BS/dq. Throws std::invalid_argument for a missing function.
+    MusclePath& setMoving(int i, const SimTK::MobilizedBody& mobod, int which,
+                          std::array<std::shared_ptr<const CoordinateFunction>, 3> location);
+    bool hasMovingPoints() const;
     int getNumWraps() const { return int(wraps_.size()); }
     const std::vector<MusclePathWrap>& getWraps() const { return wraps_; }
     const std::vector<SimTK::MobilizedBody>& getWrapBodies() const { return wrapBodies_; }

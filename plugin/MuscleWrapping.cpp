@@ -49,8 +49,9 @@ MuscleWrapWork makeMuscleWrapWork(const MusclePath& path) {
 
 double calcWrappedPath(MuscleWrapWork& w, const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                        const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody, const SimTK::Vec3* p_BP_G,
-                       int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G,
-                       SimTK::Vec3* effE_G, int& effCount) {
+                       const SimTK::Vec3* dp_G, const int* pointU, int n, SimTK::MobilizedBodyIndex* effBody,
+                       SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G, SimTK::Vec3* effE_G, SimTK::Vec3* effDp_G,
+                       int* effU, int& effCount) {
     int nv = 0;
     for (int i = 0; i < n; ++i) {
         const MusclePathPoint& p = w.points[i];
@@ -79,11 +80,15 @@ double calcWrappedPath(MuscleWrapWork& w, const SimTK::SimbodyMatterSubsystem& m
             effBody[k] = pointBody[i];
             effP_GP[k] = p_GP[i];
             effP_BP_G[k] = p_BP_G[i];
+            effDp_G[k] = dp_G[i];
+            effU[k] = pointU[i];
         } else {
             const SimTK::MobilizedBodyIndex b = w.surfaceBody[pp.surface];
             effBody[k] = b;
             effP_GP[k] = toSimTK(pp.p_F);
             effP_BP_G[k] = effP_GP[k] - matter.getMobilizedBody(b).getBodyOriginLocation(s);
+            effDp_G[k] = SimTK::Vec3(0);
+            effU[k] = -1;
         }
         effE_G[k] = k + 1 < effCount ? toSimTK(w.polyline.directions[k]) : SimTK::Vec3(0);
     }

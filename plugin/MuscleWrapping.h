@@ -33,13 +33,15 @@ struct MuscleWrapWork {
 MuscleWrapWork makeMuscleWrapWork(const MusclePath& path);
 
 /// The wrapped path of one muscle: from its n points (p_GP in Ground, on bodies pointBody with
-/// body-origin-to-point vectors p_BP_G), those of them active at `s` (a conditional point's
+/// body-origin-to-point vectors p_BP_G; a moving point's dp_G/dq and u, else 0 and -1), those of
+/// them active at `s` (a conditional point's
 /// coordinate inside its range), to its polyline, written to the eff* arrays (room for
 /// n + 2 * wraps points); returns L and sets effCount. std::runtime_error from wrap/ when an
 /// ellipsoid's shortest path is not found.
 double calcWrappedPath(MuscleWrapWork& work, const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                        const SimTK::Vec3* p_GP, const SimTK::MobilizedBodyIndex* pointBody, const SimTK::Vec3* p_BP_G,
-                       int n, SimTK::MobilizedBodyIndex* effBody, SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G,
-                       SimTK::Vec3* effE_G, int& effCount);
+                       const SimTK::Vec3* dp_G, const int* pointU, int n, SimTK::MobilizedBodyIndex* effBody,
+                       SimTK::Vec3* effP_GP, SimTK::Vec3* effP_BP_G, SimTK::Vec3* effE_G, SimTK::Vec3* effDp_G,
+                       int* effU, int& effCount);
 
 }  // namespace fsim::plugin_detail

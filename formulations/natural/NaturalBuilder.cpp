@@ -154,6 +154,10 @@ BuildResult buildNaturalModel(const model::ModelDescription& desc, const BuildOp
             const int ix = m.addMuscle(mu.parameters, path, act);
             for (std::size_t i = 0; i < mu.path.size(); ++i) {
                 const model::PathPoint& p = mu.path[i];
+                if (p.isMoving())
+                    m.setPathPointMoving(ix, static_cast<int>(i),
+                                         desc.joints[static_cast<std::size_t>(p.movingJoint)].name, p.movingCoordinate,
+                                         p.locationFunctions);
                 if (p.isConditional())
                     m.setPathPointCondition(ix, static_cast<int>(i),
                                             desc.joints[static_cast<std::size_t>(p.conditionJoint)].name,

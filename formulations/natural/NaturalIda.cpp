@@ -117,6 +117,12 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         const model::Muscle& mu = desc_.muscles[static_cast<std::size_t>(k)];
         for (const model::PathPoint& p : mu.path)
             if (p.bodyIndex >= 0 && std::find(mb.begin(), mb.end(), p.bodyIndex) == mb.end()) mb.push_back(p.bodyIndex);
+        for (const model::PathPoint& p : mu.path)
+            if (p.isMoving()) {  // its force acts through the joint angle on both of the joint's bodies
+                const model::Joint& j = desc_.joints[static_cast<std::size_t>(p.movingJoint)];
+                for (int b : {j.parentIndex, j.childIndex})
+                    if (b >= 0 && std::find(mb.begin(), mb.end(), b) == mb.end()) mb.push_back(b);
+            }
         for (const model::MuscleWrap& w : mu.wraps) {
             const int b = desc_.wrapObjects[static_cast<std::size_t>(w.objectIndex)].bodyIndex;
             if (b >= 0 && std::find(mb.begin(), mb.end(), b) == mb.end()) mb.push_back(b);

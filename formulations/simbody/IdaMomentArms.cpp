@@ -62,6 +62,12 @@ IdaMomentArms::IdaMomentArms(const SimbodyModel& m, const SimTK::State& s) : m_(
                         M.u.push_back(u0 + k);
                     }
             }
+        // A moving point's force also acts on the mobility it follows.
+        for (const fsim::MusclePathPoint& p : path.getPoints())
+            if (p.movingQ >= 0) {
+                const int u = matter.getMobilizedBody(p.movingMobod).getFirstUIndex(s) + p.movingQ;
+                if (isCoordinate[u]) M.u.push_back(u);
+            }
         std::sort(M.u.begin(), M.u.end());
         M.u.erase(std::unique(M.u.begin(), M.u.end()), M.u.end());
         for (size_t i = 0; i < M.bodies.size(); ++i) {
@@ -111,6 +117,10 @@ void IdaMomentArms::update(const SimTK::State& s) {
                 const Term& term = M.terms[t];
                 const SimTK::SpatialVec& H = H_[term.u];
                 r[term.local] += SimTK::dot(H[1], f) + SimTK::dot(H[0], (pl.p_G[i] - origin_[term.mobod]) % f);
+            }
+            if (pl.u[i] >= 0) {
+                const auto it = std::lower_bound(M.u.begin(), M.u.end(), pl.u[i]);
+                if (it != M.u.end() && *it == pl.u[i]) r[it - M.u.begin()] += SimTK::dot(f, pl.dp_G[i]);
             }
         }
     }

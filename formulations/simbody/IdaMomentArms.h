@@ -19,8 +19,8 @@
 /// mobilizer that is inboard of (or is the mobilizer of) the lowest common ancestor of all the
 /// path's bodies (its points' and its wraps'), every point is outboard and the sum vanishes: the
 /// muscle spans only the mobilities on the tree paths from those bodies up to (not including)
-/// that ancestor. The cost per muscle is O(polyline points x spanned mobilities), with no
-/// allocation per frame.
+/// that ancestor. A moving point adds f . dp_G/dq on the mobility it follows (MusclePath.h). The
+/// cost per muscle is O(polyline points x spanned mobilities), with no allocation per frame.
 ///
 /// Only mobilities that are description coordinates (CoordinateMap, tree joints) are reported,
 /// as the frame builder uses them.

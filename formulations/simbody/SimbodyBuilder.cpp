@@ -3,6 +3,7 @@
 #include "formulations/Formulation.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,6 +47,18 @@ std::vector<std::vector<double>> orthonormalBasis(const std::vector<std::vector<
 }
 
 namespace {
+
+/// A moving point's location component: a core::TimeFunction of the coordinate (the angle in place
+/// of the time), as the plugin's CoordinateFunction.
+class CoordinateFunctionAdapter : public fsim::CoordinateFunction {
+public:
+    explicit CoordinateFunctionAdapter(core::TimeFunction f) : f_(std::move(f)) {}
+    double value(double q) const override { return f_.evaluate(q, 0); }
+    double derivative(double q) const override { return f_.evaluate(q, 1); }
+
+private:
+    core::TimeFunction f_;
+};
 
 /// A description wrap object as the plugin's wrapping surface (MusclePath.h).
 fsim::MusclePathWrap toPathWrap(const model::WrapObject& o, const model::MuscleWrap& w) {
@@ -255,6 +268,12 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
         for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
         for (size_t i = 0; i < mu.path.size(); ++i) {
             const model::PathPoint& p = mu.path[i];
+            if (p.isMoving()) {
+                std::array<std::shared_ptr<const fsim::CoordinateFunction>, 3> fns;
+                for (int c = 0; c < 3; ++c)
+                    fns[c] = std::make_shared<CoordinateFunctionAdapter>(p.locationFunctions[c]);
+                path.setMoving(int(i), m.matter.getMobilizedBody(m.jointMobod[p.movingJoint]), p.movingCoordinate, fns);
+            }
             if (!p.isConditional()) continue;
             // A tree joint's coordinate is its mobilizer's q, forward or reversed (the loader
             // refuses closure joints here).

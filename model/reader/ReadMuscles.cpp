@@ -54,31 +54,76 @@ void readHillParameters(const Source& src, MapReader& m, MuscleParameters& p) {
     }
 }
 
+/// `joint` and `coordinate` of a conditional or moving point: a tree joint's revolute or universal
+/// angle. Returns the joint; sets `coordinate`.
+int readAngleRef(const Reader& r, MapReader& a, const char* what, int& coordinate) {
+    const Source& src = r.src;
+    YAML::Node jn;
+    std::string jointName;
+    const int joint = r.needJoint(a, jn, jointName);
+    const Joint& j = r.model.joints[joint];
+    if (j.type != JointType::Revolute && j.type != JointType::Universal)
+        src.fail(jn, a.field("joint"),
+                 std::string("a ") + what + " point follows a revolute or universal joint's angle; '" + jointName +
+                     "' is " + j.typeName());
+    for (int c : r.model.graph.closureJoints)
+        if (c == joint)
+            src.fail(jn, a.field("joint"),
+                     "'" + jointName + "' closes a loop; a " + what + " point follows a tree joint's angle");
+    coordinate = 0;
+    if (a.has("coordinate")) {
+        const YAML::Node cn = a.get("coordinate");
+        coordinate = integer(src, cn, a.field("coordinate"));
+        const int nc = coordinateCount(j.type);
+        if (coordinate < 0 || coordinate >= nc)
+            src.fail(cn, a.field("coordinate"),
+                     "joint '" + jointName + "' has coordinates 0 to " + std::to_string(nc - 1) + ", got " +
+                         std::to_string(coordinate));
+    }
+    return joint;
+}
+
+/// moving: {joint, coordinate, x, y, z}: each component a number [m] or {angles_deg, values} (a
+/// natural cubic spline of the angle through those knots, values in m).
+void readMoving(const Reader& r, const YAML::Node& n, const std::string& field, PathPoint& pt) {
+    const Source& src = r.src;
+    MapReader a(src, n, field);
+    pt.movingJoint = readAngleRef(r, a, "moving", pt.movingCoordinate);
+    const char* keys[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const YAML::Node fn = a.need(keys[k]);
+        const std::string ff = a.field(keys[k]);
+        if (!fn.IsMap()) {
+            const double v = number(src, fn, ff);
+            pt.locationFunctions[k] = TimeFunction::constant(v);
+            pt.location[k] = v;
+            continue;
+        }
+        MapReader sp(src, fn, ff);
+        const YAML::Node an = sp.need("angles_deg"), vn = sp.need("values");
+        std::vector<double> angles = numberList(src, an, sp.field("angles_deg"));
+        const std::vector<double> values = numberList(src, vn, sp.field("values"));
+        sp.finish();
+        if (angles.size() != values.size())
+            src.fail(vn, sp.field("values"),
+                     "expected one value per angle: " + std::to_string(angles.size()) + " angles, " +
+                         std::to_string(values.size()) + " values");
+        for (double& x : angles) x *= kDeg;
+        try {
+            pt.locationFunctions[k] = TimeFunction::spline(angles, values);
+        } catch (const std::invalid_argument& e) {
+            src.fail(an, sp.field("angles_deg"), e.what());
+        }
+        pt.location[k] = pt.locationFunctions[k].value(0.0);
+    }
+    a.finish();
+}
+
 /// active_when: {joint, coordinate, range_deg}: a tree joint's revolute or universal angle.
 void readCondition(const Reader& r, const YAML::Node& n, const std::string& field, PathPoint& pt) {
     const Source& src = r.src;
     MapReader a(src, n, field);
-    YAML::Node jn;
-    std::string jointName;
-    pt.conditionJoint = r.needJoint(a, jn, jointName);
-    const Joint& j = r.model.joints[pt.conditionJoint];
-    if (j.type != JointType::Revolute && j.type != JointType::Universal)
-        src.fail(jn, a.field("joint"),
-                 "a conditional point follows a revolute or universal joint's angle; '" + jointName + "' is " +
-                     j.typeName());
-    for (int c : r.model.graph.closureJoints)
-        if (c == pt.conditionJoint)
-            src.fail(jn, a.field("joint"),
-                     "'" + jointName + "' closes a loop; a conditional point follows a tree joint's angle");
-    if (a.has("coordinate")) {
-        const YAML::Node cn = a.get("coordinate");
-        pt.conditionCoordinate = integer(src, cn, a.field("coordinate"));
-        const int nc = coordinateCount(j.type);
-        if (pt.conditionCoordinate < 0 || pt.conditionCoordinate >= nc)
-            src.fail(cn, a.field("coordinate"),
-                     "joint '" + jointName + "' has coordinates 0 to " + std::to_string(nc - 1) + ", got " +
-                         std::to_string(pt.conditionCoordinate));
-    }
+    pt.conditionJoint = readAngleRef(r, a, "conditional", pt.conditionCoordinate);
     const YAML::Node rn = a.need("range_deg");
     const std::vector<double> v = numberList(src, rn, a.field("range_deg"));
     if (v.size() != 2 || !(v[0] < v[1])) src.fail(rn, a.field("range_deg"), "expected [lo, hi] with lo < hi [deg]");
@@ -102,17 +147,28 @@ void readPath(const Reader& r, MapReader& m, Muscle& mu) {
         PathPoint pt;
         pt.bodyIndex = r.bodyRef(q.need("body"), q.field("body"), true);
         pt.body = pt.bodyIndex == kGround ? "ground" : r.model.bodies[pt.bodyIndex].name;
-        pt.location = location(src, q.need("location"), q.field("location"), r.bodyPtr(pt.bodyIndex), &pt.pointName);
+        if (q.has("moving")) {
+            if (q.has("location"))
+                src.fail(q.get("location"), q.field("location"),
+                         "a moving point's location is given by `moving` (its functions of the angle)");
+            readMoving(r, q.get("moving"), q.field("moving"), pt);
+        } else {
+            pt.location =
+                location(src, q.need("location"), q.field("location"), r.bodyPtr(pt.bodyIndex), &pt.pointName);
+        }
         if (q.has("active_when")) {
             if (k == 0 || k + 1 == pn.size())
                 src.fail(q.get("active_when"), q.field("active_when"),
                          "the origin and the insertion are always part of the path (only via points may be "
                          "conditional)");
+            if (q.has("moving"))
+                src.fail(q.get("active_when"), q.field("active_when"), "a point is either conditional or moving");
             readCondition(r, q.get("active_when"), q.field("active_when"), pt);
         }
         q.finish();
-        if (!mu.path.empty() && !pt.isConditional() && !mu.path.back().isConditional() &&
-            mu.path.back().bodyIndex == pt.bodyIndex && norm(minus(mu.path.back().location, pt.location)) < 1e-12)
+        if (!mu.path.empty() && !pt.isConditional() && !mu.path.back().isConditional() && !pt.isMoving() &&
+            !mu.path.back().isMoving() && mu.path.back().bodyIndex == pt.bodyIndex &&
+            norm(minus(mu.path.back().location, pt.location)) < 1e-12)
             src.fail(pn[k], pp,
                      "coincides with the previous path point (a zero-length segment has no "
                      "direction)");

@@ -233,3 +233,97 @@ TEST(OsimInFormulations, Arm26WithConditionalPointsMatchesTheOsimKinematics) {
         EXPECT_EQ(compared, n * n * 6);
     }
 }
+
+// MovingPathPoints carried as `moving`: arm26 with BIClong's sixth point moving on the forearm with
+// the elbow angle (x, y linear in it, z constant: carried exactly) has, in both formulations,
+// OsimKinematics' lengths and moment arms (the point's own motion included) at every pose of a sweep.
+TEST(OsimInFormulations, Arm26WithAMovingPointMatchesTheOsimKinematics) {
+    opensim::OsimModel m = opensim::readOsimFile(std::string(FSIM_OSIM_MODELS_DIR) + "/arm26/arm26.osim");
+    size_t bic = 0;
+    for (size_t k = 0; k < m.muscles.size(); ++k)
+        if (m.muscles[k].name == "BIClong") bic = k;
+    opensim::PathPoint& p = m.muscles[bic].path.points.at(5);
+    p.kind = opensim::PathPointKind::Moving;
+    p.locationFunctions = {opensim::makeLinear(0.004, p.location[0]), opensim::makeLinear(-0.006, p.location[1]),
+                           opensim::makeConstant(p.location[2])};
+    p.locationCoordinates = {"r_elbow_flex", "r_elbow_flex", "r_elbow_flex"};
+    const opensim::OsimKinematics k(m);
+    const opensim::DescriptionMapping mapped = opensim::toModelDescription(m);
+    const model::ModelDescription& d = mapped.description;
+    ASSERT_TRUE(d.muscles[bic].path[5].isMoving());
+    for (const char* name : {"natural", "simbody"}) {
+        auto f = formulations::makeFormulation(d, name);
+        const int n = 9;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                std::vector<double> q(2);
+                for (int c = 0; c < 2; ++c) {
+                    const auto& r = m.coordinates[c].range;
+                    q[c] = r[0] + (r[1] - r[0]) * ((c == 0 ? i : j) + 0.5) / n;
+                }
+                f->setState(0.0, q, {0.0, 0.0});
+                const opensim::MusclePathState st = k.calcMusclePath(m.muscles[bic], q);
+                EXPECT_NEAR(f->calcMuscleLength(static_cast<int>(bic)), st.length, 1e-12) << name;
+                for (int c = 0; c < 2; ++c)
+                    EXPECT_NEAR(f->calcMomentArm(static_cast<int>(bic), c), -st.dL_dq[c], 1e-12)
+                        << name << " d/d" << m.coordinates[c].name << " at " << q[0] << ", " << q[1];
+            }
+    }
+}
+
+// The static-optimization IDA of arm26 with its wraps, a moving point (BIClong's sixth, as above)
+// and a conditional one (TRIlat's third, active for elbow angles in [1.0, 1.5] rad, which the
+// motion crosses): the natural formulation's generalised forces (the polyline's point loads and a
+// moving point's load through the elbow angle) and the Simbody one's moment arms give the same
+// activations on every frame.
+TEST(OsimInFormulations, Arm26IdaWithWrapsAMovingAndAConditionalPointAgreesInBothFormulations) {
+    opensim::OsimModel m = opensim::readOsimFile(std::string(FSIM_OSIM_MODELS_DIR) + "/arm26/arm26.osim");
+    for (auto& mu : m.muscles) {
+        if (mu.name == "BIClong") {
+            opensim::PathPoint& p = mu.path.points.at(5);
+            p.kind = opensim::PathPointKind::Moving;
+            p.locationFunctions = {opensim::makeLinear(0.004, p.location[0]),
+                                   opensim::makeLinear(-0.006, p.location[1]), opensim::makeConstant(p.location[2])};
+            p.locationCoordinates = {"r_elbow_flex", "r_elbow_flex", "r_elbow_flex"};
+        }
+        if (mu.name == "TRIlat") {
+            opensim::PathPoint& p = mu.path.points.at(2);
+            p.kind = opensim::PathPointKind::Conditional;
+            p.coordinate = "r_elbow_flex";
+            p.range = {1.0, 1.5};
+        }
+    }
+    model::ModelDescription d = opensim::toModelDescription(m, false, true).description;
+    ASSERT_EQ(d.drivers.size(), 2u);
+    d.drivers[1].angle = model::TimeFunction::sinusoid(1.2, 0.5, 0.5, 0.0);  // elbow 0.7 .. 1.7 rad
+    std::vector<std::vector<double>> act[2];
+    const char* names[2] = {"natural", "simbody"};
+    for (int k = 0; k < 2; ++k) {
+        auto f = formulations::makeFormulation(d, names[k]);
+        formulations::IdaOptions o = formulations::IdaOptions::fromAnalysis(d.analysis);
+        o.startTime = 0.0;
+        o.endTime = 1.0;
+        o.frameRate = 20.0;
+        f->runStaticOptimization(o, [&](const formulations::IdaFrame& fr) {
+            EXPECT_EQ(fr.status, formulations::FrameStatus::Solved) << names[k] << " frame " << fr.index;
+            std::vector<double> a;
+            for (const auto& mu : fr.muscles) a.push_back(mu.activation);
+            act[k].push_back(a);
+            return true;
+        });
+    }
+    ASSERT_EQ(act[0].size(), 21u);
+    ASSERT_EQ(act[1].size(), 21u);
+    double worst = 0, largest = 0;
+    for (size_t i = 0; i < act[0].size(); ++i)
+        for (size_t mu = 0; mu < act[0][i].size(); ++mu) {
+            EXPECT_NEAR(act[0][i][mu], act[1][i][mu], 1e-6) << "frame " << i << " " << d.muscles[mu].parameters.name;
+            worst = std::max(worst, std::abs(act[0][i][mu] - act[1][i][mu]));
+            largest = std::max(largest, act[0][i][mu]);
+        }
+    EXPECT_GT(largest, 0.01);
+    std::printf(
+        "arm26 IDA with wraps, a moving and a conditional point: 21 frames, max |a_nat - a_sim| %.2g "
+        "(largest activation %.3f)\n",
+        worst, largest);
+}

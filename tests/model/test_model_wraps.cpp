@@ -171,3 +171,32 @@ TEST(ModelConditionalPoints, ValuesAreTheFilesAndMistakesNameFileLineAndField) {
     const std::string loop = replaced(kConditional, "joint: elbow, coordinate", "joint: lid, coordinate");
     expectError(loop, 16, "muscles[0].path[1].active_when.joint", "'lid' closes a loop");
 }
+
+TEST(ModelMovingPoints, ValuesAreTheFilesAndMistakesNameFileLineAndField) {
+    const std::string base =
+        replaced(kConditional, "  - {name: lid, type: revolute, parent: forearm, child: arm}\n", "");
+    const std::string t = replaced(
+        base,
+        "        location: [0.03, -0.2, 0]\n        active_when: {joint: elbow, coordinate: 0, range_deg: [20, 120]}\n",
+        "        moving: {joint: elbow, x: {angles_deg: [0, 90, 180], values: [0.03, 0.04, 0.02]}, y: -0.2, z: 0}\n");
+    const ModelDescription d = parseModel(t, "moving.yaml");
+    const PathPoint& p = d.muscles[0].path[1];
+    ASSERT_TRUE(p.isMoving());
+    EXPECT_FALSE(p.isConditional());
+    EXPECT_EQ(p.movingJoint, d.findJoint("elbow"));
+    EXPECT_NEAR(p.locationFunctions[0].value(90 * kDeg), 0.04, 1e-15);  // through its knots
+    EXPECT_NEAR(p.locationFunctions[0].value(180 * kDeg), 0.02, 1e-15);
+    EXPECT_EQ(p.locationFunctions[1].value(1.0), -0.2);
+    EXPECT_NEAR(p.location[0], 0.03, 1e-15);  // the location at angle 0
+
+    expectError(replaced(t, "y: -0.2, z: 0}", "y: -0.2}"), 14, "muscles[0].path[1].moving.z", "missing");
+    expectError(replaced(t, "values: [0.03, 0.04, 0.02]", "values: [0.03, 0.04]"), 14,
+                "muscles[0].path[1].moving.x.values", "one value per angle");
+    expectError(replaced(t, "angles_deg: [0, 90, 180]", "angles_deg: [0, 90, 90]"), 14,
+                "muscles[0].path[1].moving.x.angles_deg", "strictly increasing");
+    expectError(replaced(t, "moving: {joint: elbow,", "moving: {joint: elbo,"), 14, "muscles[0].path[1].moving.joint",
+                "unknown joint 'elbo'");
+    expectError(replaced(t, "      - body: arm\n        moving:",
+                         "      - body: arm\n        location: [0, 0, 0]\n        moving:"),
+                14, "muscles[0].path[1].location", "given by `moving`");
+}

@@ -13,7 +13,7 @@ using namespace fsim::nc;
 
 namespace {
 
-Model wrappedArm() {
+Model wrappedArm(bool movingViaPoint = false) {
     Model model;
     model.addBody("upper", 2.0, {0, -0.15, 0}, test::boxInertia(2.0, 0.07, 0.3, 0.07));
     model.addBody("lower", 1.5, {0, -0.15, 0}, test::boxInertia(1.5, 0.06, 0.3, 0.06));
@@ -40,6 +40,10 @@ Model wrappedArm() {
     ellipsoid.dimensions = {0.03, 0.05, 0.04};
     ellipsoid.translation = {-0.01, -0.1, 0};
     model.addMuscleWrap(ext, "upper", ellipsoid);
+    if (movingViaPoint)  // the via point slides on the upper arm with the elbow angle
+        model.setPathPointMoving(ext, 1, "elbow", 0,
+                                 {TimeFunction::sinusoid(-0.03, 0.01, 0.2, 0), TimeFunction::constant(-0.2),
+                                  TimeFunction::sinusoid(0.0, 0.005, 0.1, 0.3)});
     return model;
 }
 
@@ -53,8 +57,12 @@ double lengthAt(const Model& model, Data& d, double t) {
 
 }  // namespace
 
-TEST(NcWrapping, LengtheningSpeedIsDLdtAndTheUnitTensionsPowerIsMinusIt) {
-    const Model model = wrappedArm();
+class NcWrapping : public ::testing::TestWithParam<bool> {};
+
+// With the via point fixed, and moving with the elbow angle (its force then also acts through the
+// angle on both arm segments' coordinates).
+TEST_P(NcWrapping, LengtheningSpeedIsDLdtAndTheUnitTensionsPowerIsMinusIt) {
+    const Model model = wrappedArm(GetParam());
     Data d(model);
     const double h = 1e-4;  // truncation ~ h^2 L''' / 6 ~ 1e-10 m/s
     int both = 0, one = 0;
@@ -80,7 +88,9 @@ TEST(NcWrapping, LengtheningSpeedIsDLdtAndTheUnitTensionsPowerIsMinusIt) {
     EXPECT_GT(one, 5);
 }
 
-TEST(NcWrapping, ABadSurfaceIsRefusedNamingTheMuscle) {
+INSTANTIATE_TEST_SUITE_P(FixedAndMovingViaPoint, NcWrapping, ::testing::Values(false, true));
+
+TEST(NcWrappingErrors, ABadSurfaceIsRefusedNamingTheMuscle) {
     Model model = wrappedArm();
     PathWrap bad;
     bad.radius = -0.01;

@@ -156,10 +156,15 @@ TEST(OsimToDescription, AMovingKneeCentreIsRefusedNamingTheSplineAndCoordinate) 
         << err;
 }
 
-TEST(OsimToDescription, AMovingPathPointIsRefusedNamingItsLine) {
+TEST(OsimToDescription, AMovingPathPointWhoseComponentsFollowTwoCoordinatesIsRefusedNamingItsLine) {
     OsimModel m = readOsimFile(kModels + "/arm26/arm26.osim");
     PathPoint& p = m.muscles[0].path.points[1];
     p.kind = PathPointKind::Moving;
+    for (int k = 0; k < 3; ++k) {
+        p.locationFunctions[k] = makeLinear(0.01, p.location[k]);
+        p.locationCoordinates[k] = k == 2 ? "r_shoulder_elev" : "r_elbow_flex";
+    }
     EXPECT_EQ(mappingError(m, false), m.file + ":" + std::to_string(p.line) + ": <MovingPathPoint name=\"" + p.name +
-                                          "\">: the model description's path points do not move on their body");
+                                          "\">: its components follow different coordinates (r_elbow_flex, "
+                                          "r_shoulder_elev); the description's moving point follows one");
 }

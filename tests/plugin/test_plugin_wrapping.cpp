@@ -172,3 +172,70 @@ TEST(PluginWrapping, VirtualPowerEqualsMinusTensionTimesLengtheningSpeed) {
     EXPECT_NEAR(f[0], F * a.model.muscles.calcMomentArm(a.s, a.m, a.model.link1), 1e-12 * F);
     EXPECT_NEAR(f[1], F * a.model.muscles.calcMomentArm(a.s, a.m, a.model.link2), 1e-12 * F);
 }
+
+namespace {
+/// p(q) = a + b sin(q): a moving point's location component.
+class SineOf : public fsim::CoordinateFunction {
+public:
+    SineOf(double a, double b) : a_(a), b_(b) {}
+    double value(double q) const override { return a_ + b_ * std::sin(q); }
+    double derivative(double q) const override { return b_ * std::cos(q); }
+
+private:
+    double a_, b_;
+};
+}  // namespace
+
+// A via point on link 1 moving with the elbow's q: its velocity has the term (dp/dq) u2, and the
+// tension's force at it does work on the elbow's mobility too. The moment arms are -dL/dq by
+// central differences, and the power of the body forces plus the mobility forces is -F L'.
+TEST(PluginWrapping, AMovingPointsMomentArmsAndVirtualPowerIncludeItsOwnMotion) {
+    TwoLinkModel model;
+    MusclePath path(model.matter.Ground(), SimTK::Vec3(-0.05, 0.1, 0.01), model.link2, SimTK::Vec3(0.15, 0.02, 0));
+    path.addViaPoint(model.link1, SimTK::Vec3(0.2, 0.03, 0));
+    path.setMoving(1, model.link2, 0,
+                   {std::make_shared<SineOf>(0.2, 0.05), std::make_shared<SineOf>(0.03, 0.02),
+                    std::make_shared<SineOf>(0.0, 0.01)});
+    auto params = makeMuscle("moving", 800, 0.4);
+    params.maxContractionVelocity = 20;
+    const int m = model.muscles.addMuscle(params, path);
+    SimTK::State s = model.system.realizeTopology();
+    auto lengthAt = [&](double q1, double q2) {
+        model.link1.setOneQ(s, 0, q1);
+        model.link2.setOneQ(s, 0, q2);
+        model.system.realize(s, SimTK::Stage::Position);
+        return model.muscles.getPathLength(s, m);
+    };
+    const double h = 1e-6;
+    for (double q2 : {-0.8, 0.1, 0.9}) {
+        const double q1 = 0.3;
+        const double fd1 = -(lengthAt(q1 + h, q2) - lengthAt(q1 - h, q2)) / (2 * h);
+        const double fd2 = -(lengthAt(q1, q2 + h) - lengthAt(q1, q2 - h)) / (2 * h);
+        lengthAt(q1, q2);
+        EXPECT_NEAR(model.muscles.calcMomentArm(s, m, model.link1), fd1, 1e-8) << q2;
+        EXPECT_NEAR(model.muscles.calcMomentArm(s, m, model.link2), fd2, 1e-8) << q2;
+
+        model.muscles.setActivation(s, m, 0.6);
+        model.link1.setOneU(s, 0, 1.5);
+        model.link2.setOneU(s, 0, -2.5);
+        model.system.realize(s, SimTK::Stage::Dynamics);
+        const double F = model.muscles.getTension(s, m), speed = model.muscles.getLengtheningSpeed(s, m);
+        ASSERT_GT(F, 10.0);
+        const auto& F_G = model.system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
+        double power = 0;
+        for (SimTK::MobilizedBodyIndex b(0); b < model.matter.getNumBodies(); ++b) {
+            const SimTK::SpatialVec& V_GB = model.matter.getMobilizedBody(b).getBodyVelocity(s);
+            power += SimTK::dot(F_G[b][0], V_GB[0]) + SimTK::dot(F_G[b][1], V_GB[1]);
+        }
+        power += ~model.system.getMobilityForces(s, SimTK::Stage::Dynamics) * s.getU();
+        EXPECT_NEAR(power, -F * speed, 1e-12 * std::abs(F * speed) + 1e-12) << q2;
+        // L' = -sum r_j u_j (the moment arms include the moving point's term).
+        EXPECT_NEAR(speed,
+                    -(model.muscles.calcMomentArm(s, m, model.link1) * 1.5 +
+                      model.muscles.calcMomentArm(s, m, model.link2) * -2.5),
+                    1e-13)
+            << q2;
+        model.link1.setOneU(s, 0, 0.0);
+        model.link2.setOneU(s, 0, 0.0);
+    }
+}
