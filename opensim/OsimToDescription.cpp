@@ -165,8 +165,9 @@ std::pair<const Joint*, int> ownerOf(const OsimModel& m, const std::string& coor
 
 /// A MovingPathPoint's `moving`: its coordinate's joint and place, and each component as a number
 /// (Constant) or a natural cubic spline of the angle: exact through two samples for a
-/// LinearFunction, else through 121 samples over the coordinate's range (the largest deviation at
-/// the midpoints is listed in leftOut when above 1e-12 m).
+/// LinearFunction, else through samples over the coordinate's range, 121 refined where the spline
+/// is off at a midpoint by more than 1e-10 m (the largest deviation left is listed in leftOut when
+/// above 1e-12 m).
 std::string movingText(const OsimModel& m, const PathPoint& p, std::vector<std::string>& leftOut,
                        const std::string& muscle) {
     const std::string at = where(m, p.line, toString(p.kind), p.name);
@@ -188,32 +189,46 @@ std::string movingText(const OsimModel& m, const PathPoint& p, std::vector<std::
             continue;
         }
         const bool linear = f->getTypeName() == "LinearFunction";
-        const int n = linear ? 2 : 121;
         const double lo = c->range[0], hi = c->range[1];
-        std::vector<double> xs, ys;
+        std::vector<double> xs;
+        const int n0 = linear ? 2 : 121;
+        for (int i = 0; i < n0; ++i) xs.push_back(lo + (hi - lo) * i / (n0 - 1));
+        auto samples = [&](const std::vector<double>& x) {
+            std::vector<double> y;
+            for (double v : x) y.push_back(f->calcValue(v));
+            return y;
+        };
+        std::vector<double> ys = samples(xs);
+        double worst = 0;
+        // Refine where the spline through the samples is off at an interval's midpoint (a
+        // SimmSpline's closely spaced knots), until within 1e-10 m or 16 rounds.
+        for (int round = 0; !linear && round < 16; ++round) {
+            const model::TimeFunction g = model::TimeFunction::spline(xs, ys);
+            std::vector<double> refined;
+            worst = 0;
+            for (size_t i = 0; i + 1 < xs.size(); ++i) {
+                refined.push_back(xs[i]);
+                const double x = 0.5 * (xs[i] + xs[i + 1]), e = std::abs(g.value(x) - f->calcValue(x));
+                worst = std::max(worst, e);
+                if (e > 1e-10) refined.push_back(x);
+            }
+            refined.push_back(xs.back());
+            if (refined.size() == xs.size()) break;
+            xs = refined;
+            ys = samples(xs);
+        }
         std::string angles, values;
-        for (int i = 0; i < n; ++i) {
-            const double x = lo + (hi - lo) * i / (n - 1);
-            xs.push_back(x);
-            ys.push_back(f->calcValue(x));
-            angles += (i ? ", " : "") + num(x * kDeg);
-            values += (i ? ", " : "") + num(ys.back());
+        for (size_t i = 0; i < xs.size(); ++i) {
+            angles += (i ? ", " : "") + num(xs[i] * kDeg);
+            values += (i ? ", " : "") + num(ys[i]);
         }
         text += "{angles_deg: [" + angles + "], values: [" + values + "]}";
-        if (!linear) {
-            const model::TimeFunction g = model::TimeFunction::spline(xs, ys);
-            double worst = 0;
-            for (int i = 0; i + 1 < n; ++i) {
-                const double x = 0.5 * (xs[i] + xs[i + 1]);
-                worst = std::max(worst, std::abs(g.value(x) - f->calcValue(x)));
-            }
-            if (worst > 1e-12) {
-                std::ostringstream s;
-                s << std::setprecision(2) << muscle << ": " << p.name << " " << axes[k] << " (" << f->describe()
-                  << ") carried as a natural cubic spline through 121 samples over " << cn << "'s range, within "
-                  << worst << " m";
-                leftOut.push_back(s.str());
-            }
+        if (worst > 1e-12) {
+            std::ostringstream s;
+            s << std::setprecision(2) << muscle << ": " << p.name << " " << axes[k] << " (" << f->describe()
+              << ") carried as a natural cubic spline through " << xs.size() << " samples over " << cn
+              << "'s range, within " << worst << " m";
+            leftOut.push_back(s.str());
         }
     }
     return text + "}";

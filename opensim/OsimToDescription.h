@@ -16,8 +16,8 @@
 /// - muscles' F0, l_opt, l_s, v_max and fixed path points; ConditionalPathPoints as `active_when`
 ///   (the joint owning the coordinate, the coordinate's place in it, the range); MovingPathPoints
 ///   as `moving` (a Constant component as a number, a LinearFunction exactly, any other function
-///   as the natural cubic spline through 121 samples over its coordinate's range, the deviation
-///   listed in `leftOut`);
+///   as the natural cubic spline through samples over its coordinate's range, refined to 1e-10 m
+///   at the midpoints, the deviation left listed in `leftOut`);
 /// - wrap objects (WrapCylinder, WrapSphere, WrapEllipsoid: body, translation, xyz_body_rotation,
 ///   radius, length, dimensions, quadrant; the active ones a PathWrap names) as `wrap_objects`, and
 ///   each muscle's PathWraps in order with their `range` as its `wraps` (a PathWrap over an

@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <set>
 
 using namespace fsim;
 
@@ -326,4 +328,81 @@ TEST(OsimInFormulations, Arm26IdaWithWrapsAMovingAndAConditionalPointAgreesInBot
         "arm26 IDA with wraps, a moving and a conditional point: 21 frames, max |a_nat - a_sim| %.2g "
         "(largest activation %.3f)\n",
         worst, largest);
+}
+
+// gait2354's 54 muscles, with their ConditionalPathPoints and SimmSpline MovingPathPoints, carried as
+// far as the description's joints allow: each CustomJoint reduced to its one sagittal rotation
+// (hips, knees, ankles; the pelvis welded to ground, the back, subtalars and mtps fixed, every
+// translation held at its value at zero angle). Both formulations then give OsimKinematics' length
+// and moment arms of every muscle of that model at poses that switch the conditional points, within
+// the moving points' sampled splines (listed in leftOut): lengths to 1e-9 m, moment arms (the
+// splines' slopes) to 1e-5 m.
+TEST(OsimInFormulations, Gait2354MusclePathsMapWithTheirConditionalAndMovingPoints) {
+    opensim::OsimModel m = opensim::readOsimFile(std::string(FSIM_OSIM_MODELS_DIR) + "/gait2354/subject01.osim");
+    // (gait2354's mtp and subtalar coordinates are locked with an empty range: welded here.)
+    const std::set<std::string> keep{"hip_flexion_r", "hip_flexion_l", "knee_angle_r",
+                                     "knee_angle_l",  "ankle_angle_r", "ankle_angle_l"};
+    for (opensim::Joint& j : m.joints) {
+        if (j.type != opensim::JointType::Custom) continue;
+        for (size_t a = 0; a < j.spatialTransform.size(); ++a) {
+            opensim::TransformAxis& ax = j.spatialTransform[a];
+            const bool kept = a < 3 && !ax.coordinates.empty() && keep.count(ax.coordinates[0]);
+            if (kept) continue;
+            ax.function =
+                opensim::makeConstant(a < 3 || j.parentBody == m.bodies[0].name ? 0.0 : ax.function->calcValue(0));
+            ax.coordinates.clear();
+        }
+        std::vector<std::string> coords;
+        for (const std::string& c : j.coordinates)
+            if (keep.count(c)) coords.push_back(c);
+        j.coordinates = coords;
+    }
+    const opensim::OsimKinematics k(m);
+    const opensim::DescriptionMapping mapped = opensim::toModelDescription(m);
+    const model::ModelDescription& d = mapped.description;
+    ASSERT_EQ(d.muscles.size(), 54u);
+    int conditional = 0, moving = 0;
+    for (const auto& mu : d.muscles)
+        for (const auto& p : mu.path) {
+            conditional += p.isConditional();
+            moving += p.isMoving();
+        }
+    EXPECT_EQ(conditional, 12);
+    EXPECT_EQ(moving, 4);
+    std::vector<int> coordinateOf;  // description coordinate -> OsimModel coordinate
+    for (const auto& c : formulations::coordinateLayout(d)) {
+        const std::string& name = m.joints[static_cast<size_t>(c.joint)].coordinates[static_cast<size_t>(c.coordinate)];
+        for (size_t i = 0; i < m.coordinates.size(); ++i)
+            if (m.coordinates[i].name == name) coordinateOf.push_back(static_cast<int>(i));
+    }
+    ASSERT_EQ(coordinateOf.size(), keep.size());
+    double worstL = 0, worstR = 0;
+    for (const char* name : {"natural", "simbody"}) {
+        auto f = formulations::makeFormulation(d, name);
+        for (double s : {-0.6, 0.0, 0.5}) {  // hips and knees flexed or not: the conditional points switch
+            std::vector<double> q(coordinateOf.size()), qo = k.defaultPose();
+            for (size_t c = 0; c < q.size(); ++c) {
+                const auto& r = m.coordinates[static_cast<size_t>(coordinateOf[c])].range;
+                q[c] = std::clamp(m.coordinates[static_cast<size_t>(coordinateOf[c])].defaultValue + s, r[0], r[1]);
+                qo[static_cast<size_t>(coordinateOf[c])] = q[c];
+            }
+            f->setState(0.0, q, std::vector<double>(q.size(), 0.0));
+            for (size_t mu = 0; mu < m.muscles.size(); ++mu) {
+                const opensim::MusclePathState st = k.calcMusclePath(m.muscles[mu], qo);
+                const double L = f->calcMuscleLength(static_cast<int>(mu));
+                EXPECT_NEAR(L, st.length, 1e-9) << name << " " << m.muscles[mu].name << " at " << s;
+                worstL = std::max(worstL, std::abs(L - st.length));
+                for (size_t c = 0; c < q.size(); ++c) {
+                    const double r = f->calcMomentArm(static_cast<int>(mu), static_cast<int>(c));
+                    EXPECT_NEAR(r, -st.dL_dq[static_cast<size_t>(coordinateOf[c])], 1e-5)
+                        << name << " " << m.muscles[mu].name << " d/d" << m.coordinates[coordinateOf[c]].name;
+                    worstR = std::max(worstR, std::abs(r + st.dL_dq[static_cast<size_t>(coordinateOf[c])]));
+                }
+            }
+        }
+    }
+    std::printf(
+        "gait2354 (sagittal joints): 54 muscles, %d conditional and %d moving points; largest |dL| %.1e m, "
+        "|dr| %.1e m\n",
+        conditional, moving, worstL, worstR);
 }
