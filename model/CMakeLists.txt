@@ -16,6 +16,7 @@ add_library(fsim_model STATIC
   reader/ReadCustomJoints.cpp
   reader/JointGraphBuilder.cpp
   reader/ReadTimeFunction.cpp
+  reader/ReadWraps.cpp
   reader/ReadMuscles.cpp
   reader/ReadDrivers.cpp
   reader/ReadLoads.cpp

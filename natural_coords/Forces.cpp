@@ -30,6 +30,39 @@ inline void addPointLoadBlock(double* blocks, int slot, const Vec3& p, const Vec
 }
 }  // namespace
 
+/// A general path's points now: which are part of it (a conditional point's angle inside its
+/// range), where each is on its body (a moving point's functions of its angle) and in ground.
+static void preparePath(const Model& model, const Data& D, const Muscle& mu, MuscleWrapWork& w, Vec3d* pos) {
+    for (std::size_t p = 0; p < mu.path.size(); ++p) {
+        const PathPoint& pt = mu.path[p];
+        if (pt.conditionJoint >= 0) {
+            const double a = jointAngle(model, D, pt.conditionJoint, pt.conditionCoordinate);
+            w.active[p] = a >= pt.activeLo && a <= pt.activeHi;
+        }
+        if (pt.movingJoint >= 0) {
+            const double a = jointAngle(model, D, pt.movingJoint, pt.movingCoordinate);
+            for (int k = 0; k < 3; ++k) w.local[p][k] = pt.location[k].value(a);
+        }
+        pos[p] = pointPosition(D, pt.body, w.local[p]);
+    }
+}
+
+/// Velocity of a point of a general path's polyline; for a moving point also E dlocation/dangle
+/// (into dG) and the angle's gradient on the joint's bodies (into gP, gC), else dG = 0.
+static Vec3d polylinePointVelocity(const Model& model, const Data& D, const Muscle& mu, const PolylineBodyPoint& bp,
+                                   Vec3d& dG, double* gP, double* gC) {
+    Vec3d v = pointVelocity(D, bp.body, bp.local);
+    dG.setZero();
+    if (bp.pathPoint < 0) return v;
+    const PathPoint& pt = mu.path[static_cast<std::size_t>(bp.pathPoint)];
+    if (pt.movingJoint < 0) return v;
+    const double a = jointAngle(model, D, pt.movingJoint, pt.movingCoordinate);
+    const Vec3 d{pt.location[0].evaluate(a, 1), pt.location[1].evaluate(a, 1), pt.location[2].evaluate(a, 1)};
+    dG = direction(D, bp.body, d);
+    const double rate = jointAngleGradient(model, D, pt.movingJoint, pt.movingCoordinate, gP, gC);
+    return v + rate * dG;
+}
+
 void multiplyMass(const Model& model, const VecX& v, VecX& out) {
     const auto& bodies = model.bodies();
     for (int b = 0; b < model.numBodies(); ++b) {
@@ -92,7 +125,45 @@ void computeForces(const Model& model, Data& D) {
         const int* slot = D.pathPointSlot.data() + D.pathPointStart[mi];
         double* ut = D.unitTensionBlocks.data();
         std::fill(ut + 12 * s0, ut + 12 * s1, 0.0);
-        for (std::size_t p = 0; p + 1 < k; ++p) {
+        const bool general = mu.hasGeneralPath();
+        if (general) {
+            // The polyline of the active points and tangent points (PathWrapping.h): a zero
+            // direction along each surface.
+            MuscleWrapWork& w = D.wrapWork[mi];
+            preparePath(model, D, mu, w, D.pathPos.data());
+            try {
+                L = calcWrappedPath(mu, D.q, D.pathPos.data(), w);
+            } catch (const std::runtime_error& e) {
+                throw std::runtime_error("muscle '" + mu.name() + "': " + e.what());
+            }
+            const std::size_t np = w.points.size();
+            Vec3d vPrev = Vec3d::Zero();
+            double gP[12], gC[12];
+            for (std::size_t p = 0; p < np; ++p) {
+                const PolylineBodyPoint& bp = w.points[p];
+                Vec3d dG;
+                const Vec3d v = polylinePointVelocity(model, D, mu, bp, dG, gP, gC);
+                const Vec3d uOut = p + 1 < np ? w.polyline.directions[p] : Vec3d::Zero();
+                const Vec3d uIn = p > 0 ? w.polyline.directions[p - 1] : Vec3d::Zero();
+                if (p > 0) Ld += uIn.dot(v - vPrev);
+                vPrev = v;
+                const Vec3d f = uOut - uIn;
+                addPointLoadBlock(ut, muscleSlot(D, mi, bp.body), bp.local, f);
+                if (dG.squaredNorm() > 0) {
+                    // The force at a moving point also acts through its angle: (f . dG) dangle/dq.
+                    const PathPoint& pt = mu.path[static_cast<std::size_t>(bp.pathPoint)];
+                    const double scale = f.dot(dG);
+                    for (int side = 0; side < 2; ++side) {
+                        const int b = pt.movingJointBodies[side];
+                        const int slot = muscleSlot(D, mi, b);
+                        if (slot < 0) continue;
+                        const double* g = side == 0 ? gP : gC;
+                        for (int i = 0; i < 12; ++i) ut[12 * slot + i] += scale * g[i];
+                    }
+                }
+            }
+        }
+        for (std::size_t p = 0; p + 1 < k && !general; ++p) {
             const Vec3d d = D.pathPos[p + 1] - D.pathPos[p];
             const double len = d.norm();
             if (!(len > 0))
@@ -137,6 +208,46 @@ void computeForces(const Model& model, Data& D) {
     }
 }
 
+double musclePathLength(const Model& model, const Data& D, int muscle) {
+    const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
+    const std::size_t k = mu.path.size();
+    for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
+    if (mu.hasGeneralPath()) {
+        preparePath(model, D, mu, D.wrapWork[muscle], D.queryPos.data());
+        return calcWrappedPath(mu, D.q, D.queryPos.data(), D.wrapWork[muscle]);
+    }
+    double L = 0;
+    for (std::size_t p = 0; p + 1 < k; ++p) L += (D.queryPos[p + 1] - D.queryPos[p]).norm();
+    return L;
+}
+
+double musclePathSpeed(const Model& model, const Data& D, int muscle) {
+    const Muscle& mu = model.muscles().at(static_cast<std::size_t>(muscle));
+    const std::size_t k = mu.path.size();
+    for (std::size_t p = 0; p < k; ++p) D.queryPos[p] = pointPosition(D, mu.path[p].body, mu.path[p].point);
+    double Ld = 0;
+    if (!mu.hasGeneralPath()) {
+        for (std::size_t p = 0; p + 1 < k; ++p) {
+            const Vec3d d = D.queryPos[p + 1] - D.queryPos[p];
+            Ld += d.dot(pointVelocity(D, mu.path[p + 1].body, mu.path[p + 1].point) -
+                        pointVelocity(D, mu.path[p].body, mu.path[p].point)) /
+                  d.norm();
+        }
+        return Ld;
+    }
+    MuscleWrapWork& w = D.wrapWork[muscle];
+    preparePath(model, D, mu, w, D.queryPos.data());
+    calcWrappedPath(mu, D.q, D.queryPos.data(), w);
+    double gP[12], gC[12];
+    Vec3d dG, vPrev = Vec3d::Zero();
+    for (std::size_t p = 0; p < w.points.size(); ++p) {
+        const Vec3d v = polylinePointVelocity(model, D, mu, w.points[p], dG, gP, gC);
+        if (p > 0) Ld += w.polyline.directions[p - 1].dot(v - vPrev);
+        vPrev = v;
+    }
+    return Ld;
+}
+
 double kineticEnergy(const Model& model, const Data& D) {
     double T = 0;
     for (int b = 0; b < model.numBodies(); ++b) {
@@ -154,12 +265,7 @@ double potentialEnergy(const Model& model, const Data& D) {
     for (int b = 0; b < model.numBodies(); ++b) V -= model.bodies()[b].mass * grav.dot(centreOfMass(model, D, b));
     for (int mi = 0; mi < D.nm; ++mi) {
         const Muscle& mu = model.muscles()[mi];
-        double L = 0;
-        for (std::size_t p = 0; p + 1 < mu.path.size(); ++p)
-            L += (pointPosition(D, mu.path[p + 1].body, mu.path[p + 1].point) -
-                  pointPosition(D, mu.path[p].body, mu.path[p].point))
-                     .norm();
-        V += mu.physics.calcPassiveEnergy(L);
+        V += mu.physics.calcPassiveEnergy(musclePathLength(model, D, mi));
     }
     return V;
 }

@@ -3,10 +3,12 @@
 
 #include "model/ModelLoader.h"
 #include "muscle/HillCurves.h"
+#include "wrap/WrapSurface.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -276,16 +278,133 @@ std::string couplersText(const OsimModel& m, std::vector<std::string>& leftOut) 
     return y;
 }
 
+/// A ConditionalPathPoint's `active_when`: the joint owning its coordinate, the coordinate's place
+/// in that joint and the range in degrees.
+std::string conditionText(const OsimModel& m, const PathPoint& p) {
+    const Coordinate* c = m.findCoordinate(p.coordinate);
+    if (!c) throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) + "no coordinate '" + p.coordinate + "'");
+    for (const Joint& j : m.joints)
+        for (size_t k = 0; k < j.coordinates.size(); ++k)
+            if (j.coordinates[k] == c->name)
+                return "{joint: " + j.name + ", coordinate: " + std::to_string(k) + ", range_deg: [" +
+                       num(p.range[0] * kDeg) + ", " + num(p.range[1] * kDeg) + "]}";
+    throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) + "coordinate '" + p.coordinate +
+                           "' belongs to no joint");
+}
+
+/// The joint owning a coordinate and the coordinate's place in it.
+std::pair<const Joint*, int> ownerOf(const OsimModel& m, const std::string& coordinate) {
+    for (const Joint& j : m.joints)
+        for (size_t k = 0; k < j.coordinates.size(); ++k)
+            if (j.coordinates[k] == coordinate) return {&j, static_cast<int>(k)};
+    return {nullptr, 0};
+}
+
+/// A MovingPathPoint's `moving`: its coordinate's joint and place, and each component as a number
+/// (Constant) or a natural cubic spline of the angle: exact through two samples for a
+/// LinearFunction, else through samples over the coordinate's range, 121 refined where the spline
+/// is off at a midpoint by more than 1e-10 m (the largest deviation left is listed in leftOut when
+/// above 1e-12 m).
+std::string movingText(const OsimModel& m, const PathPoint& p, std::vector<std::string>& leftOut,
+                       const std::string& muscle) {
+    const std::string at = where(m, p.line, toString(p.kind), p.name);
+    const std::string& cn = p.locationCoordinates[0];
+    for (int k = 1; k < 3; ++k)
+        if (p.locationCoordinates[k] != cn)
+            throw OsimMappingError(at + "its components follow different coordinates (" + cn + ", " +
+                                   p.locationCoordinates[k] + "); the description's moving point follows one");
+    const Coordinate* c = m.findCoordinate(cn);
+    const auto owner = ownerOf(m, cn);
+    if (!c || !owner.first) throw OsimMappingError(at + "coordinate '" + cn + "' belongs to no joint");
+    std::string text = "{joint: " + owner.first->name + ", coordinate: " + std::to_string(owner.second);
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const FunctionPtr& f = p.locationFunctions[k];
+        text += std::string(", ") + axes[k] + ": ";
+        if (f->getTypeName() == "Constant") {
+            text += num(f->calcValue(0));
+            continue;
+        }
+        const bool linear = f->getTypeName() == "LinearFunction";
+        const double lo = c->range[0], hi = c->range[1];
+        std::vector<double> xs;
+        const int n0 = linear ? 2 : 121;
+        for (int i = 0; i < n0; ++i) xs.push_back(lo + (hi - lo) * i / (n0 - 1));
+        auto samples = [&](const std::vector<double>& x) {
+            std::vector<double> y;
+            for (double v : x) y.push_back(f->calcValue(v));
+            return y;
+        };
+        std::vector<double> ys = samples(xs);
+        double worst = 0;
+        // Refine where the spline through the samples is off at an interval's midpoint (a
+        // SimmSpline's closely spaced knots), until within 1e-10 m or 16 rounds.
+        for (int round = 0; !linear && round < 16; ++round) {
+            const model::TimeFunction g = model::TimeFunction::spline(xs, ys);
+            std::vector<double> refined;
+            worst = 0;
+            for (size_t i = 0; i + 1 < xs.size(); ++i) {
+                refined.push_back(xs[i]);
+                const double x = 0.5 * (xs[i] + xs[i + 1]), e = std::abs(g.value(x) - f->calcValue(x));
+                worst = std::max(worst, e);
+                if (e > 1e-10) refined.push_back(x);
+            }
+            refined.push_back(xs.back());
+            if (refined.size() == xs.size()) break;
+            xs = refined;
+            ys = samples(xs);
+        }
+        std::string angles, values;
+        for (size_t i = 0; i < xs.size(); ++i) {
+            angles += (i ? ", " : "") + num(xs[i] * kDeg);
+            values += (i ? ", " : "") + num(ys[i]);
+        }
+        text += "{angles_deg: [" + angles + "], values: [" + values + "]}";
+        if (worst > 1e-12) {
+            std::ostringstream s;
+            s << std::setprecision(2) << muscle << ": " << p.name << " " << axes[k] << " (" << f->describe()
+              << ") carried as a natural cubic spline through " << xs.size() << " samples over " << cn
+              << "'s range, within " << worst << " m";
+            leftOut.push_back(s.str());
+        }
+    }
+    return text + "}";
+}
+
+/// One `wrap_objects` entry: the object's type, body, frame and dimensions, its quadrant in the
+/// canonical spelling (an unknown one is refused at its line).
+std::string wrapObjectText(const OsimModel& m, const WrapObject& w) {
+    std::string quadrant;
+    try {
+        quadrant = wrap::Quadrant::parse(w.quadrant).toString();
+    } catch (const std::invalid_argument& e) {
+        throw OsimMappingError(where(m, w.line, toString(w.kind), w.name) + e.what());
+    }
+    std::ostringstream y;
+    const Vector3d angles = toEigen(w.offset.orientation) * kDeg;
+    y << "  - name: " << w.name << "\n    type: "
+      << (w.kind == WrapKind::Cylinder ? "cylinder"
+          : w.kind == WrapKind::Sphere ? "sphere"
+                                       : "ellipsoid")
+      << "\n    body: " << w.body << "\n    translation: " << vec(toEigen(w.offset.translation))
+      << "\n    orientation_deg: " << vec(angles) << "\n    quadrant: \"" << quadrant << "\"\n";
+    if (w.kind == WrapKind::Ellipsoid) y << "    dimensions: " << vec(toEigen(w.dimensions)) << "\n";
+    else y << "    radius: " << num(w.radius) << "\n";
+    if (w.kind == WrapKind::Cylinder) y << "    length: " << num(w.length) << "\n";
+    return y.str();
+}
+
 }  // namespace
 
-DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps) {
+DescriptionMapping toModelDescription(const OsimModel& m, bool dropWraps, bool holdDefaultPose) {
     MappingOptions o;
     o.dropWraps = dropWraps;
+    o.holdDefaultPose = holdDefaultPose;
     return toModelDescription(m, o);
 }
 
 DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& options) {
-    const bool dropWraps = options.dropWraps;
+    const bool dropWraps = options.dropWraps || options.dropMuscles, holdDefaultPose = options.holdDefaultPose;
     DescriptionMapping out;
     std::ostringstream y;
     y << "name: " << (m.name.empty() ? "osim" : m.name) << "\n";
@@ -358,19 +477,27 @@ DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& 
     if (options.dropMuscles) {
         if (!m.muscles.empty())
             out.leftOut.push_back(std::to_string(m.muscles.size()) + " muscles dropped (skeleton only)");
-    } else if (!m.muscles.empty()) {
-        y << "muscles:\n";
     }
+    // Wrap objects some muscle wraps over (active ones; OsimKinematics skips inactive ones too).
+    std::vector<std::string> usedWraps;
+    if (!dropWraps && !options.dropMuscles)
+        for (const Muscle& mu : m.muscles)
+            for (const PathWrap& w : mu.path.wraps) {
+                const WrapObject* o = m.findWrapObject(w.wrapObject);
+                if (!o)
+                    throw OsimMappingError(where(m, w.line, "PathWrap", w.wrapObject) + "no wrap object of that name");
+                if (o->active && std::find(usedWraps.begin(), usedWraps.end(), o->name) == usedWraps.end())
+                    usedWraps.push_back(o->name);
+            }
+    if (!usedWraps.empty()) y << "wrap_objects:\n";
+    for (const std::string& name : usedWraps) y << wrapObjectText(m, *m.findWrapObject(name));
+    if (!options.dropMuscles && !m.muscles.empty()) y << "muscles:\n";
     for (const Muscle& mu : m.muscles) {
         if (options.dropMuscles) break;
         const std::string at = where(m, mu.line, toString(mu.model), mu.name);
-        if (!mu.path.wraps.empty()) {
-            if (!dropWraps)
-                throw OsimMappingError(at + "wraps over " + mu.path.wraps[0].wrapObject +
-                                       "; the model description has no wrap objects");
+        if (dropWraps)
             for (const PathWrap& w : mu.path.wraps)
                 out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject + " dropped (the path runs straight)");
-        }
         if (mu.pennationAngleAtOptimal != 0) {
             std::ostringstream s;
             s << std::setprecision(6) << mu.name << ": pennation " << mu.pennationAngleAtOptimal * kDeg
@@ -385,11 +512,41 @@ DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& 
         if (vmax != mu.properties.end()) y << "    max_contraction_velocity: " << num(vmax->second) << "\n";
         y << "    path:\n";
         for (const PathPoint& p : mu.path.points) {
-            if (p.kind != PathPointKind::Fixed)
-                throw OsimMappingError(where(m, p.line, toString(p.kind), p.name) +
-                                       "the model description's path points are fixed on their body");
-            y << "      - {body: " << p.body << ", location: " << vec(toEigen(p.location)) << "}\n";
+            if (p.kind == PathPointKind::Moving) {
+                y << "      - {body: " << p.body << ", moving: " << movingText(m, p, out.leftOut, mu.name) << "}\n";
+                continue;
+            }
+            y << "      - {body: " << p.body << ", location: " << vec(toEigen(p.location));
+            if (p.kind == PathPointKind::Conditional) y << ", active_when: " << conditionText(m, p);
+            y << "}\n";
         }
+        if (!dropWraps && !mu.path.wraps.empty()) {
+            std::string wraps;
+            for (const PathWrap& w : mu.path.wraps) {
+                if (!m.findWrapObject(w.wrapObject)->active) {
+                    out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject +
+                                          " skipped (the object is inactive)");
+                    continue;
+                }
+                wraps += "      - {object: " + w.wrapObject;
+                if (w.range[0] > 0 || w.range[1] > 0)
+                    wraps += ", range: [" + std::to_string(w.range[0] > 0 ? w.range[0] : -1) + ", " +
+                             std::to_string(w.range[1] > 0 ? w.range[1] : -1) + "]";
+                wraps += "}\n";
+            }
+            if (!wraps.empty()) y << "    wraps:\n" << wraps;
+        }
+    }
+    if (holdDefaultPose) {
+        // Every coordinate held at its default value: a static posture for an .osim run alone.
+        std::string drivers;
+        for (const Joint& j : m.joints)
+            for (size_t k = 0; k < j.coordinates.size(); ++k) {
+                const Coordinate& c = *m.findCoordinate(j.coordinates[k]);
+                drivers += "  - {joint: " + j.name + ", coordinate: " + std::to_string(k) +
+                           ", angle: {type: constant, value_deg: " + num(c.defaultValue * kDeg) + "}}\n";
+            }
+        if (!drivers.empty()) y << "drivers:\n" << drivers;
     }
     if (!m.coordinateActuators.empty())
         out.leftOut.push_back(std::to_string(m.coordinateActuators.size()) + " coordinate actuators not mapped");

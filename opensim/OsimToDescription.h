@@ -21,16 +21,26 @@
 /// - coordinates: default values and speeds, ranges (an empty range [a, a] is left out, listed),
 ///   rotational or translational (a Coupled one is rotational if it turns a rotation axis);
 /// - enforced CoordinateCouplerConstraints of one independent coordinate as `couplers`;
-/// - muscles' F0, l_opt, l_s, v_max and fixed path points.
+/// - muscles' F0, l_opt, l_s, v_max and fixed path points; ConditionalPathPoints as `active_when`
+///   (the joint owning the coordinate, the coordinate's place in it, the range); MovingPathPoints
+///   as `moving` (a Constant component as a number, a LinearFunction exactly, any other function
+///   as the natural cubic spline through samples over its coordinate's range, refined to 1e-10 m
+///   at the midpoints, the deviation left listed in `leftOut`);
+/// - wrap objects (WrapCylinder, WrapSphere, WrapEllipsoid: body, translation, xyz_body_rotation,
+///   radius, length, dimensions, quadrant; the active ones a PathWrap names) as `wrap_objects`, and
+///   each muscle's PathWraps in order with their `range` as its `wraps` (a PathWrap over an
+///   inactive object is skipped, as OsimKinematics does).
 /// Custom and planar joints and couplers run in the Simbody formulation only.
 ///
 /// Refused (OsimMappingError naming the file, line, element and reason): a transform axis or a
-/// coupler depending on several coordinates, conditional and moving path points (unless the
-/// muscles are dropped: MappingOptions::dropMuscles), a body without mass, and PathWraps unless
-/// `dropWraps`.
+/// coupler depending on several coordinates, a MovingPathPoint whose components follow different
+/// coordinates, a body without mass, a PathWrap naming no wrap object and a quadrant OpenSim does
+/// not know. The model loader refuses a conditional or moving point that follows a coordinate of a
+/// joint other than a revolute or universal one (gait2354's knees are custom): map such a model
+/// with MappingOptions::dropMuscles.
 ///
-/// Carried over approximately, each listed in `leftOut`: wrap objects (when dropped: the paths run
-/// straight, so moment arms differ wherever a wrap engages), pennation (the description's muscles
+/// Carried over approximately, each listed in `leftOut`: wrap objects when `dropWraps` (the paths
+/// run straight, so moment arms differ wherever a wrap engages), pennation (the description's muscles
 /// have none), Thelen curve constants that are neither of the description's two sets (the nearer
 /// set is used), DeGroote-Fregly curves (the Thelen set stands for them), coordinate actuators and
 /// contact forces (not mapped), locked coordinates (free in the description), couplers the .osim
@@ -62,10 +72,13 @@ struct DescriptionMapping {
 struct MappingOptions {
     bool dropWraps = false;    ///< map muscles without their PathWraps (listed in leftOut)
     bool dropMuscles = false;  ///< map the skeleton only: no muscles (one line in leftOut)
+    /// Add one constant driver per coordinate at its default_value (what `fatiguesim ida MODEL.osim`
+    /// runs without an overlay: the posture held, muscles bearing the load of every joint they span).
+    bool holdDefaultPose = false;
 };
 
 /// Throws OsimMappingError for what the description cannot express (see above).
 DescriptionMapping toModelDescription(const OsimModel& model, const MappingOptions& options);
-DescriptionMapping toModelDescription(const OsimModel& model, bool dropWraps = false);
+DescriptionMapping toModelDescription(const OsimModel& model, bool dropWraps = false, bool holdDefaultPose = false);
 
 }  // namespace fsim::opensim

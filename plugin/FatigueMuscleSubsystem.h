@@ -159,6 +159,22 @@ public:
                          SimTK::MobilizerUIndex which = SimTK::MobilizerUIndex(0)) const;
     /// Ground locations of the path points p_GP [m], origin first.
     SimTK::Array_<SimTK::Vec3> getPathPointLocations(const SimTK::State& state, MuscleIndex muscle) const;
+    /// The path as its forces see it (MusclePath.h): `count` points (path points and, inside each
+    /// wrapped segment, the two tangent points), each with the body it moves with, its Ground
+    /// location [m] and the unit vector of the piece to the next point (zero along a surface and
+    /// after the last); a unit tension applies path_geometry::calcPointForce(e_G, count, i, 1) at
+    /// point i. Views into the State's cache, valid while it stays realized.
+    struct PathPolyline {
+        int count = 0;
+        const SimTK::MobilizedBodyIndex* body = nullptr;
+        const SimTK::Vec3* p_G = nullptr;
+        const SimTK::Vec3* e_G = nullptr;
+        /// A moving point's dp_G/dq (Ground) and the system u it follows (-1 for the others): the
+        /// force f at it also acts on that mobility with f . dp_G.
+        const SimTK::Vec3* dp_G = nullptr;
+        const int* u = nullptr;
+    };
+    PathPolyline getPathPolyline(const SimTK::State& state, MuscleIndex muscle) const;
     /// @}
 
     /// @name Velocity-stage results
@@ -218,6 +234,7 @@ public:
     SimTK::Array_<SimTK::Vec3> getPathPointLocations(const SimTK::State& s, int m) const {
         return getPathPointLocations(s, index(m));
     }
+    PathPolyline getPathPolyline(const SimTK::State& s, int m) const { return getPathPolyline(s, index(m)); }
     double getLengtheningSpeed(const SimTK::State& s, int m) const { return getLengtheningSpeed(s, index(m)); }
     double getFiberVelocity(const SimTK::State& s, int m) const { return getFiberVelocity(s, index(m)); }
     double getPassiveForce(const SimTK::State& s, int m) const { return getPassiveForce(s, index(m)); }

@@ -4,6 +4,7 @@
 #include "formulations/simbody/FunctionMobilizers.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -47,6 +48,46 @@ std::vector<std::vector<double>> orthonormalBasis(const std::vector<std::vector<
 }
 
 namespace {
+
+/// A moving point's location component: a core::TimeFunction of the coordinate (the angle in place
+/// of the time), as the plugin's PathPointFunction.
+class MovingPointFunction : public fsim::PathPointFunction {
+public:
+    explicit MovingPointFunction(core::TimeFunction f) : f_(std::move(f)) {}
+    double value(double q) const override { return f_.evaluate(q, 0); }
+    double derivative(double q) const override { return f_.evaluate(q, 1); }
+
+private:
+    core::TimeFunction f_;
+};
+
+/// A description wrap object as the plugin's wrapping surface (MusclePath.h).
+fsim::MusclePathWrap toPathWrap(const model::WrapObject& o, const model::MuscleWrap& w) {
+    fsim::MusclePathWrap p;
+    switch (o.type) {
+        case model::WrapType::Cylinder:
+            p.shape = fsim::MusclePathWrap::Shape::Cylinder;
+            break;
+        case model::WrapType::Sphere:
+            p.shape = fsim::MusclePathWrap::Shape::Sphere;
+            break;
+        case model::WrapType::Ellipsoid:
+            p.shape = fsim::MusclePathWrap::Shape::Ellipsoid;
+            break;
+    }
+    SimTK::Mat33 R;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = o.rotation[r][c];
+    p.X_BW = SimTK::Transform(SimTK::Rotation(R, true), toVec3(o.translation));
+    p.radius = o.radius;
+    p.length = o.length;
+    p.dimensions = toVec3(o.dimensions);
+    p.quadrantAxis = o.quadrantAxis;
+    p.quadrantSign = o.quadrantSign;
+    p.rangeBegin = w.rangeBegin;
+    p.rangeEnd = w.rangeEnd;
+    return p;
+}
 
 std::string jointLabel(const model::ModelDescription& d, int j) { return "joint '" + d.joints[j].name + "'"; }
 
@@ -247,6 +288,22 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
         for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
+        for (size_t i = 0; i < mu.path.size(); ++i) {
+            const model::PathPoint& p = mu.path[i];
+            if (p.isMoving()) {
+                std::array<std::shared_ptr<const fsim::PathPointFunction>, 3> fns;
+                for (int c = 0; c < 3; ++c) fns[c] = std::make_shared<MovingPointFunction>(p.locationFunctions[c]);
+                path.setMoving(int(i), m.matter.getMobilizedBody(m.jointMobod[p.movingJoint]), p.movingCoordinate, fns);
+            }
+            if (!p.isConditional()) continue;
+            // A tree joint's coordinate is its mobilizer's q, forward or reversed (the loader
+            // refuses closure joints here).
+            path.setCondition(int(i), m.matter.getMobilizedBody(m.jointMobod[p.conditionJoint]), p.conditionCoordinate,
+                              p.activeLo, p.activeHi);
+        }
+        for (const model::MuscleWrap& w : mu.wraps)
+            path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
+                         toPathWrap(desc.wrapObjects[w.objectIndex], w));
         const int ix = m.muscles.addMuscle(mu.parameters, path, mu.fatigue, mu.initialState);
         if (options.activationFunctions) m.muscles.setActivationFunction(ix, new TimeFunctionAdapter(mu.activation));
     }

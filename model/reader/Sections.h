@@ -4,7 +4,7 @@
 /// once a section's references can be resolved. A Reader holds the file, the description being
 /// filled and what later sections need from earlier ones; model/ModelLoader.cpp calls the
 /// sections in dependency order: analysis, bodies, joints, the joint graph, reaction penalties
-/// (they name joints), couplers, muscles, drivers (they need the muscles to know which joints are
+/// (they name joints), couplers, wrap objects, muscles, drivers (they need the muscles to know which joints are
 /// spanned), loads.
 
 #include "model/reader/YamlValues.h"
@@ -52,10 +52,13 @@ void readCustomTransform(Reader& r, MapReader& m, Joint& j);
 int coordinateRef(const Reader& r, const Joint& j, const YAML::Node& n, const std::string& field);
 /// A `function` mapping (constant, linear, polynomial, simm_spline, natural_cubic_spline, multiplier).
 CoordinateFunction readCoordinateFunction(const Reader& r, const YAML::Node& n, const std::string& field);
-void buildJointGraph(Reader& r);                   // JointGraphBuilder.cpp
-void readMuscles(Reader& r, const YAML::Node& n);  // ReadMuscles.cpp
-void readDrivers(Reader& r, const YAML::Node& n);  // ReadDrivers.cpp
-void readLoads(Reader& r, const YAML::Node& n);    // ReadLoads.cpp
+void buildJointGraph(Reader& r);                       // JointGraphBuilder.cpp
+void readWrapObjects(Reader& r, const YAML::Node& n);  // ReadWraps.cpp
+void readMuscles(Reader& r, const YAML::Node& n);      // ReadMuscles.cpp
+/// A muscle's `wraps` list (after its path, whose point numbers `range` refers to).
+void readMuscleWraps(const Reader& r, const YAML::Node& n, const std::string& field, Muscle& mu);  // ReadWraps.cpp
+void readDrivers(Reader& r, const YAML::Node& n);                                                  // ReadDrivers.cpp
+void readLoads(Reader& r, const YAML::Node& n);                                                    // ReadLoads.cpp
 
 /// How a time function's values are written: with a "_deg" suffix and converted to rad, or as is.
 struct ValueUnit {

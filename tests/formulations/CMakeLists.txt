@@ -31,3 +31,6 @@ target_compile_definitions(test_full_body_model PRIVATE FSIM_SOURCE_DIR="${PROJE
 # A custom joint standing for a revolute one gives the revolute joint's answers in Simbody.
 fsim_add_test(NAME test_custom_elbow LABEL formulations SOURCES test_custom_elbow.cpp LIBS fsim_formulations)
 target_compile_definitions(test_custom_elbow PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A conditional via point switched by the elbow angle, in both formulations, against hand geometry.
+fsim_add_test(NAME test_conditional_points LABEL formulations SOURCES test_conditional_points.cpp
+  LIBS fsim_formulations)

@@ -1,7 +1,8 @@
 // arm26.osim carried into the model description: the same bodies, elbow and BRA as the hand-written
 // elbow.yaml (which copies arm26's numbers), every approximation listed; what the description cannot
-// express (arm26's wraps unless dropped, the gait models' conditional path points) refused with file,
-// line, element and reason; gait2354's six-axis pelvis and moving knees carried as custom joints.
+// express refused with file, line, element and reason; arm26's wrap objects and PathWraps carried as
+// written; gait2354's six-axis pelvis and moving knees carried as custom joints, its muscles with their
+// conditional and moving points.
 #include "model/ModelLoader.h"
 #include "opensim/OsimReader.h"
 #include "opensim/OsimToDescription.h"
@@ -71,18 +72,76 @@ TEST(OsimToDescription, Arm26WithWrapsDroppedMatchesTheHandWrittenElbowModel) {
     EXPECT_EQ(count("Thelen constants"), 6);
 }
 
-TEST(OsimToDescription, RefusesWhatTheDescriptionCannotExpress) {
-    const OsimModel arm = readOsimFile(kModels + "/arm26/arm26.osim");
-    EXPECT_EQ(mappingError(arm, false),
-              arm.file + ":" + std::to_string(arm.muscles[0].line) +
-                  ": <Thelen2003Muscle name=\"TRIlong\">: wraps over TRI; the model description has no wrap objects");
-    // The gait models' muscles have conditional points (their skeletons map: MappingOptions::dropMuscles).
-    for (const char* file : {"/gait2354/subject01.osim", "/gait2d/2D_gait.osim"}) {
+TEST(OsimToDescription, Arm26WrapObjectsAndPathWrapsAreCarriedAsWritten) {
+    const OsimModel m = readOsimFile(kModels + "/arm26/arm26.osim");
+    const DescriptionMapping d = toModelDescription(m);
+    const fm::ModelDescription& a = d.description;
+    // Every active wrap object some PathWrap names, with its body, frame, dimensions and quadrant.
+    ASSERT_EQ(a.wrapObjects.size(), 4u);
+    for (const fm::WrapObject& w : a.wrapObjects) {
+        const WrapObject* o = m.findWrapObject(w.name);
+        ASSERT_NE(o, nullptr) << w.name;
+        EXPECT_EQ(w.body, o->body) << w.name;
+        EXPECT_EQ(w.type, o->kind == WrapKind::Cylinder ? fm::WrapType::Cylinder
+                          : o->kind == WrapKind::Sphere ? fm::WrapType::Sphere
+                                                        : fm::WrapType::Ellipsoid);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(w.translation[k], o->offset.translation[k]) << w.name;
+            EXPECT_NEAR(w.orientation[k], o->offset.orientation[k], 1e-15) << w.name;
+            EXPECT_EQ(w.dimensions[k], o->dimensions[k]) << w.name;
+        }
+        EXPECT_EQ(w.radius, o->radius) << w.name;
+        EXPECT_EQ(w.length, o->length) << w.name;
+    }
+    // arm26's quadrants: x, z, -y, all.
+    const auto quadrant = [&](const char* name) {
+        const fm::WrapObject& w = a.wrapObjects[a.findWrapObject(name)];
+        return std::make_pair(w.quadrantAxis, w.quadrantSign);
+    };
+    EXPECT_EQ(quadrant("TRIlongglen"), std::make_pair(0, 1));
+    EXPECT_EQ(quadrant("TRIlonghh"), std::make_pair(2, 1));
+    EXPECT_EQ(quadrant("BIClonghh"), std::make_pair(1, -1));
+    EXPECT_EQ(quadrant("TRI"), std::make_pair(-1, 0));
+    // Seven PathWraps, in the file's order, with their ranges.
+    int pathWraps = 0;
+    for (size_t k = 0; k < m.muscles.size(); ++k) {
+        const fm::Muscle& mu = a.muscles[k];
+        ASSERT_EQ(mu.wraps.size(), m.muscles[k].path.wraps.size()) << mu.parameters.name;
+        for (size_t w = 0; w < mu.wraps.size(); ++w) {
+            const PathWrap& pw = m.muscles[k].path.wraps[w];
+            EXPECT_EQ(mu.wraps[w].object, pw.wrapObject);
+            EXPECT_EQ(mu.wraps[w].rangeBegin, pw.range[0] > 0 ? pw.range[0] : -1);
+            EXPECT_EQ(mu.wraps[w].rangeEnd, pw.range[1] > 0 ? pw.range[1] : -1);
+            ++pathWraps;
+        }
+    }
+    EXPECT_EQ(pathWraps, 7);
+    EXPECT_TRUE(std::none_of(d.leftOut.begin(), d.leftOut.end(),
+                             [](const std::string& s) { return s.find("wrap") != std::string::npos; }));
+}
+
+TEST(OsimToDescription, TheGaitModelsMapWithAllTheirMusclesAndPathPoints) {
+    // Every muscle of the gait models maps, their conditional and moving points following the
+    // joints' coordinates (gait2354's custom knees among them).
+    for (const auto& [file, muscles] : {std::pair<const char*, int>{"/gait2354/subject01.osim", 54},
+                                        std::pair<const char*, int>{"/gait2d/2D_gait.osim", 18}}) {
         const OsimModel gait = readOsimFile(kModels + file);
-        const std::string err = mappingError(gait, true);
-        EXPECT_NE(err.find(": <ConditionalPathPoint name=\""), std::string::npos) << err;
-        EXPECT_NE(err.find("\">: the model description's path points are fixed on their body"), std::string::npos)
-            << err;
+        const DescriptionMapping d = toModelDescription(gait, MappingOptions{});
+        EXPECT_EQ(static_cast<int>(d.description.muscles.size()), muscles) << file;
+        int conditional = 0, moving = 0;
+        for (const fm::Muscle& mu : d.description.muscles)
+            for (const fm::PathPoint& p : mu.path) {
+                conditional += p.conditionJoint >= 0;
+                moving += p.movingJoint >= 0;
+            }
+        int osimConditional = 0, osimMoving = 0;
+        for (const Muscle& mu : gait.muscles)
+            for (const PathPoint& p : mu.path.points) {
+                osimConditional += p.kind == PathPointKind::Conditional;
+                osimMoving += p.kind == PathPointKind::Moving;
+            }
+        EXPECT_EQ(conditional, osimConditional) << file;
+        EXPECT_EQ(moving, osimMoving) << file;
     }
 }
 
@@ -119,4 +178,17 @@ TEST(OsimToDescription, TheMovingKneeIsACustomJointWithTheSplinesOfTheKneeAngle)
     EXPECT_EQ(pelvis.coordinateNames[4], "pelvis_ty");
     EXPECT_NEAR(pelvis.initialAngles[4], gait.findCoordinate("pelvis_ty")->defaultValue, 1e-15);
     EXPECT_EQ(std::count(d.leftOut.begin(), d.leftOut.end(), "54 muscles dropped (skeleton only)"), 1);
+}
+
+TEST(OsimToDescription, AMovingPathPointWhoseComponentsFollowTwoCoordinatesIsRefusedNamingItsLine) {
+    OsimModel m = readOsimFile(kModels + "/arm26/arm26.osim");
+    PathPoint& p = m.muscles[0].path.points[1];
+    p.kind = PathPointKind::Moving;
+    for (int k = 0; k < 3; ++k) {
+        p.locationFunctions[k] = makeLinear(0.01, p.location[k]);
+        p.locationCoordinates[k] = k == 2 ? "r_shoulder_elev" : "r_elbow_flex";
+    }
+    EXPECT_EQ(mappingError(m, false), m.file + ":" + std::to_string(p.line) + ": <MovingPathPoint name=\"" + p.name +
+                                          "\">: its components follow different coordinates (r_elbow_flex, "
+                                          "r_shoulder_elev); the description's moving point follows one");
 }
