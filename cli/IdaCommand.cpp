@@ -5,14 +5,17 @@
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"
+#include "motion/RepeatedMotion.h"
 #include "viewer/HtmlView.h"
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -35,14 +38,83 @@ struct IdaCommandOptions {
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
 
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+/// The motion's trial repeated (motion/RepeatedMotion.h) over the model's drivers; prints the blend.
+motion::RepeatedMotion repeatForCommand(model::ModelDescription& desc, const motion::MotionDrivers& m,
+                                        const MotionArgs& args, bool quiet) {
+    motion::RepeatOptions ro;
+    if (args.blendSeconds) ro.blendWindow = *args.blendSeconds;
+    if (args.maxRepetitions) ro.repetitions = *args.maxRepetitions;
+    const double t0 = m.motion.dataStart, t1 = m.motion.dataEnd;
+    if (ro.repetitions < 1)
+        throw io::UsageError(fmt::format("--max-repetitions must be at least 1, got {}", ro.repetitions));
+    if (!(ro.blendWindow > 0) || ro.blendWindow > (t1 - t0) * (1 + 1e-12))
+        throw io::UsageError(fmt::format("--blend must be in (0, {:.9g}] s (the trial's length), got {} s", t1 - t0,
+                                         ro.blendWindow));
+    motion::RepeatedMotion r;
+    try {
+        r = motion::repeatMotion(desc, t0, t1, ro, args.file);
+    } catch (const motion::MotionError& e) {
+        throw io::UsageError(e.what());
+    }
+    if (!quiet) {
+        std::fprintf(stderr, "repeat: the trial %.9g s to %.9g s (period %.9g s), at most %d repetitions, blend %.9g s\n",
+                     t0, t1, r.period, r.repetitions, r.blendWindow);
+        for (const motion::RepeatedDriver& d : r.drivers)
+            std::fprintf(stderr, "repeat: %s: end minus start %.6g (%.4g deg), the blend changes q by at most %.6g (%.4g deg)\n",
+                         d.driver.c_str(), d.jump[0], d.jump[0] * kDeg, d.largestChange, d.largestChange * kDeg);
+    }
+    return r;
+}
+
+nlohmann::json repeatJson(const motion::RepeatedMotion& r, const formulations::IdaSummary& s) {
+    nlohmann::json j;
+    j["trial_start_s"] = r.start;
+    j["period_s"] = r.period;
+    j["blend_window_s"] = r.blendWindow;
+    j["max_repetitions"] = r.repetitions;
+    j["blend_largest_change"] = r.largestChange;
+    j["blend_largest_change_deg"] = r.largestChange * kDeg;
+    j["blend_largest_change_driver"] = r.largestChangeDriver;
+    nlohmann::json per = nlohmann::json::object();
+    for (const motion::RepeatedDriver& d : r.drivers)
+        per[d.driver] = {{"largest_change", d.largestChange},
+                         {"jump_q", d.jump[0]},
+                         {"jump_qdot", d.jump[1]},
+                         {"jump_qddot", d.jump[2]}};
+    j["drivers"] = per;
+    if (s.enduranceTime) {
+        const double t = *s.enduranceTime - r.start;
+        j["time_to_failure_s"] = t;
+        j["repetitions"] = t / r.period;
+        j["whole_repetitions"] = static_cast<long>(std::floor(t / r.period + 1e-12));
+    } else {
+        j["time_to_failure_s"] = nullptr;
+        j["repetitions"] = nullptr;
+        j["whole_repetitions"] = nullptr;
+    }
+    return j;
+}
+
 int runIdaCommand(const IdaCommandOptions& o) {
     model::ModelDescription desc = loadModelForCommand(o.model);
     std::optional<motion::MotionDrivers> motion;
+    std::optional<motion::RepeatedMotion> repeated;
     const MotionArgs motionArgs = effectiveMotionArgs(o.model, o.motion);
+    if (motionArgs.repeat && motionArgs.file.empty())
+        throw io::UsageError("--repeat repeats a measured motion: give --motion FILE (or a `motion:` section)");
+    if (!motionArgs.repeat && (motionArgs.blendSeconds || motionArgs.maxRepetitions) && !o.motion.file.empty())
+        throw io::UsageError("--blend and --max-repetitions go with --repeat");
     if (!motionArgs.file.empty() || motionArgs.lowpassHz) {
-        if (o.untilFailure)
-            throw io::UsageError("--until-failure runs past the end of any measured motion; give --duration instead");
+        if (o.untilFailure && !motionArgs.repeat)
+            throw io::UsageError(
+                "--until-failure runs past the end of any measured motion; give --duration instead, or --repeat to "
+                "repeat the trial until it fails");
+        if (motionArgs.repeat && o.duration)
+            throw io::UsageError("--repeat runs until failure (at most --max-repetitions); it takes no --duration");
         motion = applyMotionForCommand(desc, o.model, motionArgs, o.json);
+        if (motionArgs.repeat) repeated = repeatForCommand(desc, *motion, motionArgs, o.json);
     }
     const std::string formulation = o.formulation.empty() ? defaultFormulation(desc) : o.formulation;
     formulations::IdaOptions options = formulations::IdaOptions::fromAnalysis(desc.analysis);
@@ -57,7 +129,15 @@ int runIdaCommand(const IdaCommandOptions& o) {
         options.endTime = options.startTime + *o.duration;
     }
     options.untilFailure = o.untilFailure;
-    if (motion) {
+    if (repeated) {
+        // Until failure from the trial's start, at most the repetitions built (the functions end there).
+        options.startTime = repeated->start;
+        options.untilFailure = true;
+        options.maxTime = repeated->period * repeated->repetitions;
+        // The muscle geometry is checked on the first two repetitions: every later one is the second.
+        desc.analysis.startTime = repeated->start;
+        desc.analysis.endTime = repeated->start + repeated->period * std::min(2, repeated->repetitions);
+    } else if (motion) {
         checkMotionCoversForCommand(*motion, options.startTime, options.endTime);
         // The formulation checks muscle geometry over the analysis span: the span that is run,
         // inside the motion (beyond its ends the splines only continue as parabolas).
@@ -79,7 +159,24 @@ int runIdaCommand(const IdaCommandOptions& o) {
                      options.untilFailure ? "until the motion fails"
                                           : fmt::format("{} s to {} s", options.startTime, options.endTime).c_str(),
                      options.frameRate);
-    const IdaRunResult r = runIdaToFiles(*f, options, dir, "ida_" + formulation, !o.json);
+    std::function<void(const formulations::IdaFrame&)> perRepetition;
+    int repetitionsDone = 0;
+    if (repeated && !o.json)
+        perRepetition = [&](const formulations::IdaFrame& frame) {
+            const int k = static_cast<int>(std::floor((frame.time - repeated->start) / repeated->period + 1e-9));
+            if (k <= repetitionsDone || frame.status != formulations::FrameStatus::Solved) return;
+            repetitionsDone = k;
+            double rc = 1.0;
+            std::string weakest;
+            for (std::size_t m = 0; m < frame.muscles.size() && m < desc.muscles.size(); ++m)
+                if (frame.muscles[m].residualCapacity() <= rc) {
+                    rc = frame.muscles[m].residualCapacity();
+                    weakest = desc.muscles[m].parameters.name;
+                }
+            std::fprintf(stderr, "repeat: repetition %d done at t = %.3f s, lowest residual capacity %.3f (%s)\n", k,
+                         frame.time, rc, weakest.c_str());
+        };
+    const IdaRunResult r = runIdaToFiles(*f, options, dir, "ida_" + formulation, !o.json, perRepetition);
 
     const std::string summaryPath = dir + "/summary.json";
     nlohmann::json s;
@@ -91,6 +188,10 @@ int runIdaCommand(const IdaCommandOptions& o) {
             {"gcv", motionArgs.gcv},
             {"ignored_columns", motion->ignoredColumns},
             {"held_at_initial_value", motion->heldAtDefault}};
+    if (repeated) {
+        s["motion"]["repeat"] = true;
+        s["repeat"] = repeatJson(*repeated, r.summary);
+    }
     s["formulation"] = formulation;
     s["frames"] = r.summary.frames;
     s["status"] = toString(r.summary.status);
@@ -128,6 +229,7 @@ int runIdaCommand(const IdaCommandOptions& o) {
         j["last_feasible_time_s"] = s["last_feasible_time_s"];
         j["interrupted"] = r.interrupted;
         j["reason"] = r.summary.reason;
+        if (repeated) j["repeat"] = s["repeat"];
         j["outputs"] = s["outputs"];
         std::cout << j.dump() << std::endl;
     } else {
@@ -136,6 +238,16 @@ int runIdaCommand(const IdaCommandOptions& o) {
         if (r.summary.enduranceTime)
             fmt::print("endurance time: {:.3f} s ({})\n", *r.summary.enduranceTime, r.summary.reason);
         else if (!r.summary.reason.empty()) fmt::print("{}\n", r.summary.reason);
+        if (repeated && r.summary.enduranceTime) {
+            const nlohmann::json& rj = s["repeat"];
+            fmt::print("repeat: failure after {:.3f} repetitions of the {:.4g} s trial ({} whole), {:.3f} s to failure\n",
+                       rj["repetitions"].get<double>(), repeated->period, rj["whole_repetitions"].get<long>(),
+                       rj["time_to_failure_s"].get<double>());
+        } else if (repeated && r.summary.status == formulations::RunStatus::Completed && !r.interrupted)
+            fmt::print("repeat: no failure within the cap of {} repetitions ({:.6g} s): the static optimization "
+                       "stayed feasible (the muscles do not fatigue enough under this load); raise the load or "
+                       "--max-repetitions\n",
+                       repeated->repetitions, repeated->period * repeated->repetitions);
         fmt::print("wrote {}, {}, {}{}\n", r.csvPath, r.stoPath, summaryPath, view.empty() ? "" : ", " + view);
     }
     // A solver failure is not a result (unlike an infeasible frame): say where and why on stderr,
@@ -172,6 +284,7 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--rate", o->rate, "Frames per second [Hz] (default: the model's frame_rate)");
     cmd->add_option("--out", o->out, "Output folder (default results/ida/<model name>)");
     addMotionOptions(*cmd, o->motion, false);
+    addRepeatOptions(*cmd, o->motion);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--view", o->view,
                   "Also write OUT/view.html: the run in 3D in one self-contained HTML file (fatiguesim view)");

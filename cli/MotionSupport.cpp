@@ -67,6 +67,9 @@ MotionArgs effectiveMotionArgs(const std::string& modelPath, const MotionArgs& c
     a.lowpassHz = commandLine.lowpassHz ? commandLine.lowpassHz : m->lowpassHz;
     a.gcv = commandLine.gcv || m->gcv;
     a.ignoreUnmatchedColumns = commandLine.ignoreUnmatchedColumns || m->ignoreUnmatchedColumns;
+    a.repeat = commandLine.repeat || m->repeat;
+    a.blendSeconds = commandLine.blendSeconds ? commandLine.blendSeconds : m->blendSeconds;
+    a.maxRepetitions = commandLine.maxRepetitions ? commandLine.maxRepetitions : m->maxRepetitions;
     return a;
 }
 
@@ -83,6 +86,17 @@ void addMotionOptions(CLI::App& cmd, MotionArgs& args, bool required) {
                  "OpenSim's inverse dynamics uses (at most 3000 rows)");
     cmd.add_flag("--ignore-unmatched-columns", args.ignoreUnmatchedColumns,
                  "Skip motion columns that name no coordinate (e.g. marker columns) instead of refusing the file");
+}
+
+void addRepeatOptions(CLI::App& cmd, MotionArgs& args) {
+    cmd.add_flag("--repeat", args.repeat,
+                 "Repeat the motion's trial cyclically (the seams blended so q, q', q'' stay continuous) until the "
+                 "static optimization becomes infeasible; reports repetitions and time to failure");
+    cmd.add_option("--blend", args.blendSeconds,
+                   "With --repeat: the blend window at the start of each repetition [s] (default 0.25, at most the "
+                   "trial's length)");
+    cmd.add_option("--max-repetitions", args.maxRepetitions,
+                   "With --repeat: stop after this many repetitions without failure (default 1000)");
 }
 
 std::vector<motion::CoordinateName> coordinateNamesForModel(const std::string& modelPath,

@@ -22,6 +22,10 @@ struct MotionArgs {
     std::optional<double> lowpassHz;  ///< OpenSim's lowpass_cutoff_frequency_for_coordinates
     bool ignoreUnmatchedColumns = false;
     bool gcv = false;  ///< GCV-smoothed coordinate splines instead of interpolating ones
+    /// ida only: the trial repeated until the static optimization fails (motion/RepeatedMotion.h).
+    bool repeat = false;
+    std::optional<double> blendSeconds;   ///< the blend window [s] (default 0.25 s)
+    std::optional<int> maxRepetitions;    ///< the cap of a repeated run (default 1000)
 };
 
 /// The motion a command runs: `--motion` and its flags when `--motion` is given; else the model
@@ -31,6 +35,9 @@ MotionArgs effectiveMotionArgs(const std::string& modelPath, const MotionArgs& c
 
 /// Adds the four options to `cmd` (`--motion` required when `required`).
 void addMotionOptions(CLI::App& cmd, MotionArgs& args, bool required);
+
+/// Adds `--repeat`, `--blend S` and `--max-repetitions N` (ida).
+void addRepeatOptions(CLI::App& cmd, MotionArgs& args);
 
 /// The names a motion column may give each coordinate of `desc`: the description's coordinate
 /// labels (formulations::coordinateLayout) and, for an .osim or an overlay on one, the OpenSim

@@ -10,3 +10,5 @@ target_include_directories(fsim_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_motion PUBLIC fsim::core fsim_model PRIVATE Eigen3::Eigen pugixml::pugixml)
 fsim_warnings(fsim_motion)
 add_library(fsim::motion ALIAS fsim_motion)
+# A trial repeated cyclically with blended seams (fatigue runs longer than the trial).
+target_sources(fsim_motion PRIVATE RepeatedMotion.cpp)

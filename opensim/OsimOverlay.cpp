@@ -205,7 +205,8 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
     }
     if (root["motion"]) {
         const YAML::Node m = root["motion"];
-        r.onlyKeys(m, "motion", {"file", "lowpass_hz", "gcv", "ignore_unmatched_columns"});
+        r.onlyKeys(m, "motion",
+                   {"file", "lowpass_hz", "gcv", "ignore_unmatched_columns", "repeat", "blend_s", "max_repetitions"});
         if (!m["file"] || !m["file"].IsScalar())
             r.fail(m, "motion.file", "a motion names its file (`file: TRIAL.mot`)");
         OverlayMotion om;
@@ -218,9 +219,20 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
             if (!(*om.lowpassHz > 0)) r.fail(m["lowpass_hz"], "motion.lowpass_hz", "a cutoff must be positive [Hz]");
         }
         for (const auto& [key, flag] :
-             {std::make_pair("gcv", &om.gcv), std::make_pair("ignore_unmatched_columns", &om.ignoreUnmatchedColumns)})
+             {std::make_pair("gcv", &om.gcv), std::make_pair("ignore_unmatched_columns", &om.ignoreUnmatchedColumns),
+              std::make_pair("repeat", &om.repeat)})
             if (m[key] && !YAML::convert<bool>::decode(m[key], *flag))
                 r.fail(m[key], std::string("motion.") + key, "expected true or false");
+        if (m["blend_s"]) {
+            om.blendSeconds = r.number(m["blend_s"], "motion.blend_s");
+            if (!(*om.blendSeconds > 0)) r.fail(m["blend_s"], "motion.blend_s", "a blend window must be positive [s]");
+        }
+        if (m["max_repetitions"]) {
+            const double n = r.number(m["max_repetitions"], "motion.max_repetitions");
+            if (!(n >= 1) || n != std::floor(n) || n > 1e6)
+                r.fail(m["max_repetitions"], "motion.max_repetitions", "expected a whole number from 1 to 1000000");
+            om.maxRepetitions = static_cast<int>(n);
+        }
         out.motion = om;
     }
     return out;

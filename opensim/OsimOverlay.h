@@ -13,6 +13,7 @@
 ///     muscles:                           # per muscle, over the two above
 ///       BRA: {fatigue: {F: 0.02, R: 0.003}, initial_state: {MA: 0, MR: 0.9, MF: 0.1}}
 ///     motion: {file: trial.mot, lowpass_hz: 6}  # optional: a measured motion drives the coordinates
+///                                        # (also repeat: true, blend_s: 0.25, max_repetitions: 1000)
 ///     drivers: ...   loads: ...   analysis: ...   name: ...   description: ...   (as in a model file)
 ///
 /// Everything a model file may hold besides bodies, joints and muscles is read by the model loader
@@ -36,6 +37,11 @@ struct OverlayMotion {
     std::optional<double> lowpassHz;
     bool gcv = false;
     bool ignoreUnmatchedColumns = false;
+    /// `repeat: true`: the trial repeated until the static optimization fails (motion/RepeatedMotion.h),
+    /// with `blend_s` [s] and `max_repetitions` when given.
+    bool repeat = false;
+    std::optional<double> blendSeconds;
+    std::optional<int> maxRepetitions;
     int line = 0;  ///< of the section
 };
 
