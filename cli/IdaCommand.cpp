@@ -1,5 +1,6 @@
 // `fatiguesim ida`: static-optimization inverse dynamics with fatigue on a model file.
 #include "cli/Commands.h"
+#include "cli/IdaFigures.h"
 #include "cli/IdaRun.h"
 #include "cli/ModelSupport.h"
 #include "cli/MotionSupport.h"
@@ -33,6 +34,7 @@ struct IdaCommandOptions {
     bool json = false;
     std::optional<long> injectFailureAtFrame;
     bool view = false;
+    bool plot = false;
     MotionArgs motion;
 };
 
@@ -215,6 +217,10 @@ int runIdaCommand(const IdaCommandOptions& o) {
         finals[desc.muscles[m].parameters.name] = stateJson(r.summary.finalStates[m]);
     s["final_state"] = finals;
     s["outputs"] = {{"csv", r.csvPath}, {"sto", r.stoPath}, {"summary", summaryPath}};
+    if (o.plot)
+        s["outputs"]["figures"] = drawMuscleFatigueFigures(
+            desc, r.csvPath, dir, r.summary.enduranceTime,
+            repeated ? fmt::format(", {} repeated", desc.name) : fmt::format(", {}", desc.name));
     {
         std::ofstream js(summaryPath);
         js << s.dump(2) << "\n";
@@ -249,6 +255,11 @@ int runIdaCommand(const IdaCommandOptions& o) {
                        "--max-repetitions\n",
                        repeated->repetitions, repeated->period * repeated->repetitions);
         fmt::print("wrote {}, {}, {}{}\n", r.csvPath, r.stoPath, summaryPath, view.empty() ? "" : ", " + view);
+        if (o.plot) {
+            std::string list;
+            for (const auto& p : s["outputs"]["figures"]) list += (list.empty() ? "" : ", ") + p.get<std::string>();
+            fmt::print("figures: {}\n", list);
+        }
     }
     // A solver failure is not a result (unlike an infeasible frame): say where and why on stderr,
     // whatever the output mode, and exit with its own status.
@@ -286,6 +297,9 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     addMotionOptions(*cmd, o->motion, false);
     addRepeatOptions(*cmd, o->motion);
     cmd->add_flag("--json", o->json, "Print one JSON object");
+    cmd->add_flag("--plot", o->plot,
+                  "Also draw a figure per muscle in the style of the paper's Fig. 5 (OUT/fatigue_<muscle>.png, .svg; "
+                  "needs gnuplot)");
     cmd->add_flag("--view", o->view,
                   "Also write OUT/view.html: the run in 3D in one self-contained HTML file (fatiguesim view)");
     cmd->add_option("--inject-solver-failure-at-frame", o->injectFailureAtFrame,
