@@ -10,3 +10,7 @@ add_dependencies(test_osim_overlay_ida fatiguesim)
 # `fatiguesim id` and `--motion` (runs the built tool): arm26 against OpenSim's inverse dynamics.
 fsim_add_test(NAME test_motion_id LABEL cli SOURCES test_motion_id.cpp)
 add_dependencies(test_motion_id fatiguesim)
+# `fatiguesim ida --repeat` (runs the built tool): arm26's trial repeated until failure.
+fsim_add_test(NAME test_motion_repeat LABEL cli SOURCES test_motion_repeat.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_motion_repeat fatiguesim)
