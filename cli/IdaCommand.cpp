@@ -52,8 +52,8 @@ motion::RepeatedMotion repeatForCommand(model::ModelDescription& desc, const mot
     if (ro.repetitions < 1)
         throw io::UsageError(fmt::format("--max-repetitions must be at least 1, got {}", ro.repetitions));
     if (!(ro.blendWindow > 0) || ro.blendWindow > (t1 - t0) * (1 + 1e-12))
-        throw io::UsageError(fmt::format("--blend must be in (0, {:.9g}] s (the trial's length), got {} s", t1 - t0,
-                                         ro.blendWindow));
+        throw io::UsageError(
+            fmt::format("--blend must be in (0, {:.9g}] s (the trial's length), got {} s", t1 - t0, ro.blendWindow));
     motion::RepeatedMotion r;
     try {
         r = motion::repeatMotion(desc, t0, t1, ro, args.file);
@@ -61,11 +61,13 @@ motion::RepeatedMotion repeatForCommand(model::ModelDescription& desc, const mot
         throw io::UsageError(e.what());
     }
     if (!quiet) {
-        std::fprintf(stderr, "repeat: the trial %.9g s to %.9g s (period %.9g s), at most %d repetitions, blend %.9g s\n",
-                     t0, t1, r.period, r.repetitions, r.blendWindow);
+        std::fprintf(stderr,
+                     "repeat: the trial %.9g s to %.9g s (period %.9g s), at most %d repetitions, blend %.9g s\n", t0,
+                     t1, r.period, r.repetitions, r.blendWindow);
         for (const motion::RepeatedDriver& d : r.drivers)
-            std::fprintf(stderr, "repeat: %s: end minus start %.6g (%.4g deg), the blend changes q by at most %.6g (%.4g deg)\n",
-                         d.driver.c_str(), d.jump[0], d.jump[0] * kDeg, d.largestChange, d.largestChange * kDeg);
+            std::fprintf(
+                stderr, "repeat: %s: end minus start %.6g (%.4g deg), the blend changes q by at most %.6g (%.4g deg)\n",
+                d.driver.c_str(), d.jump[0], d.jump[0] * kDeg, d.largestChange, d.largestChange * kDeg);
     }
     return r;
 }
@@ -246,14 +248,16 @@ int runIdaCommand(const IdaCommandOptions& o) {
         else if (!r.summary.reason.empty()) fmt::print("{}\n", r.summary.reason);
         if (repeated && r.summary.enduranceTime) {
             const nlohmann::json& rj = s["repeat"];
-            fmt::print("repeat: failure after {:.3f} repetitions of the {:.4g} s trial ({} whole), {:.3f} s to failure\n",
-                       rj["repetitions"].get<double>(), repeated->period, rj["whole_repetitions"].get<long>(),
-                       rj["time_to_failure_s"].get<double>());
+            fmt::print(
+                "repeat: failure after {:.3f} repetitions of the {:.4g} s trial ({} whole), {:.3f} s to failure\n",
+                rj["repetitions"].get<double>(), repeated->period, rj["whole_repetitions"].get<long>(),
+                rj["time_to_failure_s"].get<double>());
         } else if (repeated && r.summary.status == formulations::RunStatus::Completed && !r.interrupted)
-            fmt::print("repeat: no failure within the cap of {} repetitions ({:.6g} s): the static optimization "
-                       "stayed feasible (the muscles do not fatigue enough under this load); raise the load or "
-                       "--max-repetitions\n",
-                       repeated->repetitions, repeated->period * repeated->repetitions);
+            fmt::print(
+                "repeat: no failure within the cap of {} repetitions ({:.6g} s): the static optimization "
+                "stayed feasible (the muscles do not fatigue enough under this load); raise the load or "
+                "--max-repetitions\n",
+                repeated->repetitions, repeated->period * repeated->repetitions);
         fmt::print("wrote {}, {}, {}{}\n", r.csvPath, r.stoPath, summaryPath, view.empty() ? "" : ", " + view);
         if (o.plot) {
             std::string list;

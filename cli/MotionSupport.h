@@ -24,8 +24,8 @@ struct MotionArgs {
     bool gcv = false;  ///< GCV-smoothed coordinate splines instead of interpolating ones
     /// ida only: the trial repeated until the static optimization fails (motion/RepeatedMotion.h).
     bool repeat = false;
-    std::optional<double> blendSeconds;   ///< the blend window [s] (default 0.25 s)
-    std::optional<int> maxRepetitions;    ///< the cap of a repeated run (default 1000)
+    std::optional<double> blendSeconds;  ///< the blend window [s] (default 0.25 s)
+    std::optional<int> maxRepetitions;   ///< the cap of a repeated run (default 1000)
 };
 
 /// The motion a command runs: `--motion` and its flags when `--motion` is given; else the model

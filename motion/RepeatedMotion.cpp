@@ -25,8 +25,9 @@ std::vector<double> shifted(const double* c, int n, double h) {
     // Horner on polynomials: p(h + u) = c_0 + (h + u)(c_1 + (h + u)(c_2 + ...)).
     for (int k = n - 1; k >= 0; --k) {
         // out <- out * (h + u) + c_k
-        for (int j = n - 1; j >= 1; --j) out[static_cast<std::size_t>(j)] =
-            out[static_cast<std::size_t>(j)] * h + out[static_cast<std::size_t>(j - 1)];
+        for (int j = n - 1; j >= 1; --j)
+            out[static_cast<std::size_t>(j)] =
+                out[static_cast<std::size_t>(j)] * h + out[static_cast<std::size_t>(j - 1)];
         out[0] = out[0] * h + c[k];
     }
     return out;
@@ -87,8 +88,9 @@ TimeFunction repeatFunction(const TimeFunction& f, double t0, double t1, double 
     const std::vector<double>& coef = f.getCoefficients();
     const double tol = 1e-9 * std::max(1.0, std::fabs(t0) + T);
     if (t0 < breaks.front() - tol || t1 > breaks.back() + tol)
-        throw std::invalid_argument("the trial [" + num(t0) + ", " + num(t1) + "] s lies outside the function's breaks [" +
-                                    num(breaks.front()) + ", " + num(breaks.back()) + "] s");
+        throw std::invalid_argument("the trial [" + num(t0) + ", " + num(t1) +
+                                    "] s lies outside the function's breaks [" + num(breaks.front()) + ", " +
+                                    num(breaks.back()) + "] s");
     // One repetition's pieces: (offset s into the trial, piece of f, shift into that piece).
     struct Piece {
         double s;
@@ -163,8 +165,8 @@ RepeatedMotion repeatMotion(model::ModelDescription& desc, double t0, double t1,
         RepeatedDriver rd;
         rd.driver = d.name;
         try {
-            d.angle = repeatFunction(d.angle, t0, t1, options.blendWindow, options.repetitions, rd.largestChange,
-                                     rd.jump);
+            d.angle =
+                repeatFunction(d.angle, t0, t1, options.blendWindow, options.repetitions, rd.largestChange, rd.jump);
         } catch (const std::invalid_argument& e) {
             throw MotionError(source + ": repeating the motion: driver '" + d.name + "': " + e.what());
         }

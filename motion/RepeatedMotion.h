@@ -44,10 +44,10 @@ struct RepeatedDriver {
 };
 
 struct RepeatedMotion {
-    double start = 0.0;        ///< [s] t0
-    double period = 0.0;       ///< [s] T
-    double blendWindow = 0.0;  ///< [s] w
-    int repetitions = 0;       ///< n
+    double start = 0.0;                   ///< [s] t0
+    double period = 0.0;                  ///< [s] T
+    double blendWindow = 0.0;             ///< [s] w
+    int repetitions = 0;                  ///< n
     std::vector<RepeatedDriver> drivers;  ///< the drivers that move, in description order
     double largestChange = 0.0;           ///< the largest of drivers[].largestChange
     std::string largestChangeDriver;      ///< whose it is

@@ -21,17 +21,18 @@ const std::string kMotion = hardening::sourceDir() + "/tests/motion/data/arm26_I
 /// the fatigue section `fatigue`.
 std::string overlay(const std::string& name, double loadN, const std::string& fatigue) {
     const auto path = hardening::scratch() / (name + ".yaml");
-    hardening::writeFile(path, "name: " + name + "\nosim: " + hardening::sourceDir() +
-                                   "/opensim/models/arm26/arm26.osim\ndrop_wraps: true\n" + fatigue +
-                                   "\nmotion: {file: " + kMotion +
-                                   ", lowpass_hz: 6, ignore_unmatched_columns: true, repeat: true}\n"
-                                   "drivers:\n"
-                                   "  - {joint: r_shoulder, angle: {type: constant, value_deg: 0}, bounded_effort: false}\n"
-                                   "  - {joint: r_elbow, angle: {type: constant, value_deg: 45}, bounded_effort: true, eps: 0.001}\n"
-                                   "loads:\n"
-                                   "  - {name: hand, body: r_ulna_radius_hand, point: [0, -0.3, 0], force: [0, " +
-                                   std::to_string(-loadN) + ", 0], expressed_in: ground}\n"
-                                   "analysis: {start_time: 0, end_time: 1, frame_rate: 50}\n");
+    hardening::writeFile(
+        path, "name: " + name + "\nosim: " + hardening::sourceDir() +
+                  "/opensim/models/arm26/arm26.osim\ndrop_wraps: true\n" + fatigue + "\nmotion: {file: " + kMotion +
+                  ", lowpass_hz: 6, ignore_unmatched_columns: true, repeat: true}\n"
+                  "drivers:\n"
+                  "  - {joint: r_shoulder, angle: {type: constant, value_deg: 0}, bounded_effort: false}\n"
+                  "  - {joint: r_elbow, angle: {type: constant, value_deg: 45}, bounded_effort: true, eps: 0.001}\n"
+                  "loads:\n"
+                  "  - {name: hand, body: r_ulna_radius_hand, point: [0, -0.3, 0], force: [0, " +
+                  std::to_string(-loadN) +
+                  ", 0], expressed_in: ground}\n"
+                  "analysis: {start_time: 0, end_time: 1, frame_rate: 50}\n");
     return path.string();
 }
 

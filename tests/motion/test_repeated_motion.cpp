@@ -132,7 +132,8 @@ TEST(RepeatedMotion, ConstantsStayAndBadOptionsAreRefused) {
     EXPECT_THROW(fsim::motion::repeatFunction(f, kT0, kT1, 1.5, 3, change), std::invalid_argument);
     EXPECT_THROW(fsim::motion::repeatFunction(f, kT0, kT1, kW, 0, change), std::invalid_argument);
     EXPECT_THROW(fsim::motion::repeatFunction(f, kT1, kT0, kW, 3, change), std::invalid_argument);
-    EXPECT_THROW(fsim::motion::repeatFunction(f, -1.0, kT1, kW, 3, change), std::invalid_argument);  // outside the breaks
+    EXPECT_THROW(fsim::motion::repeatFunction(f, -1.0, kT1, kW, 3, change),
+                 std::invalid_argument);  // outside the breaks
     EXPECT_THROW(fsim::motion::repeatFunction(TimeFunction::sinusoid(0, 1, 1, 0), 0, 1, 0.2, 3, change),
                  std::invalid_argument);
     // A blend as long as the trial is allowed: the seams stay continuous.
