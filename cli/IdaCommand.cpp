@@ -108,7 +108,7 @@ int runIdaCommand(const IdaCommandOptions& o) {
     const MotionArgs motionArgs = effectiveMotionArgs(o.model, o.motion);
     if (motionArgs.repeat && motionArgs.file.empty())
         throw io::UsageError("--repeat repeats a measured motion: give --motion FILE (or a `motion:` section)");
-    if (!motionArgs.repeat && (motionArgs.blendSeconds || motionArgs.maxRepetitions) && !o.motion.file.empty())
+    if (!motionArgs.repeat && (o.motion.blendSeconds || o.motion.maxRepetitions))
         throw io::UsageError("--blend and --max-repetitions go with --repeat");
     if (!motionArgs.file.empty() || motionArgs.lowpassHz) {
         if (o.untilFailure && !motionArgs.repeat)

@@ -37,6 +37,8 @@ inline constexpr double kTargetDoubling = 2.2;
 inline constexpr double kTargetPluginRatio = 1.5;
 inline constexpr double kTargetFullBodySimbody = 5000.0;  // frames/s of the fastest method
 inline constexpr double kTargetFullBodyNatural = 2000.0;
+/// OpenSim's arm26 on its measured trial with fatigue, fastest method [frames/s].
+inline constexpr double kTargetOpenSimArm26 = 20000.0;
 
 inline double wallNow() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -115,6 +117,14 @@ struct CaseOptions {
 /// Items 1, 2 and 7: reference loop vs fastest method, per formulation
 /// (IdaCases.cpp); toFailure: until the motion fails, else over the model's analysis span.
 json idaCase(const std::string& label, const std::string& path, const CaseOptions& co, bool toFailure = true);
+/// The same on a description already prepared (`path` names it in the output).
+json idaCaseOn(const std::string& label, const model::ModelDescription& desc, const std::string& path,
+               const CaseOptions& co, bool toFailure);
+/// OpenSim's arm26 on its measured trial (an overlay with a `motion:` section, e.g.
+/// examples/arm26_repeat/arm26_repeat.yaml), the trial repeated `repetitions` times
+/// (motion/RepeatedMotion.h), with fatigue, over those repetitions: idaCaseOn's figures
+/// (OpenSimCase.cpp).
+json opensimIdaCase(const std::string& overlayPath, int repetitions, const CaseOptions& co);
 /// Item 3: IDA cost of synthetic planar chains against their size (ScalingAndFda.cpp).
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
              json& extra);

@@ -53,7 +53,11 @@ IdaRun runIda(Formulation& f, const IdaOptions& opt, bool keep, int skip, double
 }
 
 json idaCase(const std::string& label, const std::string& path, const CaseOptions& co, bool toFailure) {
-    const model::ModelDescription desc = model::loadModelFile(path);
+    return idaCaseOn(label, model::loadModelFile(path), path, co, toFailure);
+}
+
+json idaCaseOn(const std::string& label, const model::ModelDescription& desc, const std::string& path,
+               const CaseOptions& co, bool toFailure) {
     json per = json::object();
     json headline;
     double headlineBest = -1;

@@ -14,6 +14,9 @@
 //   7. full body (bench/models/full_body.yaml: 23 moving joints, 39 coordinates, 92 muscles):
 //      the reference loop vs the fastest method over the model's analysis span, cross-checked on
 //      every frame as in 1.
+//   8. OpenSim's arm26 (examples/arm26_repeat/arm26_repeat.yaml) on its measured 1 s trial
+//      repeated 20 times (motion/RepeatedMotion.h), with fatigue: the same figures and
+//      cross-check over those repetitions.
 //   4, 6 and the memory figure are measured by other programs (bench_plugin, bench_fatigue,
 //   /usr/bin/time around `fatiguesim ida`); scripts/bench passes their outputs in and this
 //   program puts them in the table and in results/bench/bench.json.
@@ -134,11 +137,14 @@ std::vector<std::string> split(const std::string& s) {
 void usage() {
     std::fprintf(stderr,
                  "Usage: bench_formulations [options]\n"
-                 "  --sections LIST       elbow,arm,full_body,scaling,fda (default: all five)\n"
+                 "  --sections LIST       elbow,arm,full_body,opensim,scaling,fda (default: all six)\n"
                  "  --formulations LIST   natural,simbody (default: both)\n"
                  "  --elbow FILE          elbow model (default examples/elbow/elbow.yaml)\n"
                  "  --arm FILE            redundant arm (default bench/models/arm6.yaml)\n"
                  "  --full-body FILE      full-body-sized model (default bench/models/full_body.yaml)\n"
+                 "  --opensim FILE        OpenSim overlay with a measured trial (default\n"
+                 "                        examples/arm26_repeat/arm26_repeat.yaml)\n"
+                 "  --opensim-repetitions N  repetitions of its trial (default 20)\n"
                  "  --best-repeats K      runs of the fastest method, median reported (default 3)\n"
                  "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 64)\n"
                  "  --scaling-formulations LIST  (default natural,simbody)\n"
@@ -155,12 +161,14 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::set<std::string> sections{"elbow", "arm", "full_body", "scaling", "fda"};
+    std::set<std::string> sections{"elbow", "arm", "full_body", "opensim", "scaling", "fda"};
     std::vector<std::string> formulations{"natural", "simbody"};
     std::vector<std::string> scalingFormulations{"natural", "simbody"};
     const std::string src = FSIM_SOURCE_DIR;
     std::string elbowPath = src + "/examples/elbow/elbow.yaml", armPath = src + "/bench/models/arm6.yaml";
     std::string fullBodyPath = src + "/bench/models/full_body.yaml";
+    std::string opensimPath = src + "/examples/arm26_repeat/arm26_repeat.yaml";
+    int opensimRepetitions = 20;
     std::string pluginJson, fatigueJson, outPath = "results/bench/bench.json", memShort, memLong;
     CaseOptions co;
     int scalingMax = 64, scalingMin = 1;
@@ -181,6 +189,8 @@ int main(int argc, char** argv) {
             else if (a == "--elbow") elbowPath = next();
             else if (a == "--arm") armPath = next();
             else if (a == "--full-body") fullBodyPath = next();
+            else if (a == "--opensim") opensimPath = next();
+            else if (a == "--opensim-repetitions") opensimRepetitions = std::max(1, std::stoi(next()));
             else if (a == "--best-repeats") co.bestRepeats = std::stoi(next());
             else if (a == "--scaling-max") scalingMax = std::stoi(next());
             else if (a == "--scaling-min") scalingMin = std::max(1, std::stoi(next()));
@@ -213,6 +223,7 @@ int main(int argc, char** argv) {
         if (sections.count("arm")) result["arm_ida"] = idaCase("Arm6", armPath, co);
         if (sections.count("full_body"))
             result["full_body_ida"] = idaCase("Full body", fullBodyPath, co, /*toFailure=*/false);
+        if (sections.count("opensim")) result["opensim_ida"] = opensimIdaCase(opensimPath, opensimRepetitions, co);
         if (sections.count("scaling")) {
             json extra;
             result["scaling"] =
@@ -275,6 +286,12 @@ int main(int argc, char** argv) {
             target("full body " + name + " fastest [frames/s]",
                    j["best_frames_per_s"].is_number() ? j["best_frames_per_s"].get<double>() : kNaN,
                    name == "simbody" ? kTargetFullBodySimbody : kTargetFullBodyNatural, true);
+    }
+    if (result.contains("opensim_ida")) {
+        for (const auto& [name, j] : result["opensim_ida"]["per_formulation"].items())
+            target("OpenSim arm26 " + name + " fastest [frames/s]",
+                   j["best_frames_per_s"].is_number() ? j["best_frames_per_s"].get<double>() : kNaN,
+                   kTargetOpenSimArm26, true);
     }
     if (result.contains("scaling_other") && result["scaling_other"].contains("largest_doubling_ratio"))
         for (const auto& [name, v] : result["scaling_other"]["largest_doubling_ratio"].items())

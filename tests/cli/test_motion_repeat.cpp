@@ -106,6 +106,10 @@ TEST(MotionRepeat, RefusesWhatAUserGetsWrong) {
     r = run("ida " + model + " --max-repetitions 0");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--max-repetitions must be at least 1"), std::string::npos) << r.err;
+    r = run("ida " + hardening::sourceDir() + "/opensim/overlays/arm26_fatigue.yaml --blend 0.3 --motion " + kMotion +
+            " --ignore-unmatched-columns --duration 1");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--blend and --max-repetitions go with --repeat"), std::string::npos) << r.err;
     r = run("ida " + hardening::sourceDir() + "/opensim/overlays/arm26_fatigue.yaml --repeat");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--repeat repeats a measured motion"), std::string::npos) << r.err;
