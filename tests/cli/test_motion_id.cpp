@@ -251,8 +251,8 @@ TEST(MotionId, AnOverlayNamesItsMotion) {
     hardening::writeFile(dir / "bad.yaml", head + "motion: {file: x.mot, lowpass: 6}\n");
     const hardening::ToolRun bad = run("id " + (dir / "bad.yaml").string() + " --out " + dir.string());
     EXPECT_EQ(bad.status, 2);
-    EXPECT_NE(bad.err.find("bad.yaml:3: motion.lowpass: unknown key (known: file, gcv, ignore_unmatched_columns, "
-                           "lowpass_hz)"),
+    EXPECT_NE(bad.err.find("bad.yaml:3: motion.lowpass: unknown key (known: blend_s, file, gcv, "
+                           "ignore_unmatched_columns, lowpass_hz, max_repetitions, repeat)"),
               std::string::npos)
         << bad.err;
 }
