@@ -114,3 +114,21 @@ TEST(MotionRepeat, RefusesWhatAUserGetsWrong) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--repeat repeats a measured motion"), std::string::npos) << r.err;
 }
+
+TEST(MotionRepeat, TheExampleFailsWithinMinutesAndDrawsItsFigures) {
+    // The README's command for examples/arm26_repeat: the lift fails within ten minutes of simulated
+    // time, after whole repetitions, in the flexors' figures.
+    const auto out = hardening::scratch() / "arm26_repeat_example";
+    const hardening::ToolRun r =
+        run("ida " + hardening::sourceDir() + "/examples/arm26_repeat/arm26_repeat.yaml --plot --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json s = summary(out);
+    ASSERT_EQ(s["status"], "infeasible");
+    const double t = s["repeat"]["time_to_failure_s"].get<double>();
+    EXPECT_GT(t, 60.0);
+    EXPECT_LT(t, 600.0);
+    EXPECT_DOUBLE_EQ(s["repeat"]["blend_window_s"].get<double>(), 0.5);
+    EXPECT_EQ(s["outputs"]["figures"].size(), 12u);  // png and svg for each of the six muscles
+    for (const auto& f : s["outputs"]["figures"])
+        EXPECT_TRUE(hardening::fs::file_size(f.get<std::string>()) > 1000) << f;
+}
