@@ -178,6 +178,175 @@ int stepAugmentedLagrangian(const Model& model, Data& D, double h, const Augment
     return it + 1;
 }
 
+namespace {
+// Dormand-Prince 5(4): nodes, stage coefficients (row s: a[s][0..s-1]; row 6 = the fifth-order
+// weights b), and the error weights b - b* (b* the embedded fourth-order solution).
+constexpr double kC[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
+constexpr double kA[7][6] = {
+    {0, 0, 0, 0, 0, 0},
+    {1.0 / 5, 0, 0, 0, 0, 0},
+    {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
+    {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0},
+    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0},
+    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0},
+    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
+constexpr double kE[7] = {71.0 / 57600,      0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
+                          22.0 / 525, -1.0 / 40};
+}  // namespace
+
+AdaptiveIntegrator::AdaptiveIntegrator(const Model& model, Data& data, const AdaptiveOptions& opt)
+    : model_(model), d_(data), opt_(opt) {
+    if (!(opt_.accuracy > 0) || !(opt_.maxStep > 0) || !(opt_.minStep > 0))
+        throw std::invalid_argument("natural_coords: AdaptiveIntegrator needs accuracy, maxStep and minStep > 0");
+    if (!(opt_.projectionTolerance > 0)) opt_.projectionTolerance = std::min(1e-9, 0.01 * opt_.accuracy);
+    exact_.alpha = exact_.beta = 0.0;
+    const Eigen::Index n = data.q.size();
+    q0_.setZero(n);
+    qd0_.setZero(n);
+    errQ_.setZero(n);
+    errV_.setZero(n);
+    dq_.setZero(n);
+    zero_.setZero(n);
+    mx_.setZero(n);
+    for (int s = 0; s < 7; ++s) {
+        kq_[s].setZero(n);
+        kv_[s].setZero(n);
+    }
+}
+
+void AdaptiveIntegrator::evaluate(const Prepare& prepare, double t, const VecX& y, VecX& ydot) {
+    d_.t = t;
+    if (prepare) prepare(d_, t, y, ydot);
+    computeAccelerations(model_, d_, exact_);
+    ++evaluations_;
+}
+
+void AdaptiveIntegrator::project() {
+    // With A = M + a Phi_q^T Phi_q factorised by the last evaluation (at this step's end, before
+    // the projection): positions by Newton on Phi(q) = 0, each correction the kinetic-metric
+    // minimum (projectOnto with x* = 0), then velocities and accelerations as in
+    // stepAugmentedLagrangian. A is that of a state within the truncation error of the
+    // projected one, which projectOnto's residual-form iterations absorb.
+    const double a = 1e6 * maxMassDiagonal(model_);
+    for (int it = 0; it < 4; ++it) {
+        evaluateConstraints(model_, d_);
+        if (d_.phi.lpNorm<Eigen::Infinity>() <= 1e-14 * (1.0 + d_.q.lpNorm<Eigen::Infinity>())) break;
+        dq_.setZero();
+        projectOnto(model_, d_, zero_, d_.phi, -1.0, a, dq_);
+        d_.q += dq_;
+    }
+    evaluateConstraints(model_, d_);
+    multiplyMass(model_, d_.qd, mx_);
+    projectOnto(model_, d_, mx_, d_.phit, -1.0, a, d_.qd);
+    evaluateConstraints(model_, d_);  // gamma with the projected velocities
+    multiplyMass(model_, d_.qdd, mx_);
+    projectOnto(model_, d_, mx_, d_.gamma, 1.0, a, d_.qdd);
+    ++projections_;
+}
+
+void AdaptiveIntegrator::initialize(const VecX& y0, const Prepare& prepare) {
+    const Eigen::Index m = y0.size();
+    y_ = y0;
+    y0_.setZero(m);
+    ys_.setZero(m);
+    errY_.setZero(m);
+    for (int s = 0; s < 7; ++s) ky_[s].setZero(m);
+    evaluate(prepare, d_.t, y_, ky_[6]);
+    // A first step that a fifth-order method meets the accuracy with on a motion of ~1 s time
+    // scale; the controller corrects it within a few steps.
+    h_ = std::min(opt_.maxStep, 0.05 * std::pow(opt_.accuracy, 0.2));
+    initialized_ = true;
+}
+
+void AdaptiveIntegrator::advanceTo(double tEnd, const Prepare& prepare, const Accepted& accepted) {
+    if (!initialized_) throw std::logic_error("natural_coords: AdaptiveIntegrator::advanceTo before initialize");
+    const Eigen::Index n = d_.q.size(), m = y_.size();
+    long taken = 0;
+    while (d_.t < tEnd - 1e-12 * (1.0 + std::fabs(tEnd))) {
+        const double t = d_.t;
+        double h = std::min(h_, opt_.maxStep);
+        const bool last = t + 1.1 * h >= tEnd;
+        if (last) h = tEnd - t;
+        // Stage 1 is the derivative at the step start (the last stage of the previous step, or
+        // the evaluation after a projection or initialize).
+        q0_ = d_.q;
+        qd0_ = d_.qd;
+        y0_ = y_;
+        kq_[0] = d_.qd;
+        kv_[0] = d_.qdd;
+        ky_[0] = ky_[6];
+        for (int s = 1; s < 7; ++s) {
+            d_.q = q0_;
+            d_.qd = qd0_;
+            ys_ = y0_;
+            for (int j = 0; j < s; ++j) {
+                if (kA[s][j] == 0.0) continue;
+                d_.q += (h * kA[s][j]) * kq_[j];
+                d_.qd += (h * kA[s][j]) * kv_[j];
+                ys_ += (h * kA[s][j]) * ky_[j];
+            }
+            evaluate(prepare, t + kC[s] * h, ys_, ky_[s]);
+            kq_[s] = d_.qd;
+            kv_[s] = d_.qdd;
+        }
+        errQ_.setZero();
+        errV_.setZero();
+        errY_.setZero();
+        for (int j = 0; j < 7; ++j) {
+            if (kE[j] == 0.0) continue;
+            errQ_ += (h * kE[j]) * kq_[j];
+            errV_ += (h * kE[j]) * kv_[j];
+            errY_ += (h * kE[j]) * ky_[j];
+        }
+        double sum = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double wq = opt_.accuracy * (1.0 + std::max(std::fabs(q0_[i]), std::fabs(d_.q[i])));
+            const double wv = opt_.accuracy * (1.0 + std::max(std::fabs(qd0_[i]), std::fabs(d_.qd[i])));
+            sum += (errQ_[i] / wq) * (errQ_[i] / wq) + (errV_[i] / wv) * (errV_[i] / wv);
+        }
+        for (Eigen::Index i = 0; i < m; ++i) {
+            const double wy = opt_.accuracy * (1.0 + std::max(std::fabs(y0_[i]), std::fabs(ys_[i])));
+            sum += (errY_[i] / wy) * (errY_[i] / wy);
+        }
+        const double err = std::sqrt(sum / static_cast<double>(std::max<Eigen::Index>(2 * n + m, 1)));
+        if (!std::isfinite(err) || err > 1.0) {
+            ++rejected_;
+            d_.q = q0_;
+            d_.qd = qd0_;
+            d_.qdd = kv_[0];
+            d_.t = t;
+            ky_[6] = ky_[0];
+            h_ = h * (std::isfinite(err) ? std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.2);
+            if (h_ < opt_.minStep) {
+                y_ = y0_;
+                evaluate(prepare, t, y_, ky_[6]);  // leave data's inputs at the step start
+                std::ostringstream s;
+                s << "natural_coords: the error-controlled step fell below " << opt_.minStep << " s at t = " << t
+                  << " s (accuracy " << opt_.accuracy << ")";
+                throw std::runtime_error(s.str());
+            }
+            continue;
+        }
+        ++steps_;
+        y_ = ys_;  // stage 7 is at the fifth-order solution
+        d_.t = last ? tEnd : t + h;
+        // Onto the constraints when the step left them by more than the tolerance. The forces
+        // are not re-evaluated: the projection moves q and q' by less than the step's local error,
+        // and the next step starts from the projected q' with the projected q''.
+        if (positionViolation(model_, d_) > opt_.projectionTolerance ||
+            velocityViolation(model_, d_) > opt_.projectionTolerance)
+            project();
+        if (accepted) accepted(d_, t, d_.t, y_);
+        const double grow = err > 0 ? std::min(5.0, std::max(0.2, 0.9 * std::pow(err, -0.2))) : 5.0;
+        h_ = last ? std::max(h_, h * grow) : h * grow;
+        if (++taken > opt_.maxSteps) {
+            std::ostringstream s;
+            s << "natural_coords: more than " << opt_.maxSteps << " steps to reach t = " << tEnd << " s";
+            throw std::runtime_error(s.str());
+        }
+    }
+}
+
 DynamicsReport report(const Model& model, Data& D) {
     DynamicsReport r;
     r.time = D.t;

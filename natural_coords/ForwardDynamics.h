@@ -31,8 +31,21 @@
 /// is met to round-off (the single solve leaves an O(M / (h^2/4 alpha)) residual).
 /// alpha = 4e4 * max diag(M) / h^2 by default (h^2/4 alpha = 1e4 max diag M).
 /// Both report constraint violation and energy (report()).
+///
+/// ## Error-controlled embedded Runge-Kutta 5(4) with projections (AdaptiveIntegrator)
+/// The exact index-1 accelerations (computeAccelerations with alpha = beta = 0) integrated by the
+/// Dormand-Prince 5(4) pair (FSAL: six force evaluations per accepted step), together with any
+/// extra first-order states y' = f(t, q, q', y) the caller's forces depend on (the muscles'
+/// fatigue states). The step is controlled on the local error estimate of (q, q', y), weighted
+/// RMS with weights accuracy * (1 + |x_i|): accepted when the norm is <= 1, next step
+/// h 0.9 norm^(-1/5) (within [0.2, 5] h). Positions and velocities drift from the constraints by
+/// the truncation error; after an accepted step whose |Phi|_inf or |Phi_q q' + Phi_t|_inf
+/// exceeds projectionTolerance (default 0.01 accuracy) they are projected back (minimum-norm
+/// Newton, then velocities) and the accelerations recomputed.
 
 #include "natural_coords/Data.h"
+
+#include <functional>
 
 namespace fsim::nc {
 
@@ -64,6 +77,53 @@ void stepBaumgarteRK4(const Model& model, Data& data, double h, const BaumgarteO
 /// call. Throws std::runtime_error naming the time and the residual if Newton does not converge.
 /// Returns the Newton iterations.
 int stepAugmentedLagrangian(const Model& model, Data& data, double h, const AugmentedLagrangianOptions& opt = {});
+
+struct AdaptiveOptions {
+    double accuracy = 1e-8;            ///< relative local error per step (see file comment)
+    double maxStep = 0.05;             ///< [s]
+    double minStep = 1e-10;            ///< [s] below it advanceTo throws
+    double projectionTolerance = 0.0;  ///< on |Phi|_inf and the velocity violation; 0: 0.01 accuracy
+    int maxSteps = 100000000;          ///< per advanceTo call
+};
+
+/// Dormand-Prince 5(4) integrator of the index-1 EoM and extra states (file comment). Holds its
+/// stage storage, so stepping allocates nothing.
+class AdaptiveIntegrator {
+public:
+    /// Called before every force evaluation with its time and extra states y: sets the inputs of
+    /// the forces that depend on them in data (e.g. residual capacities) and writes y' to ydot
+    /// (sized like y). May be empty when there are no extra states.
+    using Prepare = std::function<void(Data&, double t, const VecX& y, VecX& ydot)>;
+    /// Called after every accepted step [t0, t1], the state at t1 (projected) in data and extra().
+    using Accepted = std::function<void(Data&, double t0, double t1, const VecX& y)>;
+
+    AdaptiveIntegrator(const Model& model, Data& data, const AdaptiveOptions& opt = {});
+    /// Starts from the state in data (q, q' consistent) and the extra states y0: evaluates the
+    /// derivatives at data.t.
+    void initialize(const VecX& y0, const Prepare& prepare);
+    /// Advances data.t to exactly tEnd with error-controlled steps (the last one shortened).
+    /// Throws std::runtime_error naming the time when the step falls below minStep.
+    void advanceTo(double tEnd, const Prepare& prepare, const Accepted& accepted);
+    const VecX& extra() const { return y_; }
+
+    long steps() const { return steps_; }
+    long rejected() const { return rejected_; }
+    long evaluations() const { return evaluations_; }
+    long projections() const { return projections_; }
+
+private:
+    void evaluate(const Prepare& prepare, double t, const VecX& y, VecX& ydot);
+    void project();
+    const Model& model_;
+    Data& d_;
+    AdaptiveOptions opt_;
+    BaumgarteOptions exact_;
+    double h_ = 0;  ///< proposed next step
+    bool initialized_ = false;
+    VecX q0_, qd0_, kq_[7], kv_[7], errQ_, errV_;
+    VecX y_, y0_, ys_, ky_[7], errY_, dq_, zero_, mx_;
+    long steps_ = 0, rejected_ = 0, evaluations_ = 0, projections_ = 0;
+};
 
 struct DynamicsReport {
     double time = 0;

@@ -37,6 +37,8 @@ inline constexpr double kTargetDoubling = 2.2;
 inline constexpr double kTargetPluginRatio = 1.5;
 inline constexpr double kTargetFullBodySimbody = 5000.0;  // frames/s of the fastest method
 inline constexpr double kTargetFullBodyNatural = 2000.0;
+inline constexpr double kTargetFdaLoose = 100.0;  // x real time (CPU) at integrator accuracy 1e-6
+inline constexpr double kTargetFdaTight = 30.0;   // x real time (CPU) at integrator accuracy 1e-8
 
 inline double wallNow() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -127,71 +127,101 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
 
 // ---------------------------------------------------------------------------------------------
 // Item 5: forward dynamics of the elbow arm (muscles at their model activations, fatigue evolving,
-// drivers ignored) against real time.
+// drivers ignored) against real time. Each run is repeated untimed at a 100x tighter accuracy:
+// the coordinates' largest difference from it over the first second is the run's own error
+// (checked against 100x the accuracy); the two formulations' difference over the first second
+// is checked against the same bound. The passive double pendulum (shoulder and elbow free) is
+// chaotic over the 10 s, so differences over the whole run are reported, not checked.
+namespace {
+using Trajectory = std::vector<std::pair<double, std::vector<double>>>;
+
+Trajectory simulateElbow(const model::ModelDescription& desc, const std::string& name, double duration, double acc,
+                         double* wall, double* cpu) {
+    std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
+    fsim::formulations::SimulationOptions so;
+    so.duration = duration;
+    so.outputInterval = 0.01;
+    so.accuracy = acc;
+    Trajectory tr;
+    const double w0 = wallNow(), c0 = cpuNow();
+    f->simulate(so, [&](const fsim::formulations::Sample& s) {
+        tr.emplace_back(s.time, s.q);
+        return true;
+    });
+    if (wall) *wall = wallNow() - w0;
+    if (cpu) *cpu = cpuNow() - c0;
+    return tr;
+}
+
+/// Largest |q_a - q_b| over the samples up to tEnd.
+double largestDifference(const Trajectory& a, const Trajectory& b, double tEnd) {
+    double dq = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        if (a[i].first > tEnd + 1e-9) break;
+        for (std::size_t k = 0; k < std::min(a[i].second.size(), b[i].second.size()); ++k)
+            dq = std::max(dq, std::fabs(a[i].second[k] - b[i].second[k]));
+    }
+    return dq;
+}
+}  // namespace
+
 json fda(const std::string& path, const std::vector<std::string>& formulations, double duration,
          const std::vector<double>& accuracies) {
     const model::ModelDescription desc = model::loadModelFile(path);
+    const double t0 = desc.analysis.startTime, tFirst = t0 + std::min(1.0, duration);
     out("\nForward dynamics of the elbow arm (%s), %.0f s simulated, output every 10 ms\n", path.c_str(), duration);
-    out("  %-8s %9s %12s %14s %14s %16s\n", "formul.", "accuracy", "wall [s]", "x real time", "x real (cpu)",
-        "max|dq| 1st s");
+    out("  %-8s %9s %10s %12s %12s %16s %16s\n", "formul.", "accuracy", "cpu [s]", "x real time", "x real (cpu)",
+        "|dq| 100x tighter", "(whole run)");
     json res = json::object();
     res["model"] = path;
     res["duration_s"] = duration;
     json runs = json::array();
     for (double acc : accuracies) {
-        std::map<std::string, std::vector<std::pair<double, std::vector<double>>>> traj;
+        std::map<std::string, Trajectory> traj;
         std::map<std::string, json> byName;
         for (const std::string& name : formulations) {
-            std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
-            fsim::formulations::SimulationOptions so;
-            so.duration = duration;
-            so.outputInterval = 0.01;
-            so.accuracy = acc;
-            auto& tr = traj[name];
             progress("fda " + name + ": accuracy " + fmtDouble("%g", acc) + " ...");
-            const double w0 = wallNow(), c0 = cpuNow();
-            f->simulate(so, [&](const fsim::formulations::Sample& s) {
-                if (s.time <= desc.analysis.startTime + 1.0 + 1e-9) tr.emplace_back(s.time, s.q);
-                return true;
-            });
-            const double wall = wallNow() - w0, cpu = cpuNow() - c0;
+            double wall = 0, cpu = 0;
+            traj[name] = simulateElbow(desc, name, duration, acc, &wall, &cpu);
+            progress("fda " + name + ": accuracy " + fmtDouble("%g", acc / 100) + " (reference, untimed) ...");
+            const Trajectory tight = simulateElbow(desc, name, duration, acc / 100, nullptr, nullptr);
+            const double dFirst = largestDifference(traj[name], tight, tFirst);
+            const double dAll = largestDifference(traj[name], tight, t0 + duration);
             json j;
             j["accuracy"] = acc;
             j["wall_s"] = wall;
+            j["cpu_s"] = cpu;
             j["x_real_time"] = duration / wall;
             j["x_real_time_cpu"] = duration / cpu;
+            j["max_abs_diff_vs_100x_tighter_first_s_rad"] = number(dFirst);
+            j["max_abs_diff_vs_100x_tighter_whole_run_rad"] = number(dAll);
             byName[name] = j;
-        }
-        // Agreement of the two over the first second (information; the validation suite checks it).
-        double dq = kNaN;
-        if (traj.count("natural") && traj.count("simbody")) {
-            const auto& a = traj["natural"];
-            const auto& b = traj["simbody"];
-            dq = 0;
-            for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-                for (std::size_t k = 0; k < std::min(a[i].second.size(), b[i].second.size()); ++k)
-                    dq = std::max(dq, std::fabs(a[i].second[k] - b[i].second[k]));
-        }
-        for (const std::string& name : formulations) {
-            const json& j = byName[name];
-            out("  %-8s %9.0e %12.3f %14.1f %14.1f %16.2e\n", name.c_str(), acc, j["wall_s"].get<double>(),
-                j["x_real_time"].get<double>(), j["x_real_time_cpu"].get<double>(), dq);
+            out("  %-8s %9.0e %10.3f %12.1f %12.1f %16.2e %16.2e\n", name.c_str(), acc, cpu, duration / wall,
+                duration / cpu, dFirst, dAll);
+            check("fda " + name + " at accuracy " + fmtDouble("%g", acc) + ": first second within 100x the accuracy of the 100x tighter run",
+                  dFirst <= 100 * acc, fmtDouble("%.2e rad", dFirst) + " (limit " + fmtDouble("%.0e", 100 * acc) + ")");
         }
         json r;
         r["accuracy"] = acc;
         for (const std::string& name : formulations) r[name] = byName[name];
         if (byName.count("natural") && byName.count("simbody")) {
+            const double dq = largestDifference(traj["natural"], traj["simbody"], tFirst);
+            const double dAll = largestDifference(traj["natural"], traj["simbody"], t0 + duration);
             r["natural_over_simbody_speed"] =
-                byName["natural"]["x_real_time"].get<double>() / byName["simbody"]["x_real_time"].get<double>();
-            out("  natural / simbody speed at accuracy %.0e: %.2f\n", acc,
-                r["natural_over_simbody_speed"].get<double>());
+                byName["natural"]["x_real_time_cpu"].get<double>() / byName["simbody"]["x_real_time_cpu"].get<double>();
+            r["max_abs_coordinate_diff_first_s_rad"] = number(dq);
+            r["max_abs_coordinate_diff_whole_run_rad"] = number(dAll);
+            out("  natural vs simbody at accuracy %.0e: speed ratio (cpu) %.2f, max |dq| first second %.2e rad "
+                "(whole run %.2e)\n",
+                acc, r["natural_over_simbody_speed"].get<double>(), dq, dAll);
+            check("fda natural vs simbody at accuracy " + fmtDouble("%g", acc) + ": first second within 100x the accuracy",
+                  dq <= 100 * acc, fmtDouble("%.2e rad", dq) + " (limit " + fmtDouble("%.0e", 100 * acc) + ")");
         }
-        r["max_abs_coordinate_diff_first_s_rad"] = number(dq);
         runs.push_back(r);
     }
     // Headline: the first accuracy.
     if (!runs.empty()) {
-        for (const std::string& name : formulations) res[name + "_x_real_time"] = runs[0][name]["x_real_time"];
+        for (const std::string& name : formulations) res[name + "_x_real_time"] = runs[0][name]["x_real_time_cpu"];
         if (runs[0].contains("natural_over_simbody_speed"))
             res["natural_over_simbody_speed"] = runs[0]["natural_over_simbody_speed"];
     }

@@ -279,6 +279,18 @@ int main(int argc, char** argv) {
     if (result.contains("scaling_other") && result["scaling_other"].contains("largest_doubling_ratio"))
         for (const auto& [name, v] : result["scaling_other"]["largest_doubling_ratio"].items())
             target("scaling " + name + ": largest cost ratio when N doubles", v.get<double>(), kTargetDoubling, false);
+    if (result.contains("fda"))
+        for (const json& r : result["fda"]["runs"]) {
+            const double acc = r["accuracy"].get<double>();
+            for (const std::string& name : formulations)
+                if (r.contains(name))
+                    target("fda " + name + " at accuracy " + fmtDouble("%g", acc) + " [x real time, cpu]",
+                           r[name]["x_real_time_cpu"].get<double>(), acc >= 1e-6 ? kTargetFdaLoose : kTargetFdaTight,
+                           true);
+            if (r.contains("natural_over_simbody_speed"))
+                target("fda natural / simbody speed at accuracy " + fmtDouble("%g", acc),
+                       r["natural_over_simbody_speed"].get<double>(), 1.0, true);
+        }
     if (result.contains("plugin_vs_cablespring_ratio") && result["plugin_vs_cablespring_ratio"].is_number())
         target("plugin / CableSpring (largest N, net of chain)", result["plugin_vs_cablespring_ratio"].get<double>(),
                kTargetPluginRatio, false);

@@ -283,53 +283,51 @@ void NaturalFormulation::simulate(const SimulationOptions& opt, const std::funct
         fatigue.emplace_back(mu.fatigue, mu.parameters.name);
     }
     for (int k = 0; k < d.nm; ++k) d.residualCapacity[k] = states[static_cast<std::size_t>(k)].residualCapacity();
-    nc::BaumgarteOptions exact;
-    exact.alpha = exact.beta = 0.0;
-    nc::computeAccelerations(free_.model, d, exact);
-    // Integrator from the requested accuracy (an integer number of steps per output interval):
-    // - accuracy >= 1e-6: trapezoidal index-3 augmented Lagrangian with projections (implicit,
-    //   tolerates stiff muscles), error O(h^2): h = 1 ms (0.25 ms below accuracy 1e-5);
-    // - accuracy < 1e-6 (the default 1e-8): Baumgarte-stabilised index-1 RK4, error O(h^4):
-    //   h = 0.25 ms (accuracy / 1e-8)^(1/4), within [20 us, 1 ms]; positions and velocities
-    //   projected back onto the constraints whenever they drift by more than 1e-10.
-    const bool rk4 = opt.accuracy < 1e-6;
-    const double hmax = rk4 ? std::clamp(2.5e-4 * std::pow(opt.accuracy / 1e-8, 0.25), 2e-5, 1e-3)
-                            : (opt.accuracy < 1e-5 ? 2.5e-4 : 1e-3);
-    const int sub = std::max(1, static_cast<int>(std::ceil(opt.outputInterval / hmax - 1e-9)));
-    const double h = opt.outputInterval / sub;
-    const long outputs = static_cast<long>(std::floor(opt.duration / opt.outputInterval + 1e-9));
-    nc::AugmentedLagrangianOptions alf;
-    nc::BaumgarteOptions baumgarte;
-    if (!observer(makeSample(d, states))) return;
-    std::vector<double> tl(states.size()), qs, us;
-    for (long i = 1; i <= outputs; ++i) {
-        for (int s = 0; s < sub; ++s) {
-            const double ts = t0 + ((i - 1) * sub + s) * h;
-            // Target loads of the step, held over it (TL = a RC, a at the step start).
-            for (std::size_t k = 0; k < states.size(); ++k) {
-                const double a = std::clamp(desc_.muscles[k].activation.evaluate(ts, 0), 0.0, 1.0);
-                tl[k] = a * states[k].residualCapacity();
-            }
-            d.t = ts;
-            if (rk4) {
-                nc::stepBaumgarteRK4(free_.model, d, h, baumgarte);
-                // Baumgarte only damps the drift: project back onto the constraints (minimum-norm
-                // Newton, then velocities) once it exceeds 1e-10, and refresh the accelerations.
-                if (nc::positionViolation(free_.model, d) > 1e-10 || nc::velocityViolation(free_.model, d) > 1e-10) {
-                    nc::assemblePositions(free_.model, d, d.t);
-                    nc::solveVelocities(free_.model, d);
-                    nc::computeAccelerations(free_.model, d, baumgarte);
-                }
-            } else nc::stepAugmentedLagrangian(free_.model, d, h, alf);
-            // Angle continuity at every step (output intervals may exceed half a turn).
-            readCoordinates(desc_, free_.model, d.q, d.qd, qRef_, qs, us);
-            qRef_ = qs;
-            d.t = t0 + ((i - 1) * sub + s + 1) * h;  // no drift of the step count
-            for (std::size_t k = 0; k < states.size(); ++k) {
-                states[k] = fatigue[k].advance(states[k], tl[k], h);
-                d.residualCapacity[static_cast<int>(k)] = states[k].residualCapacity();
-            }
+    // Error-controlled Dormand-Prince 5(4) on the index-1 EoM with projections onto the
+    // constraints (natural_coords/ForwardDynamics.h, AdaptiveIntegrator). The fatigue states
+    // (M_A, M_F per muscle; M_R = 1 - M_A - M_F) are integrated by the same stages under the same
+    // error control, with TL = a(t) RC (Eq. 22-26) evaluated at every stage, so the residual
+    // capacity in the forces is that of the stage's own fatigue state.
+    const std::size_t nm = states.size();
+    nc::VecX y(static_cast<Eigen::Index>(2 * nm));
+    for (std::size_t k = 0; k < nm; ++k) {
+        y[static_cast<Eigen::Index>(2 * k)] = states[k].MA;
+        y[static_cast<Eigen::Index>(2 * k + 1)] = states[k].MF;
+    }
+    auto stateOf = [](const nc::VecX& yy, std::size_t k) {
+        FatigueState s;
+        s.MA = yy[static_cast<Eigen::Index>(2 * k)];
+        s.MF = yy[static_cast<Eigen::Index>(2 * k + 1)];
+        s.MR = 1.0 - s.MA - s.MF;
+        return s;
+    };
+    const nc::AdaptiveIntegrator::Prepare prepare = [&](nc::Data& dd, double tau, const nc::VecX& yy,
+                                                        nc::VecX& ydot) {
+        for (std::size_t k = 0; k < nm; ++k) {
+            const FatigueState s = stateOf(yy, k);
+            const double a = std::clamp(desc_.muscles[k].activation.evaluate(tau, 0), 0.0, 1.0);
+            const FatigueRates r = fatigue[k].calcRates(s, std::clamp(a * s.residualCapacity(), 0.0, 1.0));
+            ydot[static_cast<Eigen::Index>(2 * k)] = r.MA;
+            ydot[static_cast<Eigen::Index>(2 * k + 1)] = r.MF;
+            dd.residualCapacity[static_cast<int>(k)] = s.residualCapacity();
         }
+    };
+    std::vector<double> qs, us;
+    const nc::AdaptiveIntegrator::Accepted accepted = [&](nc::Data& dd, double, double, const nc::VecX&) {
+        // Angle continuity at every step (output intervals may exceed half a turn).
+        readCoordinates(desc_, free_.model, dd.q, dd.qd, qRef_, qs, us);
+        qRef_ = qs;
+    };
+    nc::AdaptiveOptions ao;
+    ao.accuracy = opt.accuracy;
+    ao.maxStep = opt.outputInterval;
+    nc::AdaptiveIntegrator integ(free_.model, d, ao);
+    integ.initialize(y, prepare);
+    const long outputs = static_cast<long>(std::floor(opt.duration / opt.outputInterval + 1e-9));
+    if (!observer(makeSample(d, states))) return;
+    for (long i = 1; i <= outputs; ++i) {
+        integ.advanceTo(t0 + i * opt.outputInterval, prepare, accepted);
+        for (std::size_t k = 0; k < nm; ++k) states[k] = stateOf(integ.extra(), k);
         if (!observer(makeSample(d, states))) return;
     }
 }

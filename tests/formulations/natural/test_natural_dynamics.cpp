@@ -154,8 +154,8 @@ TEST(NaturalDynamics, SphericalDriversMatchTheEnergyGradient) {
     EXPECT_EQ(sum.status, RunStatus::Completed);
 }
 
-// Passive compound pendulum released from 30 degrees, default accuracy (1e-8: Baumgarte RK4,
-// h = 0.25 ms, error O(h^4)): energy conserved (measured 1.7e-13 J of the 0.13 J swing energy;
+// Passive compound pendulum released from 30 degrees, default accuracy (1e-8, error-controlled
+// Dormand-Prince 5(4)): energy conserved (measured 1.7e-13 J of the 0.13 J swing energy;
 // tolerance 1e-10 J) and the constraints held (|Phi| < 1e-9); the period equals
 // T = 4 sqrt(I_O / (m g l)) K(sin(theta0 / 2)) (the upward zero crossing at 3T/4, interpolated
 // linearly between 1 ms samples where theta'' ~ 0, so ~1e-9 s; measured within 1e-6 s with
@@ -199,9 +199,11 @@ TEST(NaturalDynamics, PassivePendulumConservesEnergyAndHasTheEllipticPeriod) {
 }
 
 // Forward dynamics with muscles: fatigue advances at TL = a RC (the elbow flexor at a constant
-// 0.1 activation loses capacity exactly as a standalone FatigueModel at TL = 0.1 RC over the
-// integrator's 0.25 ms steps (default accuracy 1e-8: RK4); 1e-12: the same closed-form advance,
-// held per step).
+// 0.1 activation loses capacity as a standalone FatigueModel under the coupled load TL = 0.1 RC,
+// integrated here with the load held at its midpoint value over 10 us steps (second order: error
+// ~1e-16); the simulation's own steps are milliseconds long, so its midpoint rule errs by ~1e-13;
+// tolerance 1e-12. Holding TL at the step start instead, as a first-order scheme would, is off by
+// 1e-9 to 1e-8 in M_A over these 0.2 s, even with 0.25 ms steps).
 TEST(NaturalDynamics, SimulationAdvancesFatigueAtTheTargetLoad) {
     ModelDescription desc = load("elbow");
     desc.muscles[0].activation = fsim::model::TimeFunction::constant(0.1);
@@ -214,7 +216,10 @@ TEST(NaturalDynamics, SimulationAdvancesFatigueAtTheTargetLoad) {
     int n = 0;
     f->simulate(opt, [&](const fsim::formulations::Sample& s) {
         if (n++ > 0)
-            for (int i = 0; i < 200; ++i) ref = fm.advance(ref, 0.1 * ref.residualCapacity(), 0.00025);
+            for (int i = 0; i < 5000; ++i) {
+                const fsim::FatigueState half = fm.advance(ref, 0.1 * ref.residualCapacity(), 0.5e-5);
+                ref = fm.advance(ref, 0.1 * half.residualCapacity(), 1e-5);
+            }
         EXPECT_NEAR(s.muscles[0].fatigue.MA, ref.MA, 1e-12);
         EXPECT_NEAR(s.muscles[0].fatigue.MF, ref.MF, 1e-12);
         EXPECT_NEAR(s.muscles[0].targetLoad, 0.1 * ref.residualCapacity(), 1e-12);
@@ -255,24 +260,25 @@ TEST(NaturalDynamics, PointLoadsInBodyAndGroundAxesWithScale) {
 
 // Passive 3D and closed-loop models (drivers removed): the spherical + universal double pendulum
 // with its out-of-plane start and spin, and the four-bar falling under gravity (redundant loop
-// constraints). With the trapezoidal augmented Lagrangian (accuracy 1e-5: h = 1 ms; 1e-6:
-// 0.25 ms) the energy error is an O(h^2) oscillation: measured 4.1e-4 J (of m g l/2 summed =
-// 8.8 J) and 5.1e-4 J (of 5.4 J) at 1 ms; tolerance 2e-4 of that scale, and quartering the step
-// must cut the drift by more than 8 (16 expected; measured 16-18). With the default accuracy
-// (RK4, O(h^4)) the drift must be below 1e-7 of the scale. Constraints hold (|Phi| < 1e-8).
+// constraints), 2 s. The error-controlled integrator (Dormand-Prince 5(4), local error per step
+// within the accuracy) keeps the energy error within 2 x accuracy x (m g l/2 summed: 8.8 J and
+// 5.4 J) at accuracies 1e-5, 1e-6 and 1e-8 (measured 0.16-0.77 x), and it shrinks with the
+// accuracy: from 1e-5 to 1e-8 by more than 100 (1000 expected; measured 1000 and 450). The
+// constraints hold (|Phi| < 1e-8 at every output: projected whenever they drift by 1e-9).
 TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
     for (const char* name : {"double_pendulum_3d", "four_bar"}) {
         SCOPED_TRACE(name);
         const ModelDescription desc = load(name);
         double scale = 0;
         for (const auto& b : desc.bodies) scale += b.mass * 9.80665 * 0.5;
-        double drifts[2] = {0, 0};
-        for (int run = 0; run < 2; ++run) {
+        const double accuracies[3] = {1e-5, 1e-6, 1e-8};
+        double drifts[3] = {0, 0, 0};
+        for (int run = 0; run < 3; ++run) {
             auto f = makeNaturalFormulation(desc);
             fsim::formulations::SimulationOptions opt;
             opt.duration = 2.0;
             opt.outputInterval = 0.01;
-            opt.accuracy = run == 0 ? 1e-5 : 1e-6;  // trapezoidal ALF, h = 1 ms and 0.25 ms
+            opt.accuracy = accuracies[run];
             double e0 = 0, drift = 0, phi = 0, qMove = 0;
             std::vector<double> q0;
             int n = 0;
@@ -287,7 +293,7 @@ TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
                 return true;
             });
             EXPECT_EQ(n, 201);
-            EXPECT_LT(drift, 2e-4 * scale);
+            EXPECT_LT(drift, 2 * opt.accuracy * scale);
             EXPECT_LT(phi, 1e-8);
             EXPECT_GT(qMove, 0.3);  // it really moved
             drifts[run] = drift;
@@ -295,21 +301,7 @@ TEST(NaturalDynamics, PassiveSpatialAndLoopModelsConserveEnergy) {
                 "%s (accuracy %.0e): energy drift %.3g J (scale %.3g J), |Phi| %.3g, max angle change %.3f rad\n", name,
                 opt.accuracy, drift, scale, phi, qMove);
         }
-        EXPECT_GT(drifts[0] / drifts[1], 8.0);
-        auto f = makeNaturalFormulation(desc);
-        fsim::formulations::SimulationOptions opt;
-        opt.duration = 2.0;
-        opt.outputInterval = 0.01;
-        double e0 = std::nan(""), drift = 0, phi = 0;
-        f->simulate(opt, [&](const fsim::formulations::Sample& s) {
-            if (std::isnan(e0)) e0 = s.energy;
-            drift = std::max(drift, std::abs(s.energy - e0));
-            phi = std::max(phi, s.constraintError);
-            return true;
-        });
-        EXPECT_LT(drift, 1e-7 * scale);
-        EXPECT_LT(phi, 1e-8);
-        std::printf("%s (default accuracy, RK4): energy drift %.3g J, |Phi| %.3g\n", name, drift, phi);
+        EXPECT_GT(drifts[0] / drifts[2], 100.0);
     }
 }
 
