@@ -17,3 +17,5 @@ fsim_add_test(NAME test_nc_linear_algebra LABEL natural_coords
   SOURCES test_linear_algebra.cpp LIBS fsim_natural_coords)
 fsim_add_test(NAME test_nc_muscle_blocks LABEL natural_coords
   SOURCES test_muscle_blocks.cpp LIBS fsim_natural_coords)
+fsim_add_test(NAME test_nc_adaptive_integrator LABEL natural_coords
+  SOURCES test_adaptive_integrator.cpp LIBS fsim_natural_coords)
