@@ -145,6 +145,7 @@ void usage() {
                  "  --scaling-duration S  simulated seconds per chain (default 2)\n"
                  "  --scaling-budget S    CPU seconds of steady frames per chain at most (default 3)\n"
                  "  --fda-duration S      (default 10)\n"
+                 "  --fda-accuracies LIST integrator accuracies of the fda runs (default 1e-8,1e-6)\n"
                  "  --plugin-json FILE    bench_plugin --benchmark_format=json output\n"
                  "  --fatigue-json FILE   bench_fatigue --benchmark_format=json output\n"
                  "  --memory-short S:KB --memory-long S:KB   peak RSS of two elbow runs\n"
@@ -165,6 +166,7 @@ int main(int argc, char** argv) {
     CaseOptions co;
     int scalingMax = 64, scalingMin = 1;
     double scalingDuration = 2.0, scalingBudget = 3.0, fdaDuration = 10.0;
+    std::vector<double> fdaAccuracies{1e-8, 1e-6};
     bool jsonOut = false;
     try {
         for (int i = 1; i < argc; ++i) {
@@ -187,6 +189,10 @@ int main(int argc, char** argv) {
             else if (a == "--scaling-duration") scalingDuration = std::stod(next());
             else if (a == "--scaling-budget") scalingBudget = std::stod(next());
             else if (a == "--fda-duration") fdaDuration = std::stod(next());
+            else if (a == "--fda-accuracies") {
+                fdaAccuracies.clear();
+                for (const std::string& v : split(next())) fdaAccuracies.push_back(std::stod(v));
+            }
             else if (a == "--plugin-json") pluginJson = next();
             else if (a == "--fatigue-json") fatigueJson = next();
             else if (a == "--memory-short") memShort = next();
@@ -224,7 +230,7 @@ int main(int argc, char** argv) {
             result["plugin"] = plugin(pluginJson, pluginRatio);
             result["plugin_vs_cablespring_ratio"] = number(pluginRatio);
         }
-        if (sections.count("fda")) result["fda"] = fda(elbowPath, formulations, fdaDuration, {1e-8, 1e-6});
+        if (sections.count("fda")) result["fda"] = fda(elbowPath, formulations, fdaDuration, fdaAccuracies);
         if (!fatigueJson.empty()) {
             result["xia"] = fatigue(fatigueJson, xia);
             result["xia_ns_per_advance"] = number(xia);
@@ -282,11 +288,14 @@ int main(int argc, char** argv) {
     if (result.contains("fda"))
         for (const json& r : result["fda"]["runs"]) {
             const double acc = r["accuracy"].get<double>();
+            // Speed targets at the two accuracies the targets name (1e-6 and 1e-8).
+            const double limit = std::fabs(acc / 1e-6 - 1) < 1e-9   ? kTargetFdaLoose
+                                 : std::fabs(acc / 1e-8 - 1) < 1e-9 ? kTargetFdaTight
+                                                                    : kNaN;
             for (const std::string& name : formulations)
-                if (r.contains(name))
+                if (r.contains(name) && std::isfinite(limit))
                     target("fda " + name + " at accuracy " + fmtDouble("%g", acc) + " [x real time, cpu]",
-                           r[name]["x_real_time_cpu"].get<double>(), acc >= 1e-6 ? kTargetFdaLoose : kTargetFdaTight,
-                           true);
+                           r[name]["x_real_time_cpu"].get<double>(), limit, true);
             if (r.contains("natural_over_simbody_speed"))
                 target("fda natural / simbody speed at accuracy " + fmtDouble("%g", acc),
                        r["natural_over_simbody_speed"].get<double>(), 1.0, true);

@@ -369,9 +369,11 @@ void SimbodyFormulation::simulate(const SimulationOptions& options,
         throw std::runtime_error("simulate: duration and outputInterval must be positive");
     SimbodyModel& m = *fda_;
     fdaState_ = m.state;  // the description's initial angles and rates, loop assembled
-    // Runge-Kutta-Fehlberg 5(4): on the elbow it takes a third of the steps of Merson's 4(3) at
-    // equal accuracy (the muscle makes the motion stiff enough that error control, not stability,
-    // sets the step), so half the realizations.
+    // Runge-Kutta-Fehlberg 5(4), like the natural formulation's Dormand-Prince 5(4): on the
+    // elbow's 10 s swing it takes a third of Merson's 4(3) steps at the same accuracy setting
+    // (4396 against 12382 at 1e-8), half the realizations. Merson's error estimate is the more
+    // pessimistic: at equal setting its answer is ~10x closer to a 100x tighter run (first
+    // second, 1e-8: 7.8e-7 against 9.4e-6 rad), i.e. RKF at 1e-8 answers like Merson at 1e-7.
     SimTK::RungeKuttaFeldbergIntegrator integ(m.system);
     integ.setAccuracy(options.accuracy);
     integ.setConstraintTolerance(std::min(1e-6, options.accuracy));
@@ -379,20 +381,25 @@ void SimbodyFormulation::simulate(const SimulationOptions& options,
     ts.initialize(fdaState_);
     const double t0 = fdaState_.getTime();
     const int n = int(std::floor(options.duration / options.outputInterval + 1e-9));
+    // The observer sees the integrator's own state (a State copy per sample costs ~10 % of the
+    // run); the formulation keeps a copy of the last one when the run ends.
+    cur_ = fda_.get();
     for (int k = 0; k <= n; ++k) {
         if (k > 0) ts.stepTo(t0 + k * options.outputInterval);
-        fdaState_ = integ.getState();
-        m.system.realize(fdaState_, SimTK::Stage::Dynamics);
-        cur_ = fda_.get();
-        curState_ = &fdaState_;
+        const SimTK::State& st = integ.getState();
+        m.system.realize(st, SimTK::Stage::Dynamics);
+        curState_ = &st;
         Sample s;
-        s.time = fdaState_.getTime();
-        layoutQU(m, fdaState_, s.q, s.u);
-        for (int i = 0; i < m.muscles.getNumMuscles(); ++i) s.muscles.push_back(muscleSample(m, fdaState_, i, true));
-        s.energy = m.system.calcEnergy(fdaState_);
-        s.constraintError = m.closureError(fdaState_);
+        s.time = st.getTime();
+        layoutQU(m, st, s.q, s.u);
+        for (int i = 0; i < m.muscles.getNumMuscles(); ++i) s.muscles.push_back(muscleSample(m, st, i, true));
+        s.energy = m.system.calcEnergy(st);
+        s.constraintError = m.closureError(st);
         if (!observer(s)) break;
     }
+    fdaState_ = integ.getState();
+    m.system.realize(fdaState_, SimTK::Stage::Dynamics);
+    curState_ = &fdaState_;
 }
 
 InverseDynamicsSample SimbodyFormulation::calcInverseDynamics(double t, const std::vector<double>& activations) {
