@@ -31,3 +31,8 @@ target_compile_definitions(test_full_body_model PRIVATE FSIM_SOURCE_DIR="${PROJE
 # A custom joint standing for a revolute one gives the revolute joint's answers in Simbody.
 fsim_add_test(NAME test_custom_elbow LABEL formulations SOURCES test_custom_elbow.cpp LIBS fsim_formulations)
 target_compile_definitions(test_custom_elbow PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Forward dynamics of the elbow in both formulations at the benchmark's accuracies.
+fsim_add_test(NAME test_fda_both_formulations LABEL formulations SOURCES test_fda_both_formulations.cpp
+  LIBS fsim_formulations)
+target_compile_definitions(test_fda_both_formulations PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
