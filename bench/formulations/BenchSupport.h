@@ -121,7 +121,9 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
              json& extra);
 /// Item 5: forward dynamics of the elbow arm against real time (ScalingAndFda.cpp).
+/// `reference`: also run each case untimed at a 100x tighter accuracy and check the answers
+/// (off: timing only, e.g. under callgrind).
 json fda(const std::string& path, const std::vector<std::string>& formulations, double duration,
-         const std::vector<double>& accuracies);
+         const std::vector<double>& accuracies, bool reference = true);
 
 }  // namespace fsim::bench

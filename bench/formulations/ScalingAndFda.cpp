@@ -169,7 +169,7 @@ double largestDifference(const Trajectory& a, const Trajectory& b, double tEnd) 
 }  // namespace
 
 json fda(const std::string& path, const std::vector<std::string>& formulations, double duration,
-         const std::vector<double>& accuracies) {
+         const std::vector<double>& accuracies, bool reference) {
     const model::ModelDescription desc = model::loadModelFile(path);
     const double t0 = desc.analysis.startTime, tFirst = t0 + std::min(1.0, duration);
     out("\nForward dynamics of the elbow arm (%s), %.0f s simulated, output every 10 ms\n", path.c_str(), duration);
@@ -186,10 +186,13 @@ json fda(const std::string& path, const std::vector<std::string>& formulations, 
             progress("fda " + name + ": accuracy " + fmtDouble("%g", acc) + " ...");
             double wall = 0, cpu = 0;
             traj[name] = simulateElbow(desc, name, duration, acc, &wall, &cpu);
-            progress("fda " + name + ": accuracy " + fmtDouble("%g", acc / 100) + " (reference, untimed) ...");
-            tight[name] = simulateElbow(desc, name, duration, acc / 100, nullptr, nullptr);
-            const double dFirst = largestDifference(traj[name], tight[name], tFirst);
-            const double dAll = largestDifference(traj[name], tight[name], t0 + duration);
+            double dFirst = kNaN, dAll = kNaN;
+            if (reference) {
+                progress("fda " + name + ": accuracy " + fmtDouble("%g", acc / 100) + " (reference, untimed) ...");
+                tight[name] = simulateElbow(desc, name, duration, acc / 100, nullptr, nullptr);
+                dFirst = largestDifference(traj[name], tight[name], tFirst);
+                dAll = largestDifference(traj[name], tight[name], t0 + duration);
+            }
             json j;
             j["accuracy"] = acc;
             j["wall_s"] = wall;
@@ -206,13 +209,15 @@ json fda(const std::string& path, const std::vector<std::string>& formulations, 
         r["accuracy"] = acc;
         for (const std::string& name : formulations) r[name] = byName[name];
         if (byName.count("natural") && byName.count("simbody")) {
+            r["natural_over_simbody_speed"] =
+                byName["natural"]["x_real_time_cpu"].get<double>() / byName["simbody"]["x_real_time_cpu"].get<double>();
+        }
+        if (reference && byName.count("natural") && byName.count("simbody")) {
             const double dq = largestDifference(traj["natural"], traj["simbody"], tFirst);
             const double dAll = largestDifference(traj["natural"], traj["simbody"], t0 + duration);
             const double dTight = largestDifference(tight["natural"], tight["simbody"], tFirst);
             const double eN = byName["natural"]["max_abs_diff_vs_100x_tighter_first_s_rad"].get<double>();
             const double eS = byName["simbody"]["max_abs_diff_vs_100x_tighter_first_s_rad"].get<double>();
-            r["natural_over_simbody_speed"] =
-                byName["natural"]["x_real_time_cpu"].get<double>() / byName["simbody"]["x_real_time_cpu"].get<double>();
             r["max_abs_coordinate_diff_first_s_rad"] = number(dq);
             r["max_abs_coordinate_diff_whole_run_rad"] = number(dAll);
             r["max_abs_coordinate_diff_100x_tighter_first_s_rad"] = number(dTight);

@@ -146,6 +146,7 @@ void usage() {
                  "  --scaling-budget S    CPU seconds of steady frames per chain at most (default 3)\n"
                  "  --fda-duration S      (default 10)\n"
                  "  --fda-accuracies LIST integrator accuracies of the fda runs (default 1e-8,1e-6)\n"
+                 "  --fda-no-reference    skip the untimed 100x tighter fda runs and their checks\n"
                  "  --plugin-json FILE    bench_plugin --benchmark_format=json output\n"
                  "  --fatigue-json FILE   bench_fatigue --benchmark_format=json output\n"
                  "  --memory-short S:KB --memory-long S:KB   peak RSS of two elbow runs\n"
@@ -167,6 +168,7 @@ int main(int argc, char** argv) {
     int scalingMax = 64, scalingMin = 1;
     double scalingDuration = 2.0, scalingBudget = 3.0, fdaDuration = 10.0;
     std::vector<double> fdaAccuracies{1e-8, 1e-6};
+    bool fdaReference = true;
     bool jsonOut = false;
     try {
         for (int i = 1; i < argc; ++i) {
@@ -189,11 +191,11 @@ int main(int argc, char** argv) {
             else if (a == "--scaling-duration") scalingDuration = std::stod(next());
             else if (a == "--scaling-budget") scalingBudget = std::stod(next());
             else if (a == "--fda-duration") fdaDuration = std::stod(next());
+            else if (a == "--fda-no-reference") fdaReference = false;
             else if (a == "--fda-accuracies") {
                 fdaAccuracies.clear();
                 for (const std::string& v : split(next())) fdaAccuracies.push_back(std::stod(v));
-            }
-            else if (a == "--plugin-json") pluginJson = next();
+            } else if (a == "--plugin-json") pluginJson = next();
             else if (a == "--fatigue-json") fatigueJson = next();
             else if (a == "--memory-short") memShort = next();
             else if (a == "--memory-long") memLong = next();
@@ -230,7 +232,8 @@ int main(int argc, char** argv) {
             result["plugin"] = plugin(pluginJson, pluginRatio);
             result["plugin_vs_cablespring_ratio"] = number(pluginRatio);
         }
-        if (sections.count("fda")) result["fda"] = fda(elbowPath, formulations, fdaDuration, fdaAccuracies);
+        if (sections.count("fda"))
+            result["fda"] = fda(elbowPath, formulations, fdaDuration, fdaAccuracies, fdaReference);
         if (!fatigueJson.empty()) {
             result["xia"] = fatigue(fatigueJson, xia);
             result["xia_ns_per_advance"] = number(xia);

@@ -301,8 +301,7 @@ void NaturalFormulation::simulate(const SimulationOptions& opt, const std::funct
         s.MR = 1.0 - s.MA - s.MF;
         return s;
     };
-    const nc::AdaptiveIntegrator::Prepare prepare = [&](nc::Data& dd, double tau, const nc::VecX& yy,
-                                                        nc::VecX& ydot) {
+    const nc::AdaptiveIntegrator::Prepare prepare = [&](nc::Data& dd, double tau, const nc::VecX& yy, nc::VecX& ydot) {
         for (std::size_t k = 0; k < nm; ++k) {
             const FatigueState s = stateOf(yy, k);
             const double a = std::clamp(desc_.muscles[k].activation.evaluate(tau, 0), 0.0, 1.0);

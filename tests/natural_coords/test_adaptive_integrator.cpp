@@ -36,11 +36,11 @@ double period() {
 }
 
 struct Outcome {
-    double angleError = 0;     ///< |theta(T) - theta0| [rad]
-    double kineticAtT = 0;     ///< [J], 0 exactly
-    double energyError = 0;    ///< largest |E - E0| over the accepted steps [J]
-    double largestPhi = 0;     ///< largest |Phi|_inf after an accepted step
-    double extraError = 0;     ///< |y(T) - e^{-2T}|
+    double angleError = 0;   ///< |theta(T) - theta0| [rad]
+    double kineticAtT = 0;   ///< [J], 0 exactly
+    double energyError = 0;  ///< largest |E - E0| over the accepted steps [J]
+    double largestPhi = 0;   ///< largest |Phi|_inf after an accepted step
+    double extraError = 0;   ///< |y(T) - e^{-2T}|
     long steps = 0, evaluations = 0;
 };
 
