@@ -221,24 +221,22 @@ void AdaptiveIntegrator::evaluate(const Prepare& prepare, double t, const VecX& 
 
 void AdaptiveIntegrator::project() {
     // With A = M + a Phi_q^T Phi_q factorised by the last evaluation (at this step's end, before
-    // the projection): positions by Newton on Phi(q) = 0, each correction the kinetic-metric
-    // minimum (projectOnto with x* = 0), then velocities and accelerations as in
-    // stepAugmentedLagrangian. A is that of a state within the truncation error of the
-    // projected one, which projectOnto's residual-form iterations absorb.
+    // the projection; Phi, Phi_q and Phi_t of that state in data): positions by Newton on
+    // Phi(q) = 0, each correction the kinetic-metric minimum (projectOnto with x* = 0), then the
+    // velocities as in stepAugmentedLagrangian. A is that of a state within the truncation error
+    // of the projected one, which projectOnto's residual-form iterations absorb. q'' is left at
+    // the unprojected state's (it differs by the order of the correction, far below the step's
+    // local error, and only starts the next step).
     const double a = 1e6 * maxMassDiagonal(model_);
-    for (int it = 0; it < 4; ++it) {
-        evaluateConstraints(model_, d_);
-        if (d_.phi.lpNorm<Eigen::Infinity>() <= 1e-14 * (1.0 + d_.q.lpNorm<Eigen::Infinity>())) break;
+    const double phiTarget = 0.01 * opt_.projectionTolerance;
+    for (int it = 0; it < 4 && d_.phi.lpNorm<Eigen::Infinity>() > phiTarget; ++it) {
         dq_.setZero();
         projectOnto(model_, d_, zero_, d_.phi, -1.0, a, dq_);
         d_.q += dq_;
+        evaluateConstraints(model_, d_);
     }
-    evaluateConstraints(model_, d_);
     multiplyMass(model_, d_.qd, mx_);
     projectOnto(model_, d_, mx_, d_.phit, -1.0, a, d_.qd);
-    evaluateConstraints(model_, d_);  // gamma with the projected velocities
-    multiplyMass(model_, d_.qdd, mx_);
-    projectOnto(model_, d_, mx_, d_.gamma, 1.0, a, d_.qdd);
     ++projections_;
 }
 
@@ -331,8 +329,11 @@ void AdaptiveIntegrator::advanceTo(double tEnd, const Prepare& prepare, const Ac
         // Onto the constraints when the step left them by more than the tolerance. The forces
         // are not re-evaluated: the projection moves q and q' by less than the step's local error,
         // and the next step starts from the projected q' with the projected q''.
-        if (positionViolation(model_, d_) > opt_.projectionTolerance ||
-            velocityViolation(model_, d_) > opt_.projectionTolerance)
+        // The last stage was evaluated at the step's end: Phi, Phi_q, Phi_t there are in data.
+        applyJacobian(d_, d_.qd, d_.wm1);
+        d_.wm1 += d_.phit;
+        if (d_.phi.lpNorm<Eigen::Infinity>() > opt_.projectionTolerance ||
+            d_.wm1.lpNorm<Eigen::Infinity>() > opt_.projectionTolerance)
             project();
         if (accepted) accepted(d_, t, d_.t, y_);
         const double grow = err > 0 ? std::min(5.0, std::max(0.2, 0.9 * std::pow(err, -0.2))) : 5.0;
