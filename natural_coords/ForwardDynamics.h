@@ -40,8 +40,10 @@
 /// RMS with weights accuracy * (1 + |x_i|): accepted when the norm is <= 1, next step
 /// h 0.9 norm^(-1/5) (within [0.2, 5] h). Positions and velocities drift from the constraints by
 /// the truncation error; after an accepted step whose |Phi|_inf or |Phi_q q' + Phi_t|_inf
-/// exceeds projectionTolerance (default 0.01 accuracy) they are projected back (minimum-norm
-/// Newton, then velocities) and the accelerations recomputed.
+/// exceeds projectionTolerance (default min(1e-9, 0.01 accuracy)) they are projected back in the
+/// kinetic metric (Newton on the positions, then the velocities), with the factorisation of the
+/// step's last evaluation: no extra force evaluation (the next step starts from the projected q'
+/// and the unprojected state's q'', which differ by the order of the correction).
 
 #include "natural_coords/Data.h"
 
