@@ -101,8 +101,8 @@ struct SuiteSettings {
     int drivenConfigurations = 9;
     double kinematicsSpan = 2.0;  ///< [s]
     /// Forward dynamics: span, output interval, and the accuracy asked of both integrators
-    /// (Simbody's error-controlled Runge-Kutta-Merson; the natural coordinates' fixed-step
-    /// Baumgarte RK4, whose step it sets: validation/natural).
+    /// (both error-controlled: Simbody's Runge-Kutta-Fehlberg, the natural coordinates'
+    /// Dormand-Prince with projections; formulations/natural).
     double fdaDuration = 1.0;   ///< [s]
     double fdaInterval = 0.01;  ///< [s]
     double fdaAccuracy = 1e-10;
