@@ -39,6 +39,8 @@ inline constexpr double kTargetFullBodySimbody = 5000.0;  // frames/s of the fas
 inline constexpr double kTargetFullBodyNatural = 2000.0;
 /// OpenSim's arm26 on its measured trial with fatigue, fastest method [frames/s].
 inline constexpr double kTargetOpenSimArm26 = 20000.0;
+inline constexpr double kTargetFdaLoose = 100.0;  // x real time (CPU) at integrator accuracy 1e-6
+inline constexpr double kTargetFdaTight = 30.0;   // x real time (CPU) at integrator accuracy 1e-8
 
 inline double wallNow() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -129,7 +131,9 @@ json opensimIdaCase(const std::string& overlayPath, int repetitions, const CaseO
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
              json& extra);
 /// Item 5: forward dynamics of the elbow arm against real time (ScalingAndFda.cpp).
+/// `reference`: also run each case untimed at a 100x tighter accuracy and check the answers
+/// (off: timing only, e.g. under callgrind).
 json fda(const std::string& path, const std::vector<std::string>& formulations, double duration,
-         const std::vector<double>& accuracies);
+         const std::vector<double>& accuracies, bool reference = true);
 
 }  // namespace fsim::bench

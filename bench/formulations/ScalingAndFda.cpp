@@ -127,71 +127,116 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
 
 // ---------------------------------------------------------------------------------------------
 // Item 5: forward dynamics of the elbow arm (muscles at their model activations, fatigue evolving,
-// drivers ignored) against real time.
+// drivers ignored) against real time. Each run is repeated untimed at a 100x tighter accuracy;
+// the coordinates' largest difference from it over the first second is the run's own error.
+// Checked: natural's error is at most twice Simbody's at equal accuracy (so "natural at least as
+// fast at equal accuracy" compares like with like); the two formulations differ by at most
+// twice the sum of their errors; their tighter runs agree better than either run is accurate
+// (both converge to one answer). The passive double pendulum (shoulder and elbow free) swings
+// through the muscle's passive-force kink and amplifies the local error 100-1000x within a
+// second, so errors are far above the accuracy; over the whole 10 s they are reported only.
+namespace {
+using Trajectory = std::vector<std::pair<double, std::vector<double>>>;
+
+Trajectory simulateElbow(const model::ModelDescription& desc, const std::string& name, double duration, double acc,
+                         double* wall, double* cpu) {
+    std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
+    fsim::formulations::SimulationOptions so;
+    so.duration = duration;
+    so.outputInterval = 0.01;
+    so.accuracy = acc;
+    Trajectory tr;
+    const double w0 = wallNow(), c0 = cpuNow();
+    f->simulate(so, [&](const fsim::formulations::Sample& s) {
+        tr.emplace_back(s.time, s.q);
+        return true;
+    });
+    if (wall) *wall = wallNow() - w0;
+    if (cpu) *cpu = cpuNow() - c0;
+    return tr;
+}
+
+/// Largest |q_a - q_b| over the samples up to tEnd.
+double largestDifference(const Trajectory& a, const Trajectory& b, double tEnd) {
+    double dq = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        if (a[i].first > tEnd + 1e-9) break;
+        for (std::size_t k = 0; k < std::min(a[i].second.size(), b[i].second.size()); ++k)
+            dq = std::max(dq, std::fabs(a[i].second[k] - b[i].second[k]));
+    }
+    return dq;
+}
+}  // namespace
+
 json fda(const std::string& path, const std::vector<std::string>& formulations, double duration,
-         const std::vector<double>& accuracies) {
+         const std::vector<double>& accuracies, bool reference) {
     const model::ModelDescription desc = model::loadModelFile(path);
+    const double t0 = desc.analysis.startTime, tFirst = t0 + std::min(1.0, duration);
     out("\nForward dynamics of the elbow arm (%s), %.0f s simulated, output every 10 ms\n", path.c_str(), duration);
-    out("  %-8s %9s %12s %14s %14s %16s\n", "formul.", "accuracy", "wall [s]", "x real time", "x real (cpu)",
-        "max|dq| 1st s");
+    out("  %-8s %9s %10s %12s %12s %16s %16s\n", "formul.", "accuracy", "cpu [s]", "x real time", "x real (cpu)",
+        "|dq| 100x tighter", "(whole run)");
     json res = json::object();
     res["model"] = path;
     res["duration_s"] = duration;
     json runs = json::array();
     for (double acc : accuracies) {
-        std::map<std::string, std::vector<std::pair<double, std::vector<double>>>> traj;
+        std::map<std::string, Trajectory> traj, tight;
         std::map<std::string, json> byName;
         for (const std::string& name : formulations) {
-            std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
-            fsim::formulations::SimulationOptions so;
-            so.duration = duration;
-            so.outputInterval = 0.01;
-            so.accuracy = acc;
-            auto& tr = traj[name];
             progress("fda " + name + ": accuracy " + fmtDouble("%g", acc) + " ...");
-            const double w0 = wallNow(), c0 = cpuNow();
-            f->simulate(so, [&](const fsim::formulations::Sample& s) {
-                if (s.time <= desc.analysis.startTime + 1.0 + 1e-9) tr.emplace_back(s.time, s.q);
-                return true;
-            });
-            const double wall = wallNow() - w0, cpu = cpuNow() - c0;
+            double wall = 0, cpu = 0;
+            traj[name] = simulateElbow(desc, name, duration, acc, &wall, &cpu);
+            double dFirst = kNaN, dAll = kNaN;
+            if (reference) {
+                progress("fda " + name + ": accuracy " + fmtDouble("%g", acc / 100) + " (reference, untimed) ...");
+                tight[name] = simulateElbow(desc, name, duration, acc / 100, nullptr, nullptr);
+                dFirst = largestDifference(traj[name], tight[name], tFirst);
+                dAll = largestDifference(traj[name], tight[name], t0 + duration);
+            }
             json j;
             j["accuracy"] = acc;
             j["wall_s"] = wall;
+            j["cpu_s"] = cpu;
             j["x_real_time"] = duration / wall;
             j["x_real_time_cpu"] = duration / cpu;
+            j["max_abs_diff_vs_100x_tighter_first_s_rad"] = number(dFirst);
+            j["max_abs_diff_vs_100x_tighter_whole_run_rad"] = number(dAll);
             byName[name] = j;
-        }
-        // Agreement of the two over the first second (information; the validation suite checks it).
-        double dq = kNaN;
-        if (traj.count("natural") && traj.count("simbody")) {
-            const auto& a = traj["natural"];
-            const auto& b = traj["simbody"];
-            dq = 0;
-            for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-                for (std::size_t k = 0; k < std::min(a[i].second.size(), b[i].second.size()); ++k)
-                    dq = std::max(dq, std::fabs(a[i].second[k] - b[i].second[k]));
-        }
-        for (const std::string& name : formulations) {
-            const json& j = byName[name];
-            out("  %-8s %9.0e %12.3f %14.1f %14.1f %16.2e\n", name.c_str(), acc, j["wall_s"].get<double>(),
-                j["x_real_time"].get<double>(), j["x_real_time_cpu"].get<double>(), dq);
+            out("  %-8s %9.0e %10.3f %12.1f %12.1f %16.2e %16.2e\n", name.c_str(), acc, cpu, duration / wall,
+                duration / cpu, dFirst, dAll);
         }
         json r;
         r["accuracy"] = acc;
         for (const std::string& name : formulations) r[name] = byName[name];
         if (byName.count("natural") && byName.count("simbody")) {
             r["natural_over_simbody_speed"] =
-                byName["natural"]["x_real_time"].get<double>() / byName["simbody"]["x_real_time"].get<double>();
-            out("  natural / simbody speed at accuracy %.0e: %.2f\n", acc,
-                r["natural_over_simbody_speed"].get<double>());
+                byName["natural"]["x_real_time_cpu"].get<double>() / byName["simbody"]["x_real_time_cpu"].get<double>();
         }
-        r["max_abs_coordinate_diff_first_s_rad"] = number(dq);
+        if (reference && byName.count("natural") && byName.count("simbody")) {
+            const double dq = largestDifference(traj["natural"], traj["simbody"], tFirst);
+            const double dAll = largestDifference(traj["natural"], traj["simbody"], t0 + duration);
+            const double dTight = largestDifference(tight["natural"], tight["simbody"], tFirst);
+            const double eN = byName["natural"]["max_abs_diff_vs_100x_tighter_first_s_rad"].get<double>();
+            const double eS = byName["simbody"]["max_abs_diff_vs_100x_tighter_first_s_rad"].get<double>();
+            r["max_abs_coordinate_diff_first_s_rad"] = number(dq);
+            r["max_abs_coordinate_diff_whole_run_rad"] = number(dAll);
+            r["max_abs_coordinate_diff_100x_tighter_first_s_rad"] = number(dTight);
+            out("  natural vs simbody at accuracy %.0e: speed ratio (cpu) %.2f, max |dq| first second %.2e rad "
+                "(whole run %.2e; between the 100x tighter runs %.2e)\n",
+                acc, r["natural_over_simbody_speed"].get<double>(), dq, dAll, dTight);
+            const std::string at = " at accuracy " + fmtDouble("%g", acc);
+            check("fda natural error <= 2x simbody's" + at, eN <= 2 * eS,
+                  fmtDouble("%.2e", eN) + " vs " + fmtDouble("%.2e rad", eS) + " (first second, vs 100x tighter)");
+            check("fda natural vs simbody <= 2x the sum of their errors" + at, dq <= 2 * (eN + eS),
+                  fmtDouble("%.2e rad", dq) + " (limit " + fmtDouble("%.2e", 2 * (eN + eS)) + ")");
+            check("fda 100x tighter runs agree better than either run" + at, dTight <= std::max(eN, eS),
+                  fmtDouble("%.2e rad", dTight) + " (limit " + fmtDouble("%.2e", std::max(eN, eS)) + ")");
+        }
         runs.push_back(r);
     }
     // Headline: the first accuracy.
     if (!runs.empty()) {
-        for (const std::string& name : formulations) res[name + "_x_real_time"] = runs[0][name]["x_real_time"];
+        for (const std::string& name : formulations) res[name + "_x_real_time"] = runs[0][name]["x_real_time_cpu"];
         if (runs[0].contains("natural_over_simbody_speed"))
             res["natural_over_simbody_speed"] = runs[0]["natural_over_simbody_speed"];
     }

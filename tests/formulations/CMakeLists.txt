@@ -34,3 +34,8 @@ target_compile_definitions(test_custom_elbow PRIVATE FSIM_SOURCE_DIR="${PROJECT_
 # A conditional via point switched by the elbow angle, in both formulations, against hand geometry.
 fsim_add_test(NAME test_conditional_points LABEL formulations SOURCES test_conditional_points.cpp
   LIBS fsim_formulations)
+
+# Forward dynamics of the elbow in both formulations at the benchmark's accuracies.
+fsim_add_test(NAME test_fda_both_formulations LABEL formulations SOURCES test_fda_both_formulations.cpp
+  LIBS fsim_formulations)
+target_compile_definitions(test_fda_both_formulations PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
