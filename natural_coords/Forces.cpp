@@ -123,17 +123,11 @@ void computeForces(const Model& model, Data& D) {
                 D.chi(mi, c0 + i) = chi[12 * sl + i];
             }
         }
-        // Derivatives for implicit integrators: F = F0 [fPE(l~) + a RC fL(l~) fV(v~)].
-        const fsim::MuscleParameters& P = mu.physics.getParameters();
-        const fsim::HillCurves& C = mu.physics.getCurves();
-        const double aRC = D.activation[mi] * D.residualCapacity[mi];
-        D.tensionRate[mi] = aRC * P.maxIsometricForce * s.activeForceLength *
-                            C.forceVelocityDerivative(s.normFiberVelocity) /
-                            (P.maxContractionVelocity * P.optimalFiberLength);
-        D.tensionStiffness[mi] = P.maxIsometricForce *
-                                 (C.passiveForceLengthDerivative(s.normFiberLength) +
-                                  aRC * C.activeForceLengthDerivative(s.normFiberLength) * s.forceVelocity) /
-                                 P.optimalFiberLength;
+        // Derivatives for implicit integrators (HillMuscle::calcTensionDerivatives).
+        const fsim::MuscleTensionDerivatives dF =
+            mu.physics.calcTensionDerivatives(s, Ld, D.activation[mi] * D.residualCapacity[mi]);
+        D.tensionRate[mi] = dF.dSpeed;
+        D.tensionStiffness[mi] = dF.dLength;
     }
 }
 

@@ -118,15 +118,15 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemTopologyImpl(SimTK::State& s) 
 void FatigueMuscleSubsystem::Guts::checkFiberLength(const SimTK::State& s, int m, double L) const {
     const MuscleDef& d = muscles_[m];
     const double ls = d.hill.getParameters().tendonSlackLength;
-    const double l = d.hill.calcFiberLength(L);
-    if (!(l > 0)) {
+    const double x = d.hill.calcFiberLengthAlongTendon(L);
+    if (!(x > 0)) {
         std::ostringstream os;
-        os << "the fibre length is " << l << " m <= 0 at t = " << s.getTime() << " s: path length " << L
+        os << "the fibre length along the tendon L - l_s is " << x << " m <= 0 at t = " << s.getTime() << " s: path length " << L
            << " m, tendon slack length " << ls
            << " m (the tendon slack length must be shorter than the muscle-tendon path)";
         fail<std::invalid_argument>(muscleMessage(d.hill.getName(), os.str()));
     }
-    const double lNorm = l / d.hill.getParameters().optimalFiberLength;
+    const double lNorm = d.hill.calcFiberLength(L) / d.hill.getParameters().optimalFiberLength;
     if ((lNorm < kMinNormFiberLength || lNorm > kMaxNormFiberLength) && !lengthWarned_[m]) {
         lengthWarned_[m] = 1;
         std::cerr << "FatigueMuscleSubsystem: warning: muscle '" << d.hill.getName()
