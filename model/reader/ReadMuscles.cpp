@@ -9,11 +9,69 @@
 #include "muscle/HillCurves.h"
 #include "muscle/HillMuscle.h"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace fsim::model::reader {
 
 namespace {
+
+constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+
+std::string formatNumber(double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+}
+
+/// curves: a named set, or {set: NAME (default opensim-thelen2003), KshapeActive, KshapePassive,
+/// FmaxMuscleStrain, Af, Flen} (OpenSim's Thelen2003Muscle property names), each overriding the set.
+void readCurves(const Source& src, MapReader& m, MuscleParameters& p) {
+    const YAML::Node c = m.get("curves");
+    if (!c.IsMap()) {
+        try {
+            p.curves = HillCurveConstants::byName(text(src, c, m.field("curves")));
+            HillCurves check(p.curves);
+        } catch (const std::invalid_argument& e) {
+            src.fail(c, m.field("curves"), e.what());
+        }
+        return;
+    }
+    MapReader k(src, c, m.field("curves"));
+    HillCurveConstants base = HillCurveConstants::openSimThelen2003();
+    if (k.has("set")) {
+        const YAML::Node sn = k.get("set");
+        try {
+            base = HillCurveConstants::byName(text(src, sn, k.field("set")));
+        } catch (const std::invalid_argument& e) {
+            src.fail(sn, k.field("set"), e.what());
+        }
+    }
+    HillCurveConstants out = base;
+    auto constant = [&](const char* key, double HillCurveConstants::*member) {
+        if (!k.has(key)) return;
+        const YAML::Node v = k.get(key);
+        HillCurveConstants probe = base;
+        probe.*member = number(src, v, k.field(key));
+        probe.name = "muscle '" + p.name + "' curves";
+        try {
+            HillCurves check(probe);
+        } catch (const std::invalid_argument& e) {
+            src.fail(v, k.field(key), e.what());
+        }
+        out.*member = probe.*member;
+    };
+    constant("KshapeActive", &HillCurveConstants::activeShape);
+    constant("KshapePassive", &HillCurveConstants::passiveShape);
+    constant("FmaxMuscleStrain", &HillCurveConstants::passiveStrainAtF0);
+    constant("Af", &HillCurveConstants::af);
+    constant("Flen", &HillCurveConstants::flen);
+    k.finish();
+    const bool same = out.activeShape == base.activeShape && out.passiveShape == base.passiveShape &&
+                      out.passiveStrainAtF0 == base.passiveStrainAtF0 && out.af == base.af && out.flen == base.flen;
+    out.name = same ? base.name : "custom";
+    p.curves = out;
+}
 
 void readHillParameters(const Source& src, MapReader& m, MuscleParameters& p) {
     // Each parameter is checked on its own (the others at values the library accepts).
@@ -38,15 +96,24 @@ void readHillParameters(const Source& src, MapReader& m, MuscleParameters& p) {
     hill("tendon_slack_length", &MuscleParameters::tendonSlackLength, false);
     hill("max_contraction_velocity", &MuscleParameters::maxContractionVelocity, false);
     hill("specific_tension", &MuscleParameters::specificTension, false);
-    if (m.has("curves")) {
-        const YAML::Node c = m.get("curves");
+    if (m.has("pennation_angle_deg")) {
+        const YAML::Node v = m.get("pennation_angle_deg");
+        const double deg = number(src, v, m.field("pennation_angle_deg"));
+        MuscleParameters probe;
+        probe.name = p.name;
+        probe.maxIsometricForce = 1.0;
+        probe.optimalFiberLength = 1.0;
+        probe.pennationAngleAtOptimal = deg * kRadiansPerDegree;
         try {
-            p.curves = HillCurveConstants::byName(text(src, c, m.field("curves")));
-            HillCurves check(p.curves);
-        } catch (const std::invalid_argument& e) {
-            src.fail(c, m.field("curves"), e.what());
+            HillMuscle check(probe);
+        } catch (const std::invalid_argument&) {
+            src.fail(v, m.field("pennation_angle_deg"),
+                     "muscle '" + p.name + "': the pennation angle at optimal fibre length must lie in [0, 90) deg, got " +
+                         formatNumber(deg));
         }
+        p.pennationAngleAtOptimal = probe.pennationAngleAtOptimal;
     }
+    if (m.has("curves")) readCurves(src, m, p);
     try {
         HillMuscle check(p);
     } catch (const std::invalid_argument& e) {

@@ -401,6 +401,27 @@ TEST(Loader, DefaultFatigueIsThePaperPresetAtRest) {
     EXPECT_NEAR(m.drivers[0].angle.getConstantValue(), kPi / 2, 1e-15);
 }
 
+TEST(Loader, PennationAndExplicitCurveConstants) {
+    const std::string text = replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                                      "    fatigue: {preset: paper}\n"
+                                      "    pennation_angle_deg: 12\n"
+                                      "    curves: {set: thelen2003, KshapeActive: 0.5, Af: 0.3}\n");
+    const ModelDescription m = parseModel(text, "ok.yaml");
+    const fsim::MuscleParameters& p = m.muscles[0].parameters;
+    EXPECT_NEAR(p.pennationAngleAtOptimal, 12 * kDeg, 1e-15);
+    EXPECT_EQ(p.curves.name, "custom");
+    EXPECT_EQ(p.curves.activeShape, 0.5);
+    EXPECT_EQ(p.curves.af, 0.3);
+    EXPECT_EQ(p.curves.flen, 1.8);  // from the thelen2003 set
+    EXPECT_EQ(p.curves.passiveShape, 5.0);
+    // A map that changes nothing keeps the set's name; no pennation by default.
+    const ModelDescription d = parseModel(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                                                   "    fatigue: {preset: paper}\n    curves: {Flen: 1.4}\n"),
+                                          "ok.yaml");
+    EXPECT_EQ(d.muscles[0].parameters.curves.name, "opensim-thelen2003");
+    EXPECT_EQ(d.muscles[0].parameters.pennationAngleAtOptimal, 0.0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad inputs: file, line and field in every message
 
@@ -538,6 +559,21 @@ TEST(LoaderErrors, MuscleParametersCheckedByTheMuscleLibrary) {
     expectError(
         replaced(kWithMuscle, "    fatigue: {preset: paper}\n", "    fatigue: {preset: paper}\n    curves: hill1938\n"),
         24, "muscles[0].curves", "unknown Hill curve set 'hill1938'");
+    expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                         "    fatigue: {preset: paper}\n    pennation_angle_deg: 90\n"),
+                24, "muscles[0].pennation_angle_deg", "muscle 'flexor'");
+    expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                         "    fatigue: {preset: paper}\n    pennation_angle_deg: -3\n"),
+                24, "muscles[0].pennation_angle_deg", "[0, 90) deg");
+    expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                         "    fatigue: {preset: paper}\n    curves:\n      Af: 0.25\n      Flen: 0.9\n"),
+                26, "muscles[0].curves.Flen", "greater than 1");
+    expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                         "    fatigue: {preset: paper}\n    curves: {KshapeActiv: 0.4}\n"),
+                24, "muscles[0].curves.KshapeActiv", "KshapeActive");
+    expectError(replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                         "    fatigue: {preset: paper}\n    curves: {set: hill1938}\n"),
+                24, "muscles[0].curves.set", "unknown Hill curve set 'hill1938'");
     expectError(replaced(kWithMuscle, "fatigue: {preset: paper}", "fatigue: {F: 0.01, R: -1}"), 23,
                 "muscles[0].fatigue.R", "muscle 'flexor'");
     expectError(replaced(kWithMuscle, "fatigue: {preset: paper}", "fatigue: {F: 0.01}"), 23, "muscles[0].fatigue.R",
