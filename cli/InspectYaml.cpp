@@ -88,7 +88,7 @@ json toJson(const model::ModelDescription& d, const Pose& p, const std::string& 
                   {"F0_N", mp.maxIsometricForce},
                   {"l_opt_m", mp.optimalFiberLength},
                   {"l_s_m", mp.tendonSlackLength},
-                  {"pennation_at_optimal_rad", 0.0},
+                  {"pennation_at_optimal_rad", mp.pennationAngleAtOptimal},
                   {"curve_set", mp.curves.name},
                   {"line", mu.line}};
         x["fatigue"] = {{"F_per_s", mu.fatigue.F},
@@ -129,8 +129,9 @@ void printText(const model::ModelDescription& d, const Pose& p, const std::strin
     fmt::print("\nmuscles ({}):\n", d.muscles.size());
     for (size_t m = 0; m < d.muscles.size(); ++m) {
         const auto& mp = d.muscles[m].parameters;
-        fmt::print("  {:<22} F0 {:.6g} N, l_opt {:.4g} m, l_s {:.4g} m, pennation 0 deg, curves {}\n", mp.name,
-                   mp.maxIsometricForce, mp.optimalFiberLength, mp.tendonSlackLength, mp.curves.name);
+        fmt::print("  {:<22} F0 {:.6g} N, l_opt {:.4g} m, l_s {:.4g} m, pennation {:.4g} deg, curves {}\n", mp.name,
+                   mp.maxIsometricForce, mp.optimalFiberLength, mp.tendonSlackLength,
+                   mp.pennationAngleAtOptimal * 180.0 / 3.14159265358979323846, mp.curves.name);
         const auto& mu = d.muscles[m];
         fmt::print(
             "      fatigue: F {:.6g}, R {:.6g}, L_D {:.6g}, L_R {:.6g} per s{}; initial (MA, MR, MF) ({:.4g}, {:.4g}, "

@@ -205,8 +205,9 @@ MappedJoint mapJoint(const OsimModel& m, const Joint& j, std::vector<std::string
     return r;
 }
 
-/// The description's curve set nearest to the Thelen constants as written (OpenSim's defaults for
-/// those left out); a note when neither set is exact.
+/// The muscle's curves: a Thelen2003Muscle's own constants (OpenSim's defaults for those left out),
+/// as the named set they equal or as explicit constants; DeGrooteFregly2016 curves are carried as
+/// the opensim-thelen2003 set (a note in leftOut).
 std::string curveSet(const Muscle& mu, std::vector<std::string>& leftOut) {
     if (mu.model == MuscleModel::DeGrooteFregly2016) {
         leftOut.push_back(mu.name + ": DeGrooteFregly2016 curves carried as the opensim-thelen2003 set");
@@ -219,24 +220,14 @@ std::string curveSet(const Muscle& mu, std::vector<std::string>& leftOut) {
     };
     const double gamma = prop("KshapeActive", d.activeShape), kpe = prop("KshapePassive", d.passiveShape),
                  e0 = prop("FmaxMuscleStrain", d.passiveStrainAtF0), af = prop("Af", d.af), flen = prop("Flen", d.flen);
-    std::string best;
-    double bestDiff = 1e300;
     for (const char* name : {"opensim-thelen2003", "thelen2003"}) {
         const fsim::HillCurveConstants c = fsim::HillCurveConstants::byName(name);
-        const double diff = std::abs(gamma - c.activeShape) + std::abs(kpe - c.passiveShape) +
-                            std::abs(e0 - c.passiveStrainAtF0) + std::abs(af - c.af) + std::abs(flen - c.flen);
-        if (diff < bestDiff) {
-            bestDiff = diff;
-            best = name;
-        }
+        if (gamma == c.activeShape && kpe == c.passiveShape && e0 == c.passiveStrainAtF0 && af == c.af &&
+            flen == c.flen)
+            return name;
     }
-    if (bestDiff > 0) {
-        std::ostringstream s;
-        s << mu.name << ": Thelen constants KshapeActive " << gamma << ", KshapePassive " << kpe
-          << ", FmaxMuscleStrain " << e0 << ", Af " << af << ", Flen " << flen << " carried as the " << best << " set";
-        leftOut.push_back(s.str());
-    }
-    return best;
+    return "{KshapeActive: " + num(gamma) + ", KshapePassive: " + num(kpe) + ", FmaxMuscleStrain: " + num(e0) +
+           ", Af: " + num(af) + ", Flen: " + num(flen) + "}";
 }
 
 /// The joint that owns a coordinate and the coordinate as the description names it: its name for
@@ -371,16 +362,12 @@ DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& 
             for (const PathWrap& w : mu.path.wraps)
                 out.leftOut.push_back(mu.name + ": wrap over " + w.wrapObject + " dropped (the path runs straight)");
         }
-        if (mu.pennationAngleAtOptimal != 0) {
-            std::ostringstream s;
-            s << std::setprecision(6) << mu.name << ": pennation " << mu.pennationAngleAtOptimal * kDeg
-              << " deg dropped";
-            out.leftOut.push_back(s.str());
-        }
         y << "  - name: " << mu.name << "\n    max_isometric_force: " << num(mu.maxIsometricForce)
           << "\n    optimal_fiber_length: " << num(mu.optimalFiberLength)
           << "\n    tendon_slack_length: " << num(mu.tendonSlackLength) << "\n    curves: " << curveSet(mu, out.leftOut)
           << "\n";
+        if (mu.pennationAngleAtOptimal != 0)
+            y << "    pennation_angle_deg: " << num(mu.pennationAngleAtOptimal * kDeg) << "\n";
         const auto vmax = mu.properties.find("max_contraction_velocity");
         if (vmax != mu.properties.end()) y << "    max_contraction_velocity: " << num(vmax->second) << "\n";
         y << "    path:\n";

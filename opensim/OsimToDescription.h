@@ -30,9 +30,8 @@
 /// `dropWraps`.
 ///
 /// Carried over approximately, each listed in `leftOut`: wrap objects (when dropped: the paths run
-/// straight, so moment arms differ wherever a wrap engages), pennation (the description's muscles
-/// have none), Thelen curve constants that are neither of the description's two sets (the nearer
-/// set is used), DeGroote-Fregly curves (the Thelen set stands for them), coordinate actuators and
+/// straight, so moment arms differ wherever a wrap engages), DeGroote-Fregly curves (the Thelen
+/// set stands for them), coordinate actuators and
 /// contact forces (not mapped), locked coordinates (free in the description), couplers the .osim
 /// does not enforce (not mapped), dropped muscles. Fatigue parameters are the paper's (the
 /// description's default).
@@ -55,7 +54,7 @@ struct OsimMappingError : OsimError {
 
 struct DescriptionMapping {
     model::ModelDescription description;
-    std::vector<std::string> leftOut;  ///< one line per approximation: "TRIlong: pennation 12 deg dropped"
+    std::vector<std::string> leftOut;  ///< one line per approximation: "TRIlong: wrap over TRI dropped (the path runs straight)"
     std::string modelText;             ///< the model file given to the loader (for inspection)
 };
 

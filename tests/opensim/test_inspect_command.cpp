@@ -129,5 +129,8 @@ TEST(InspectCommand, AnOverlayShowsItsFatigueAndWhatItsOsimLeftOut) {
               7);
     const hardening::ToolRun text = run("inspect " + overlay);
     ASSERT_EQ(text.status, 0) << text.err;
-    EXPECT_NE(text.out.find("TRIlong: pennation 12 deg dropped"), std::string::npos) << text.out;
+    // Pennation and the Thelen constants are carried over, not left out.
+    EXPECT_EQ(text.out.find("pennation 12 deg dropped"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("pennation 12 deg, curves custom"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("pennation 0 deg, curves custom"), std::string::npos) << text.out;
 }

@@ -61,14 +61,29 @@ TEST(OsimToDescription, Arm26WithWrapsDroppedMatchesTheHandWrittenElbowModel) {
     EXPECT_EQ(bra.parameters.tendonSlackLength, flexor.parameters.tendonSlackLength);
     EXPECT_EQ(bra.parameters.maxIsometricForce, 987.26);
 
-    // Seven PathWraps and six pennation angles dropped; arm26's Thelen constants are neither set.
+    // Seven PathWraps dropped; pennation and arm26's own Thelen constants carried exactly.
     const auto count = [&](const std::string& what) {
         return std::count_if(d.leftOut.begin(), d.leftOut.end(),
                              [&](const std::string& s) { return s.find(what) != std::string::npos; });
     };
     EXPECT_EQ(count("wrap over"), 7);
-    EXPECT_EQ(count("pennation"), 3);  // the three triceps heads; the biceps and BRA have none
-    EXPECT_EQ(count("Thelen constants"), 6);
+    EXPECT_EQ(count("pennation"), 0);
+    EXPECT_EQ(count("Thelen constants"), 0);
+    EXPECT_EQ(d.leftOut.size(), 7u) << ::testing::PrintToString(d.leftOut);
+    for (const fsim::opensim::Muscle& om : m.muscles) {
+        const fm::Muscle& mu = a.muscles[a.findMuscle(om.name)];
+        EXPECT_NEAR(mu.parameters.pennationAngleAtOptimal, om.pennationAngleAtOptimal, 1e-15) << om.name;
+        // arm26.osim writes KshapeActive 0.5, KshapePassive 4, FmaxMuscleStrain 0.6, Af 0.3, Flen 1.8.
+        const fsim::HillCurveConstants& c = mu.parameters.curves;
+        EXPECT_EQ(c.name, "custom") << om.name;
+        EXPECT_EQ(c.activeShape, 0.5);
+        EXPECT_EQ(c.passiveShape, 4.0);
+        EXPECT_EQ(c.passiveStrainAtF0, 0.6);
+        EXPECT_EQ(c.af, 0.3);
+        EXPECT_EQ(c.flen, 1.8);
+    }
+    EXPECT_NEAR(a.muscles[a.findMuscle("TRIlong")].parameters.pennationAngleAtOptimal, 0.20943951, 1e-15);
+    EXPECT_EQ(a.muscles[a.findMuscle("BRA")].parameters.pennationAngleAtOptimal, 0.0);
 }
 
 TEST(OsimToDescription, RefusesWhatTheDescriptionCannotExpress) {
