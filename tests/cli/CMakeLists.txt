@@ -2,7 +2,8 @@
 # arm26 mapped into the model description, in both formulations, against the .osim's own kinematics.
 fsim_add_test(NAME test_osim_in_formulations LABEL cli SOURCES test_osim_in_formulations.cpp
   LIBS fsim::opensim fsim_formulations)
-target_compile_definitions(test_osim_in_formulations PRIVATE FSIM_OSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/opensim/models")
+target_compile_definitions(test_osim_in_formulations PRIVATE FSIM_OSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/opensim/models"
+  FSIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 # `fatiguesim ida` on the arm26 overlay in each formulation (runs the built tool).
 fsim_add_test(NAME test_osim_overlay_ida LABEL cli SOURCES test_osim_overlay_ida.cpp
   LIBS nlohmann_json::nlohmann_json)
