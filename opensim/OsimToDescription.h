@@ -54,8 +54,9 @@ struct OsimMappingError : OsimError {
 
 struct DescriptionMapping {
     model::ModelDescription description;
-    std::vector<std::string> leftOut;  ///< one line per approximation: "TRIlong: wrap over TRI dropped (the path runs straight)"
-    std::string modelText;             ///< the model file given to the loader (for inspection)
+    std::vector<std::string>
+        leftOut;            ///< one line per approximation: "TRIlong: wrap over TRI dropped (the path runs straight)"
+    std::string modelText;  ///< the model file given to the loader (for inspection)
 };
 
 struct MappingOptions {

@@ -121,8 +121,8 @@ void FatigueMuscleSubsystem::Guts::checkFiberLength(const SimTK::State& s, int m
     const double x = d.hill.calcFiberLengthAlongTendon(L);
     if (!(x > 0)) {
         std::ostringstream os;
-        os << "the fibre length along the tendon L - l_s is " << x << " m <= 0 at t = " << s.getTime() << " s: path length " << L
-           << " m, tendon slack length " << ls
+        os << "the fibre length along the tendon L - l_s is " << x << " m <= 0 at t = " << s.getTime()
+           << " s: path length " << L << " m, tendon slack length " << ls
            << " m (the tendon slack length must be shorter than the muscle-tendon path)";
         fail<std::invalid_argument>(muscleMessage(d.hill.getName(), os.str()));
     }

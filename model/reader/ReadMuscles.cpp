@@ -108,7 +108,8 @@ void readHillParameters(const Source& src, MapReader& m, MuscleParameters& p) {
             HillMuscle check(probe);
         } catch (const std::invalid_argument&) {
             src.fail(v, m.field("pennation_angle_deg"),
-                     "muscle '" + p.name + "': the pennation angle at optimal fibre length must lie in [0, 90) deg, got " +
+                     "muscle '" + p.name +
+                         "': the pennation angle at optimal fibre length must lie in [0, 90) deg, got " +
                          formatNumber(deg));
         }
         p.pennationAngleAtOptimal = probe.pennationAngleAtOptimal;

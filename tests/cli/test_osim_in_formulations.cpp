@@ -105,10 +105,12 @@ TEST(OsimInFormulations, Arm26WithPennationSameActivationsInBothFormulations) {
                 const formulations::MuscleSample& s = fr->muscles[m];
                 const fsim::MuscleParameters& p = d.muscles[m].parameters;
                 const fsim::HillCurves c(p.curves);
-                const double x = s.pathLength - p.tendonSlackLength, h = p.optimalFiberLength * std::sin(p.pennationAngleAtOptimal);
+                const double x = s.pathLength - p.tendonSlackLength,
+                             h = p.optimalFiberLength * std::sin(p.pennationAngleAtOptimal);
                 const double l = std::sqrt(x * x + h * h), cosA = x / l;
                 const double vn = s.lengtheningSpeed * cosA / (p.maxContractionVelocity * p.optimalFiberLength);
-                const double Fce = p.maxIsometricForce * c.activeForceLength(l / p.optimalFiberLength) * c.forceVelocity(vn) * cosA;
+                const double Fce =
+                    p.maxIsometricForce * c.activeForceLength(l / p.optimalFiberLength) * c.forceVelocity(vn) * cosA;
                 const double Fpe = p.maxIsometricForce * c.passiveForceLength(l / p.optimalFiberLength) * cosA;
                 EXPECT_NEAR(s.maxContractileForce, Fce, 1e-9 * p.maxIsometricForce) << p.name;
                 EXPECT_NEAR(s.passiveForce, Fpe, 1e-9 * p.maxIsometricForce) << p.name;
@@ -124,7 +126,8 @@ TEST(OsimInFormulations, Arm26WithPennationSameActivationsInBothFormulations) {
         changed = std::max(changed, std::abs(flat[k].muscles[static_cast<size_t>(tri)].activation -
                                              nat[k].muscles[static_cast<size_t>(tri)].activation));
     EXPECT_GT(changed, 1e-3);
-    std::printf("arm26 with pennation, %zu frames: largest natural/Simbody activation difference %.1e, "
-                "largest F^_CE off the closed form %.1e N, TRIlong peak activation %.3f (%.1e from unpennated)\n",
-                nat.size(), worst, worstForce, triMax, changed);
+    std::printf(
+        "arm26 with pennation, %zu frames: largest natural/Simbody activation difference %.1e, "
+        "largest F^_CE off the closed form %.1e N, TRIlong peak activation %.3f (%.1e from unpennated)\n",
+        nat.size(), worst, worstForce, triMax, changed);
 }

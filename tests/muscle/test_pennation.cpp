@@ -66,11 +66,11 @@ TEST(Pennation, ZeroAngleIsTheUnpennatedMuscleBitForBit) {
             EXPECT_EQ(s.fiberVelocity, Ld);
             EXPECT_EQ(s.cosPennation, 1.0);
             EXPECT_EQ(s.passiveForce, F0 * c.passiveForceLength(l / lopt));
-            EXPECT_EQ(s.maxContractileForce,
-                      F0 * c.activeForceLength(l / lopt) * c.forceVelocity(Ld / (10.0 * lopt)));
+            EXPECT_EQ(s.maxContractileForce, F0 * c.activeForceLength(l / lopt) * c.forceVelocity(Ld / (10.0 * lopt)));
             const auto d = m.calcTensionDerivatives(s, Ld, 0.7);
-            EXPECT_EQ(d.dLength, F0 * (c.passiveForceLengthDerivative(l / lopt) +
-                                       0.7 * c.activeForceLengthDerivative(l / lopt) * s.forceVelocity) /
+            EXPECT_EQ(d.dLength, F0 *
+                                     (c.passiveForceLengthDerivative(l / lopt) +
+                                      0.7 * c.activeForceLengthDerivative(l / lopt) * s.forceVelocity) /
                                      lopt);
         }
     }
@@ -81,7 +81,7 @@ TEST(Pennation, TensionDerivativesMatchFiniteDifferences) {
         const fsim::HillMuscle m(pennated(deg));
         const double aRC = 0.63;
         auto F = [&](double L, double Ld) { return fsim::HillMuscle::calcTension(m.calcForceState(L, Ld), aRC, 1.0); };
-        for (double L : {0.19, 0.22, 0.26}) {      // l~ from below 1 to well stretched
+        for (double L : {0.19, 0.22, 0.26}) {        // l~ from below 1 to well stretched
             for (double Ld : {-0.35, -0.05, 0.2}) {  // away from the fV kink at 0
                 const auto d = m.calcTensionDerivatives(m.calcForceState(L, Ld), Ld, aRC);
                 const double hL = 1e-6, hV = 1e-6;

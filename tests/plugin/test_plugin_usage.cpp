@@ -73,10 +73,11 @@ TEST(PluginUsage, TendonSlackLongerThanThePathIsAnErrorNamingPathAndSlack) {
     PendulumModel model(mp, 2.0);
     SimTK::State s = model.system.realizeTopology();
     const std::string msg = messageOf<std::invalid_argument>([&] { model.system.realize(s, SimTK::Stage::Position); });
-    EXPECT_EQ(msg,
-              "FatigueMuscleSubsystem: muscle 'holder': the fibre length along the tendon L - l_s is -0.1 m <= 0 at t = 0 s: "
-              "path length 0.5 m, tendon slack length 0.6 m (the tendon slack length must be shorter "
-              "than the muscle-tendon path)");
+    EXPECT_EQ(
+        msg,
+        "FatigueMuscleSubsystem: muscle 'holder': the fibre length along the tendon L - l_s is -0.1 m <= 0 at t = 0 s: "
+        "path length 0.5 m, tendon slack length 0.6 m (the tendon slack length must be shorter "
+        "than the muscle-tendon path)");
 }
 
 TEST(PluginUsage, FibreLengthOutsideTheHillRangeWarnsOncePerMuscle) {
