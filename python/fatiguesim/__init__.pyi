@@ -92,6 +92,7 @@ class Muscle:
     max_isometric_force: float
     optimal_fiber_length: float
     tendon_slack_length: float
+    pennation_angle_at_optimal: float
     max_contraction_velocity: float
     specific_tension: float
     fatigue: FatigueModel

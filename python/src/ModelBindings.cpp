@@ -180,6 +180,9 @@ void bindModel(py::module_& m) {
         .def_property_readonly(
             "tendon_slack_length", [](const Muscle& x) { return x.parameters.tendonSlackLength; }, "l_s [m].")
         .def_property_readonly(
+            "pennation_angle_at_optimal", [](const Muscle& x) { return x.parameters.pennationAngleAtOptimal; },
+            "alpha0 [rad]: the pennation angle at the optimal fibre length (fixed-width pennation; 0: none).")
+        .def_property_readonly(
             "max_contraction_velocity", [](const Muscle& x) { return x.parameters.maxContractionVelocity; },
             "v_max [optimal fiber lengths per second].")
         .def_property_readonly(

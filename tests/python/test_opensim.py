@@ -19,6 +19,11 @@ def test_arm26_overlay_loads_with_the_files_six_muscles():
     m = fs.load_model(OVERLAY)
     names = sorted(mu.name for mu in m.muscles)
     assert names == sorted(["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"])
+    # arm26.osim's pennation_angle_at_optimal, carried into the description.
+    alpha0 = {mu.name: mu.pennation_angle_at_optimal for mu in m.muscles}
+    assert alpha0["TRIlong"] == pytest.approx(0.20943951, abs=1e-15)
+    assert alpha0["TRIlat"] == pytest.approx(0.15707963, abs=1e-15)
+    assert alpha0["BRA"] == 0.0
 
 
 def test_the_bare_arm26_osim_is_refused_for_its_wrap_objects_naming_the_muscle():
