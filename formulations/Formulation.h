@@ -85,8 +85,8 @@ struct MuscleSample {
     double activation = kNaN;           ///< a
     double pathLength = kNaN;           ///< L [m]
     double lengtheningSpeed = kNaN;     ///< L' [m/s]
-    double passiveForce = kNaN;         ///< F_PE [N]
-    double maxContractileForce = kNaN;  ///< F^_CE = F0 fL fV, unfatigued [N]
+    double passiveForce = kNaN;         ///< F_PE along the tendon [N] (HillMuscle.h: pennation)
+    double maxContractileForce = kNaN;  ///< F^_CE = F0 fL fV cos alpha, unfatigued, along the tendon [N]
     double contractileForce = kNaN;     ///< F_CE = a RC F^_CE [N]
     double stress = kNaN;               ///< sigma = F_CE / PCSA [Pa]
     double targetLoad = kNaN;           ///< TL = a RC

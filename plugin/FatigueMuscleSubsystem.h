@@ -151,8 +151,9 @@ public:
 
     /// @name Position-stage results
     /// @{
-    double getPathLength(const SimTK::State& state, MuscleIndex muscle) const;   ///< L [m]
-    double getFiberLength(const SimTK::State& state, MuscleIndex muscle) const;  ///< l = L - l_s [m]
+    double getPathLength(const SimTK::State& state, MuscleIndex muscle) const;  ///< L [m]
+    double getFiberLength(const SimTK::State& state,
+                          MuscleIndex muscle) const;  ///< l = sqrt((L - l_s)^2 + h^2) [m] (HillMuscle.h)
     /// Moment arm about mobility `which` of `mobod`: r = -dL'/du = -dL/dq for a pin [m or
     /// dimensionless for a slider]. Computed, not cached.
     double calcMomentArm(const SimTK::State& state, MuscleIndex muscle, const SimTK::MobilizedBody& mobod,
@@ -164,9 +165,9 @@ public:
     /// @name Velocity-stage results
     /// @{
     double getLengtheningSpeed(const SimTK::State& state, MuscleIndex muscle) const;     ///< L' [m/s]
-    double getFiberVelocity(const SimTK::State& state, MuscleIndex muscle) const;        ///< l' [m/s]
-    double getPassiveForce(const SimTK::State& state, MuscleIndex muscle) const;         ///< F_PE [N]
-    double getMaxContractileForce(const SimTK::State& state, MuscleIndex muscle) const;  ///< F^_CE [N]
+    double getFiberVelocity(const SimTK::State& state, MuscleIndex muscle) const;        ///< l' = L' cos alpha [m/s]
+    double getPassiveForce(const SimTK::State& state, MuscleIndex muscle) const;         ///< F_PE along the tendon [N]
+    double getMaxContractileForce(const SimTK::State& state, MuscleIndex muscle) const;  ///< F^_CE along the tendon [N]
     /// Length- and speed-dependent quantities (fL, fV, normalized length and velocity, ...).
     const MuscleForceState& getForceState(const SimTK::State& state, MuscleIndex muscle) const;
     /// @}
