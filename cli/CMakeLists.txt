@@ -5,7 +5,7 @@ target_include_directories(fsim_cli_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_cli_models PUBLIC fsim_io fsim_formulations PRIVATE fsim_opensim fmt::fmt)
 fsim_warnings(fsim_cli_models)
 
-add_executable(fatiguesim main.cpp XiaCommand.cpp SimulateCommand.cpp IdaCommand.cpp IdCommand.cpp MotionSupport.cpp
+add_executable(fatiguesim main.cpp XiaCommand.cpp SimulateCommand.cpp IdaCommand.cpp IdCommand.cpp MotionSupport.cpp LoadSupport.cpp
                           ElbowCommand.cpp
                           ValidateCommand.cpp ViewCommand.cpp SweepCommand.cpp
                           InspectCommand.cpp InspectOsim.cpp InspectYaml.cpp)

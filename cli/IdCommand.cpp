@@ -1,6 +1,7 @@
 // `fatiguesim id`: inverse dynamics of a measured motion, as OpenSim's inverse-dynamics tool
 // computes it: the generalised force each coordinate needs for the motion, muscles excluded.
 #include "cli/Commands.h"
+#include "cli/LoadSupport.h"
 #include "cli/ModelSupport.h"
 #include "cli/MotionSupport.h"
 #include "io/ResultTable.h"
@@ -26,6 +27,7 @@ namespace {
 struct IdOptions {
     std::string model;
     MotionArgs motion;
+    LoadArgs loads;
     std::string formulation = "simbody";
     std::vector<double> timeRange;  ///< OpenSim's time_range: empty, or {t0, t1}
     std::string out;
@@ -77,12 +79,21 @@ int runIdCommand(const IdOptions& o) {
                                      m.motion.table.time.begin() + static_cast<long>(last) + 1);
     desc.analysis.startTime = std::min(t0, frames.front());
     desc.analysis.endTime = t1;
+    applyExternalLoadsForCommand(desc, o.loads, frames.front(), frames.back(), o.json);
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/id/" + desc.name : o.out);
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, o.formulation);
 
     const std::vector<std::string> names = coordinateOutputNames(o.model, desc);
     std::vector<io::ResultColumn> columns{{"time", "s"}};
-    for (const std::string& n : names) columns.push_back({n + "_moment", "N*m"});
+    // OpenSim's names: <coordinate>_moment [N m], or _force [N] for a translational coordinate.
+    const std::vector<formulations::CoordinateRef> layout = formulations::coordinateLayout(desc);
+    for (std::size_t c = 0; c < names.size(); ++c) {
+        const model::Joint& j = desc.joints[static_cast<std::size_t>(layout[c].joint)];
+        const auto k = static_cast<std::size_t>(layout[c].coordinate);
+        const bool translational = k < j.motion.size() && j.motion[k] == model::MotionType::Translational;
+        columns.push_back(translational ? io::ResultColumn{names[c] + "_force", "N"}
+                                        : io::ResultColumn{names[c] + "_moment", "N*m"});
+    }
     const std::string stem = dir + "/id_" + o.formulation;
     io::ResultTable table(stem + ".csv", stem + ".sto", "Inverse Dynamics", columns);
     std::vector<double> row(columns.size());
@@ -120,11 +131,12 @@ void addIdCommand(CLI::App& app, CommandAction& run) {
     CLI::App* cmd = app.add_subcommand(
         "id", "Inverse dynamics of a measured motion: the moment each coordinate needs, as OpenSim's ID tool");
     cmd->footer(
-        "Writes OUT/id_<formulation>.sto (OpenSim Storage) and .csv: time and one <coordinate>_moment [N m] column "
-        "per coordinate, at the motion's own (processed) time stamps over its span. Muscles are excluded; gravity "
-        "and the model file's loads act. Exit status: 0 done; 2 bad input.");
+        "Writes OUT/id_<formulation>.sto (OpenSim Storage) and .csv: time and one <coordinate>_moment [N m] (or "
+        "<coordinate>_force [N] for a translational one) column per coordinate, at the motion's own (processed) time stamps over its span. Muscles are excluded; gravity, "
+        "the model file's loads and --external-loads act. Exit status: 0 done; 2 bad input.");
     cmd->add_option("model", o->model, "Model file: .osim, an overlay on one, or a YAML model file")->required();
     addMotionOptions(*cmd, o->motion, false);
+    addExternalLoadOptions(*cmd, o->loads);
     cmd->add_option("--formulation", o->formulation, "simbody (default) or natural")
         ->check(CLI::IsMember({"natural", "simbody"}));
     cmd->add_option("--time-range", o->timeRange,

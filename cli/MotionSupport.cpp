@@ -40,7 +40,7 @@ std::vector<motion::CoordinateName> osimNames(const std::string& modelPath, cons
     for (const opensim::Joint& j : m.joints) {
         const int idx = desc.findJoint(j.name);
         if (idx < 0) continue;
-        const int nq = core::coordinateCount(desc.joints[static_cast<std::size_t>(idx)].type);
+        const int nq = desc.joints[static_cast<std::size_t>(idx)].coordinateCount();
         for (std::size_t k = 0; k < j.coordinates.size() && static_cast<int>(k) < nq; ++k)
             out.push_back({j.coordinates[k], idx, static_cast<int>(k)});
     }

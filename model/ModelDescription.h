@@ -197,6 +197,26 @@ struct PointLoad {
     int line = 0;
 };
 
+/// A measured external load (a ground reaction): a force F(t) applied at a moving point P(t) of
+/// `body`, and a free torque T(t) on it, each given per axis as a function of time (a measured one
+/// is the natural cubic spline through its samples). F and T are expressed in the axes of
+/// `forceFrame` (ground or a body), P in the frame of `pointFrame` (ground or a body: the
+/// coordinates of P in that body's frame). At each instant the force acts on the material point of
+/// `body` that coincides with P (OpenSim's ExternalForce); the torque is a pure couple.
+struct ExternalLoad {
+    std::string name;
+    std::string body;
+    int bodyIndex = -1;            ///< index into ModelDescription::bodies (not ground)
+    int forceFrame = kGround;      ///< axes of force and torque: kGround or a body index
+    int pointFrame = kGround;      ///< frame of the point: kGround or a body index
+    bool hasForce = false, hasTorque = false;
+    std::array<TimeFunction, 3> force;   ///< [N]
+    std::array<TimeFunction, 3> point;   ///< [m]; unused without a force
+    std::array<TimeFunction, 3> torque;  ///< [N m]
+    std::string source;  ///< the file it came from
+    int line = 0;        ///< 1-based line in `source`
+};
+
 struct PathPoint {
     std::string body;  ///< body name or "ground"
     int bodyIndex = kGround;
@@ -291,6 +311,8 @@ struct ModelDescription {
     std::vector<CoordinateCoupler> couplers;
     std::vector<Driver> drivers;
     std::vector<PointLoad> loads;
+    /// Measured loads (motion/ExternalLoadFunctions.h makes them from an ExternalLoads file).
+    std::vector<ExternalLoad> externalLoads;
     std::vector<Muscle> muscles;
     Analysis analysis;
     JointGraph graph;  ///< computed by the loader

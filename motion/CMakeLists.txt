@@ -4,7 +4,7 @@
 # system, pugixml for the ExternalLoads XML.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
-add_library(fsim_motion STATIC MotionFile.cpp Signal.cpp QuinticSpline.cpp Processing.cpp MotionDrivers.cpp ExternalLoads.cpp
+add_library(fsim_motion STATIC MotionFile.cpp Signal.cpp QuinticSpline.cpp Processing.cpp MotionDrivers.cpp ExternalLoads.cpp ExternalLoadFunctions.cpp
                         SmoothingSpline.cpp)
 target_include_directories(fsim_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_motion PUBLIC fsim::core fsim_model PRIVATE Eigen3::Eigen pugixml::pugixml)

@@ -23,7 +23,7 @@ std::string num(double v) {
 
 std::string coordinateText(const model::ModelDescription& d, int joint, int coordinate) {
     const model::Joint& j = d.joints[static_cast<std::size_t>(joint)];
-    return core::coordinateCount(j.type) == 1 ? j.name : j.name + "[" + std::to_string(coordinate) + "]";
+    return j.coordinateCount() == 1 ? j.name : j.name + "[" + std::to_string(coordinate) + "]";
 }
 
 bool spannedByMuscle(const model::ModelDescription& d, int joint) {
@@ -104,7 +104,7 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
     std::vector<model::Driver> drivers;
     for (std::size_t j = 0; j < desc.joints.size(); ++j) {
         const model::Joint& joint = desc.joints[j];
-        const int nq = core::coordinateCount(joint.type);
+        const int nq = joint.coordinateCount();
         for (int k = 0; k < nq; ++k) {
             model::Driver d;
             bool had = false;
@@ -130,7 +130,11 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
                 try {
                     const std::vector<double> knots =
                         options.processing.gcvSmoothing ? smoothQuinticGcv(t.time, v).fitted : v;
-                    d.angle = QuinticSpline(t.time, knots).toTimeFunction(toRad);
+                    // A translational coordinate (a planar or custom joint's) is in metres whatever the
+                    // file says of its angles.
+                    const bool rotational = k >= static_cast<int>(joint.motion.size()) ||
+                                            joint.motion[static_cast<std::size_t>(k)] == model::MotionType::Rotational;
+                    d.angle = QuinticSpline(t.time, knots).toTimeFunction(rotational ? toRad : 1.0);
                 } catch (const std::invalid_argument& e) {
                     throw MotionError(where + table.labels[static_cast<std::size_t>(col->second)] + ": " + e.what());
                 }

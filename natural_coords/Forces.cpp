@@ -2,6 +2,8 @@
 
 #include "natural_coords/Constraints.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -75,6 +77,29 @@ void computeForces(const Model& model, Data& D) {
         Vec3d F(f.components[0].value(D.t), f.components[1].value(D.t), f.components[2].value(D.t));
         if (f.inBodyAxes) F = direction(D, f.body, {F[0], F[1], F[2]});
         addPointLoad(D.gExt, f.body, f.point, F);
+    }
+    for (const ExternalForce& f : model.externalForces()) {
+        const auto sample = [&](const std::array<TimeFunction, 3>& c) {
+            return Vec3d(c[0].value(D.t), c[1].value(D.t), c[2].value(D.t));
+        };
+        const auto inGround = [&](const Vec3d& v) {
+            return f.forceFrame < 0 ? v : direction(D, f.forceFrame, {v[0], v[1], v[2]});
+        };
+        const double* qb = D.q.data() + 12 * f.body;
+        const Eigen::Map<const Vec3d> r(qb), e1(qb + 3), e2(qb + 6), e3(qb + 9);
+        if (f.hasForce) {
+            const Vec3d P = sample(f.point);
+            const Vec3d pG = pointPosition(D, f.pointFrame, {P[0], P[1], P[2]});
+            const Vec3d d = pG - r;
+            addPointLoad(D.gExt, f.body, {e1.dot(d), e2.dot(d), e3.dot(d)}, inGround(sample(f.force)));
+        }
+        if (f.hasTorque) {
+            const Vec3d T = inGround(sample(f.torque));
+            double* gb = D.gExt.data() + 12 * f.body;
+            Eigen::Map<Vec3d>(gb + 3) += 0.5 * T.cross(e1);
+            Eigen::Map<Vec3d>(gb + 6) += 0.5 * T.cross(e2);
+            Eigen::Map<Vec3d>(gb + 9) += 0.5 * T.cross(e3);
+        }
     }
     D.g = D.gExt;
     D.gPE.setZero();

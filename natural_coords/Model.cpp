@@ -220,6 +220,16 @@ int Model::addPointForce(const std::string& name, const std::string& body, const
     return static_cast<int>(forces_.size()) - 1;
 }
 
+int Model::addExternalForce(ExternalForce f, const std::string& body, const std::string& forceFrame,
+                            const std::string& pointFrame) {
+    f.body = bodyIndex(body);
+    if (f.body == kGround) throw std::invalid_argument("external force '" + f.name + "': cannot act on ground");
+    f.forceFrame = bodyIndex(forceFrame);
+    f.pointFrame = bodyIndex(pointFrame);
+    externalForces_.push_back(std::move(f));
+    return static_cast<int>(externalForces_.size()) - 1;
+}
+
 int Model::addMuscle(const MuscleParameters& params, const std::vector<std::pair<std::string, Vec3>>& path,
                      const TimeFunction& activation) {
     if (path.size() < 2)

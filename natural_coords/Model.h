@@ -133,6 +133,19 @@ struct PointForce {
     bool inBodyAxes = false;
 };
 
+/// A measured load: a force F(t) at a point P(t) and a couple T(t) on `body`. F and T are in the
+/// axes of `forceFrame` (kGround or a body), P in the frame of `pointFrame`. The force acts on the
+/// material point of `body` at P: generalized force C_p^T F with p the body-frame coordinates of
+/// P at that instant; the couple's is (T x e_i) / 2 on each unit vector e_i (virtual work
+/// T . w with e_i' = w x e_i, since sum_i e_i x (T x e_i) = 2 T for an orthonormal frame).
+struct ExternalForce {
+    std::string name;
+    int body = 0;
+    int forceFrame = kGround, pointFrame = kGround;
+    bool hasForce = false, hasTorque = false;
+    std::array<TimeFunction, 3> force, point, torque;  ///< [N], [m], [N m]
+};
+
 /// A path point: a body (or ground) and the point's coordinates in that body's frame [m].
 struct PathPoint {
     int body = kGround;
@@ -183,6 +196,9 @@ public:
     /// A force at `point` (body frame) of the named body; components in ground or body axes.
     int addPointForce(const std::string& name, const std::string& body, const Vec3& point,
                       const std::array<TimeFunction, 3>& components, bool inBodyAxes = false);
+    /// A measured load (ExternalForce); frames by body name or "ground". Returns its index.
+    int addExternalForce(ExternalForce f, const std::string& body, const std::string& forceFrame,
+                         const std::string& pointFrame);
     /// A muscle along path points given as (body name or "ground", point in that body's frame).
     int addMuscle(const MuscleParameters& params, const std::vector<std::pair<std::string, Vec3>>& path,
                   const TimeFunction& activation = TimeFunction::constant(0.0));
@@ -198,6 +214,7 @@ public:
     const std::vector<Joint>& joints() const { return joints_; }
     const std::vector<Driver>& drivers() const { return drivers_; }
     const std::vector<PointForce>& pointForces() const { return forces_; }
+    const std::vector<ExternalForce>& externalForces() const { return externalForces_; }
     const std::vector<Muscle>& muscles() const { return muscles_; }
     const std::vector<ConstraintRow>& rows() const { return rows_; }
 
@@ -218,6 +235,7 @@ private:
     std::vector<Joint> joints_;
     std::vector<Driver> drivers_;
     std::vector<PointForce> forces_;
+    std::vector<ExternalForce> externalForces_;
     std::vector<Muscle> muscles_;
     std::vector<ConstraintRow> rows_;
 };

@@ -139,6 +139,17 @@ BuildResult buildNaturalModel(const model::ModelDescription& desc, const BuildOp
             m.addPointForce(L.name.empty() ? "load " + std::to_string(l) : L.name, bodyName(desc, L.bodyIndex), L.point,
                             comp, L.frame == model::LoadFrame::Body);
         }
+        for (const model::ExternalLoad& L : desc.externalLoads) {
+            nc::ExternalForce f;
+            f.name = L.name;
+            f.hasForce = L.hasForce;
+            f.hasTorque = L.hasTorque;
+            f.force = L.force;
+            f.point = L.point;
+            f.torque = L.torque;
+            m.addExternalForce(f, bodyName(desc, L.bodyIndex), bodyName(desc, L.forceFrame),
+                               bodyName(desc, L.pointFrame));
+        }
         for (std::size_t k = 0; k < desc.muscles.size(); ++k) {
             const model::Muscle& mu = desc.muscles[k];
             std::vector<std::pair<std::string, nc::Vec3>> path;

@@ -1,0 +1,49 @@
+#include "cli/LoadSupport.h"
+
+#include "io/UsageError.h"
+#include "motion/ExternalLoadFunctions.h"
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+namespace fsim::cli {
+
+void addExternalLoadOptions(CLI::App& cmd, LoadArgs& args) {
+    cmd.add_option("--external-loads", args.file,
+                   "OpenSim ExternalLoads .xml (with its data file): measured forces, points and torques on bodies "
+                   "(ground reactions)");
+    cmd.add_option("--loads-lowpass", args.lowpassHz,
+                   "Low-pass the load data at HZ as the coordinates are (OpenSim's ID tool leaves them unfiltered)");
+}
+
+void applyExternalLoadsForCommand(model::ModelDescription& desc, const LoadArgs& args, double t0, double t1,
+                                  bool quiet) {
+    if (args.file.empty()) {
+        if (args.lowpassHz) throw io::UsageError("--loads-lowpass needs --external-loads XML");
+        return;
+    }
+    if (args.lowpassHz && !(*args.lowpassHz > 0))
+        throw io::UsageError(fmt::format("--loads-lowpass must be positive, got {}", *args.lowpassHz));
+    try {
+        const motion::ExternalLoads loads = motion::readExternalLoads(args.file);
+        const double d0 = loads.data.time.front(), d1 = loads.data.time.back();
+        if (t0 < d0 - 1e-9 || t1 > d1 + 1e-9)
+            throw io::UsageError(fmt::format("{}: the load data ({}) span {} s to {} s, not the analysed {} s to {} s",
+                                             args.file, loads.dataFile, d0, d1, t0, t1));
+        motion::ExternalLoadOptions o;
+        o.lowpassHz = args.lowpassHz;
+        std::vector<model::ExternalLoad> added = motion::toExternalLoads(loads, desc, o);
+        for (model::ExternalLoad& l : added) {
+            if (!quiet)
+                std::cerr << fmt::format("external load '{}' on {}{}{}\n", l.name, l.body, l.hasForce ? ": force" : "",
+                                         l.hasTorque ? (l.hasForce ? " and torque" : ": torque") : "");
+            desc.externalLoads.push_back(std::move(l));
+        }
+    } catch (const motion::MotionError& e) {
+        throw io::UsageError(e.what());
+    }
+}
+
+}  // namespace fsim::cli
