@@ -31,3 +31,9 @@ target_compile_definitions(test_full_body_model PRIVATE FSIM_SOURCE_DIR="${PROJE
 # A custom joint standing for a revolute one gives the revolute joint's answers in Simbody.
 fsim_add_test(NAME test_custom_elbow LABEL formulations SOURCES test_custom_elbow.cpp LIBS fsim_formulations)
 target_compile_definitions(test_custom_elbow PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Measured external loads (a force at a moving point, a couple) in both formulations' inverse
+# dynamics: closed forms, gravity cancelled, virtual power, the formulations agreeing.
+fsim_add_test(NAME test_external_loads LABEL formulations SOURCES test_external_loads.cpp
+  LIBS fsim_formulations)
+target_compile_definitions(test_external_loads PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
