@@ -10,3 +10,7 @@ add_dependencies(test_osim_overlay_ida fatiguesim)
 # `fatiguesim id` and `--motion` (runs the built tool): arm26 against OpenSim's inverse dynamics.
 fsim_add_test(NAME test_motion_id LABEL cli SOURCES test_motion_id.cpp)
 add_dependencies(test_motion_id fatiguesim)
+# `fatiguesim id --external-loads` (runs the built tool): gait2354's trial with and without its
+# ground reactions, arm26 with a hand load in both formulations, bad load files.
+fsim_add_test(NAME test_external_loads_id LABEL cli SOURCES test_external_loads_id.cpp)
+add_dependencies(test_external_loads_id fatiguesim)
