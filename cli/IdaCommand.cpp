@@ -2,6 +2,7 @@
 #include "cli/Commands.h"
 #include "cli/IdaRun.h"
 #include "cli/ModelSupport.h"
+#include "cli/LoadSupport.h"
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"
@@ -31,6 +32,7 @@ struct IdaCommandOptions {
     std::optional<long> injectFailureAtFrame;
     bool view = false;
     MotionArgs motion;
+    LoadArgs loads;
 };
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
@@ -64,6 +66,9 @@ int runIdaCommand(const IdaCommandOptions& o) {
         desc.analysis.startTime = options.startTime;
         desc.analysis.endTime = options.endTime;
     }
+    if (!o.loads.file.empty() && o.untilFailure)
+        throw io::UsageError("--until-failure runs past the end of any measured load; give --duration instead");
+    applyExternalLoadsForCommand(desc, o.loads, options.startTime, options.endTime, o.json);
     if (o.injectFailureAtFrame) {
         if (*o.injectFailureAtFrame < 0)
             throw io::UsageError(fmt::format("--inject-solver-failure-at-frame must be a frame number >= 0, got {}",
@@ -172,6 +177,7 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--rate", o->rate, "Frames per second [Hz] (default: the model's frame_rate)");
     cmd->add_option("--out", o->out, "Output folder (default results/ida/<model name>)");
     addMotionOptions(*cmd, o->motion, false);
+    addExternalLoadOptions(*cmd, o->loads);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--view", o->view,
                   "Also write OUT/view.html: the run in 3D in one self-contained HTML file (fatiguesim view)");

@@ -1,6 +1,7 @@
 // `fatiguesim simulate`: forward dynamics of a model file with fatiguing muscles.
 #include "cli/Commands.h"
 #include "cli/ModelSupport.h"
+#include "cli/LoadSupport.h"
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"
@@ -27,6 +28,7 @@ struct SimulateOptions {
     std::string out;
     bool json = false;
     MotionArgs motion;
+    LoadArgs loads;
 };
 
 int runSimulateCommand(const SimulateOptions& o) {
@@ -55,6 +57,8 @@ int runSimulateCommand(const SimulateOptions& o) {
     if (!(rate > 0) || !std::isfinite(rate))
         throw io::UsageError(fmt::format("--rate must be positive [Hz], got {}", rate));
     options.outputInterval = 1.0 / rate;
+    applyExternalLoadsForCommand(desc, o.loads, desc.analysis.startTime, desc.analysis.startTime + options.duration,
+                                 o.json);
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/simulate/" + desc.name : o.out);
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, formulation);
     installInterruptHandlers();
@@ -117,6 +121,7 @@ void addSimulateCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--rate", o->rate, "Output samples per second [Hz] (default: the model's frame_rate)");
     cmd->add_option("--out", o->out, "Output folder (default results/simulate/<model name>)");
     addMotionOptions(*cmd, o->motion, false);
+    addExternalLoadOptions(*cmd, o->loads);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->callback([o, &run] { run = [o] { return runSimulateCommand(*o); }; });
 }
