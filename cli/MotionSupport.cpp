@@ -129,6 +129,7 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
     o.processing.gcvSmoothing = args.gcv;
     const std::vector<motion::CoordinateName> names = coordinateNamesForModel(modelPath, desc);
     try {
+        if (const std::string osim = osimBehind(modelPath); !osim.empty()) o.markers = opensim::readOsimFile(osim).markers;
         const motion::MotionTable table = motion::readMotionFile(args.file);
         motion::MotionDrivers m = motion::applyMotion(desc, table, names, o);
         if (!quiet) {
@@ -144,6 +145,10 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
                                                 : "steps already uniform",
                              *args.lowpassHz);
             if (!ignored.empty()) std::fprintf(stderr, "motion: ignored columns: %s\n", ignored.c_str());
+            std::string markers;
+            for (const std::string& s : m.markerColumns) markers += (markers.empty() ? "" : ", ") + s;
+            if (!markers.empty())
+                std::fprintf(stderr, "motion: skipped the model's marker locations: %s\n", markers.c_str());
             if (!held.empty()) std::fprintf(stderr, "motion: held at their initial value: %s\n", held.c_str());
         }
         return m;

@@ -35,12 +35,16 @@ struct CoordinateName {
 struct MotionDriverOptions {
     ProcessingOptions processing;
     bool ignoreUnmatchedColumns = false;
+    /// The model's marker names: a column `<marker>_tx`, `_ty` or `_tz` of one of them (OpenSim's
+    /// inverse kinematics writes the markers' locations so) is skipped, not refused.
+    std::vector<std::string> markers;
 };
 
 struct MotionDrivers {
     ProcessedMotion motion;
     std::vector<std::string> matched;         ///< "column -> joint[coordinate]", one per used column
     std::vector<std::string> ignoredColumns;  ///< unmatched (with ignoreUnmatchedColumns) and speed columns
+    std::vector<std::string> markerColumns;   ///< `<marker>_tx/_ty/_tz` columns skipped
     std::vector<std::string> heldAtDefault;   ///< coordinates the file does not move, "joint[k]"
     /// The rows OpenSim's tool analyses for the file's own span (Processing.h frameRange): their times.
     std::vector<double> frameTimes;

@@ -201,6 +201,9 @@ struct OsimModel {
     std::vector<WrapObject> wrapObjects;
     std::vector<ContactGeometry> contactGeometry;
     std::vector<ContactForce> contactForces;
+    /// The MarkerSet's marker names (no physics: an inverse-kinematics result names its marker
+    /// columns after them).
+    std::vector<std::string> markers;
 
     const Body* findBody(const std::string& n) const;
     const Coordinate* findCoordinate(const std::string& n) const;

@@ -55,6 +55,8 @@ OsimModel ModelReader::read(pugi::xml_node model) {
         if (asChild[b.name] == 0) x.fail(m_bodyNodes.at(b.name), "no joint connects this body to the model");
         if (asChild[b.name] > 1) x.fail(m_bodyNodes.at(b.name), "more than one joint has this body as child");
     }
+    for (pugi::xml_node mk : x.objectsOf(model.child("MarkerSet")))
+        if (std::string(mk.name()) == "Marker") m_model.markers.push_back(mk.attribute("name").value());
     readConstraints(model.child("ConstraintSet"));
     readContactGeometry(model.child("ContactGeometrySet"));
     for (pugi::xml_node f : x.objectsOf(model.child("ForceSet"))) readForce(f);

@@ -113,10 +113,22 @@ TEST(MotionId, RefusesWhatAUserGetsWrong) {
     const std::string osim = hardening::sourceDir() + "/opensim/models/arm26/arm26.osim";
     const std::string mot = kData + "arm26_InverseKinematics.mot";
     const std::string out = (hardening::scratch() / "motion_refusals").string();
+    // The trial's marker columns (r_acromion_tx, ...) are the .osim's markers' and are skipped; a
+    // column naming a marker the model lacks is refused.
     hardening::ToolRun r = run("id " + osim + " --motion " + mot + " --out " + out);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("motion: skipped the model's marker locations: r_acromion_tx, r_acromion_ty, r_acromion_tz, "
+                         "r_humerus_epicondyle_tx"),
+              std::string::npos)
+        << r.err;
+    const auto renamed = hardening::scratch() / "renamed_marker.mot";
+    std::string text = hardening::readFile(mot);
+    text.replace(text.find("r_acromion_tx"), 13, "r_acromiom_tx");
+    hardening::writeFile(renamed, text);
+    r = run("id " + osim + " --motion " + renamed.string() + " --out " + out);
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find(mot + ":12: columns 'r_acromion_tx', "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("name no coordinate of model 'arm26' (its coordinates: r_shoulder_elev, r_elbow_flex"),
+    EXPECT_NE(r.err.find(renamed.string() + ":12: column 'r_acromiom_tx' "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("names no coordinate of model 'arm26' (its coordinates: r_shoulder_elev, r_elbow_flex"),
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find("(--ignore-unmatched-columns)"), std::string::npos) << r.err;

@@ -91,6 +91,29 @@ TEST(MotionDrivers, RefusesColumnsThatNameNoCoordinate) {
               "shoulder_rot, elbow_flex, elbow)");
 }
 
+// OpenSim's inverse kinematics writes each marker's location as <marker>_tx, _ty, _tz: with the
+// model's marker names those columns are skipped (and listed); a column of a marker the model
+// does not have, or another suffix, is still refused.
+TEST(MotionDrivers, SkipsTheModelsMarkerColumnsOnly) {
+    MotionDriverOptions o;
+    o.markers = {"wrist"};
+    model::ModelDescription d = shoulderElbow();
+    const MotionDrivers m = applyMotion(
+        d, parseMotion(quadraticMotion("\t1\t2\t3", "\twrist_tx\twrist_ty\twrist_tz"), "m.sto"), names(), o);
+    EXPECT_EQ(m.markerColumns, (std::vector<std::string>{"wrist_tx", "wrist_ty", "wrist_tz"}));
+    for (const char* label : {"\televow_tx", "\twrist_tw", "\twrist_x"}) {
+        model::ModelDescription e = shoulderElbow();
+        try {
+            applyMotion(e, parseMotion(quadraticMotion("\t1", label), "m.sto"), names(), o);
+            ADD_FAILURE() << label << " accepted";
+        } catch (const MotionError& x) {
+            EXPECT_NE(std::string(x.what()).find(std::string("column '") + (label + 1) + "' names no coordinate"),
+                      std::string::npos)
+                << x.what();
+        }
+    }
+}
+
 TEST(MotionDrivers, ProcessesTheArm26TrialAsOpenSimsTool) {
     const MotionTable t = readMotionFile(kSource + "/tests/motion/data/arm26_InverseKinematics.mot");
     ProcessingOptions o;
