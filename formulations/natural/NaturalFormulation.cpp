@@ -162,10 +162,28 @@ void NaturalFormulation::solveDriven(const BuildResult& built, nc::Data& d, doub
     c.qdd = d.qdd;
 }
 
+std::vector<double> NaturalFormulation::drivenReference(double t) const {
+    std::vector<double> ref = qRef_;
+    if (ref.size() != layout_.size()) {
+        ref.clear();
+        for (const CoordinateRef& c : layout_) {
+            const model::Joint& j = desc_.joints[static_cast<std::size_t>(c.joint)];
+            ref.push_back(c.coordinate < static_cast<int>(j.initialAngles.size())
+                              ? j.initialAngles[static_cast<std::size_t>(c.coordinate)]
+                              : 0.0);
+        }
+    }
+    for (const model::Driver& dr : desc_.drivers) {
+        const int k = findCoordinate(layout_, dr.jointIndex, dr.coordinate);
+        if (k >= 0) ref[static_cast<std::size_t>(k)] = dr.angle.value(t);
+    }
+    return ref;
+}
+
 void NaturalFormulation::readDriven(const nc::Data& d, std::vector<double>& q, std::vector<double>& u,
                                     std::vector<double>& udot) const {
     const nc::Model& model = free_.model;  // the description's bodies come first in every build
-    readCoordinates(desc_, model, d.q, d.qd, qRef_, q, u);
+    readCoordinates(desc_, model, d.q, d.qd, drivenReference(d.t), q, u);
     // u is linear in q' at fixed q: du/dt = (du/dq) q' + u(q, q''). The first term by a central
     // difference along q' (h q' moves q by ~1e-6), the second exactly.
     std::vector<double> qa, ua, qb, ub, qc, uc;
@@ -198,7 +216,7 @@ Sample NaturalFormulation::setDrivenState(double t) {
     d.qd = dd.qd.head(d.n);
     d.qdd.setZero();
     std::vector<double> q, u;
-    readCoordinates(desc_, free_.model, d.q, d.qd, qRef_, q, u);
+    readCoordinates(desc_, free_.model, d.q, d.qd, drivenReference(t), q, u);
     qRef_ = q;
     std::vector<FatigueState> states;
     for (const model::Muscle& mu : desc_.muscles) states.push_back(mu.initialState);

@@ -58,6 +58,10 @@ private:
     /// Joint coordinates, rates and accelerations from a solved driven state.
     void readDriven(const nc::Data& data, std::vector<double>& q, std::vector<double>& u,
                     std::vector<double>& udot) const;
+    /// The angle-continuity reference for reading a driven state at t: the drivers' own q(t) for
+    /// driven coordinates (so far-apart instants read the same as near ones), the last coordinates
+    /// read (or the initial values) for the others.
+    std::vector<double> drivenReference(double t) const;
     MuscleSample muscleSample(const nc::Data& data, int k, double activation, const FatigueState& s) const;
     Sample makeSample(nc::Data& data, const std::vector<FatigueState>& states);
 

@@ -377,3 +377,17 @@ TEST(NaturalDynamics, EveryBundledModelSimulates) {
         EXPECT_LT(phi, 1e-8);
     }
 }
+
+// A driven angle that winds many turns (q = 0.3 + 7 t rad): a driven state is read on the
+// driver's own branch whatever instant was read before, so sampling t = 10 s (q = 70.3 rad) and
+// then t = 0 gives 70.3 and 0.3, not values shifted by whole turns towards the previous reading.
+TEST(NaturalDynamics, DrivenAnglesFollowTheirDriverAcrossFarApartInstants) {
+    ModelDescription desc = drivenPendulum();
+    desc.drivers[0].angle = fsim::model::TimeFunction::spline({0.0, 5.0, 10.0}, {0.3, 35.3, 70.3});
+    auto f = makeNaturalFormulation(desc);
+    EXPECT_NEAR(f->setDrivenState(10.0).q[0], 70.3, 1e-9);
+    EXPECT_NEAR(f->setDrivenState(0.0).q[0], 0.3, 1e-9);
+    EXPECT_NEAR(f->calcInverseDynamics(10.0, {}).q[0], 70.3, 1e-9);
+    EXPECT_NEAR(f->calcInverseDynamics(0.0, {}).q[0], 0.3, 1e-9);
+    EXPECT_NEAR(f->calcInverseDynamics(5.0, {}).q[0], 35.3, 1e-9);
+}
