@@ -66,13 +66,20 @@ const std::string kGait = kData + "gait2354/";
 // The pelvis's six coordinates carry the residuals: what the motion needs beyond gravity and the
 // loads. Without the ground reactions the vertical one carries the whole weight; with them it
 // falls to the measurement's inconsistency (tens of N).
-TEST(ExternalLoadsId, Gait2354GroundReactionsTakeTheWeightOffThePelvis) {
+namespace {
+/// The model's weight [N]: the sum of the .osim's body masses times g.
+double weightOf(const std::string& osimPath) {
     double mass = 0;
-    const std::string osim = hardening::readFile(hardening::sourceDir() + "/opensim/models/gait2354/subject01.osim");
+    const std::string osim = hardening::readFile(osimPath);
     const std::regex massTag("<mass>\\s*([-0-9.eE+]+)\\s*</mass>");
     for (auto it = std::sregex_iterator(osim.begin(), osim.end(), massTag); it != std::sregex_iterator(); ++it)
         mass += std::stod((*it)[1]);
-    const double weight = mass * 9.80665;
+    return mass * 9.80665;
+}
+}  // namespace
+
+TEST(ExternalLoadsId, Gait2354GroundReactionsTakeTheWeightOffThePelvis) {
+    const double weight = weightOf(hardening::sourceDir() + "/opensim/models/gait2354/subject01.osim");
     ASSERT_GT(weight, 500.0);
     Sto runs[2];
     for (int withGrf = 0; withGrf < 2; ++withGrf) {
@@ -99,6 +106,31 @@ TEST(ExternalLoadsId, Gait2354GroundReactionsTakeTheWeightOffThePelvis) {
     EXPECT_LT(with, 0.1 * weight);
     // The horizontal residuals fall too (the ground's friction carries the propulsion and braking).
     EXPECT_LT(rms(runs[1].column("pelvis_tx_force")), rms(runs[0].column("pelvis_tx_force")));
+}
+
+// 2D_gait's walking cycle with its reference ground reactions (forces only: the file's points and
+// torques are zero, so the forces act at the ground origin and the pelvis tilt residual does not
+// fall; the vertical force residual does).
+TEST(ExternalLoadsId, Gait2dGroundReactionsTakeTheWeightOffThePelvis) {
+    const double weight = weightOf(hardening::sourceDir() + "/opensim/models/gait2d/2D_gait.osim");
+    ASSERT_GT(weight, 500.0);
+    double vertical[2];
+    for (int withGrf = 0; withGrf < 2; ++withGrf) {
+        const auto out = hardening::scratch() / (withGrf ? "gait2d_id_grf" : "gait2d_id_nogrf");
+        const hardening::ToolRun r =
+            run("id " + hardening::sourceDir() + "/opensim/overlays/gait2d_skeleton.yaml --motion " + kData +
+                "gait2d/referenceCoordinates.sto" +
+                (withGrf ? " --external-loads " + kData + "gait2d/referenceGRF.xml" : std::string()) + " --out " +
+                out.string());
+        ASSERT_EQ(r.status, 0) << r.err;
+        const Sto s = readSto(out / "id_simbody.sto");
+        ASSERT_EQ(s.rows.size(), 50u);
+        vertical[withGrf] = rms(s.column("pelvis_ty_force"));
+    }
+    std::printf("2D_gait: body weight %.1f N: vertical residual RMS %.1f N without GRF, %.1f N with\n", weight,
+                vertical[0], vertical[1]);
+    EXPECT_GT(vertical[0], 0.5 * weight);
+    EXPECT_LT(vertical[1], 0.1 * weight);
 }
 
 namespace {
