@@ -132,7 +132,8 @@ void addIdCommand(CLI::App& app, CommandAction& run) {
         "id", "Inverse dynamics of a measured motion: the moment each coordinate needs, as OpenSim's ID tool");
     cmd->footer(
         "Writes OUT/id_<formulation>.sto (OpenSim Storage) and .csv: time and one <coordinate>_moment [N m] (or "
-        "<coordinate>_force [N] for a translational one) column per coordinate, at the motion's own (processed) time stamps over its span. Muscles are excluded; gravity, "
+        "<coordinate>_force [N] for a translational one) column per coordinate, at the motion's own (processed) time "
+        "stamps over its span. Muscles are excluded; gravity, "
         "the model file's loads and --external-loads act. Exit status: 0 done; 2 bad input.");
     cmd->add_option("model", o->model, "Model file: .osim, an overlay on one, or a YAML model file")->required();
     addMotionOptions(*cmd, o->motion, false);

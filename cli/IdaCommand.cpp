@@ -1,8 +1,8 @@
 // `fatiguesim ida`: static-optimization inverse dynamics with fatigue on a model file.
 #include "cli/Commands.h"
 #include "cli/IdaRun.h"
-#include "cli/ModelSupport.h"
 #include "cli/LoadSupport.h"
+#include "cli/ModelSupport.h"
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"

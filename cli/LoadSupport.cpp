@@ -31,8 +31,9 @@ void applyExternalLoadsForCommand(model::ModelDescription& desc, const LoadArgs&
         const double d0 = loads.data.time.front(), d1 = loads.data.time.back();
         // 1e-5 s: a resampled motion's time stamps lie off the file's by round-off of its grid.
         if (t0 < d0 - 1e-5 || t1 > d1 + 1e-5)
-            throw io::UsageError(fmt::format("{}: the load data ({}) span {:.6g} s to {:.6g} s, not the analysed {:.6g} s to {:.6g} s",
-                                             args.file, loads.dataFile, d0, d1, t0, t1));
+            throw io::UsageError(
+                fmt::format("{}: the load data ({}) span {:.6g} s to {:.6g} s, not the analysed {:.6g} s to {:.6g} s",
+                            args.file, loads.dataFile, d0, d1, t0, t1));
         motion::ExternalLoadOptions o;
         o.lowpassHz = args.lowpassHz;
         std::vector<model::ExternalLoad> added = motion::toExternalLoads(loads, desc, o);

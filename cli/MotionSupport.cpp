@@ -129,7 +129,8 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
     o.processing.gcvSmoothing = args.gcv;
     const std::vector<motion::CoordinateName> names = coordinateNamesForModel(modelPath, desc);
     try {
-        if (const std::string osim = osimBehind(modelPath); !osim.empty()) o.markers = opensim::readOsimFile(osim).markers;
+        if (const std::string osim = osimBehind(modelPath); !osim.empty())
+            o.markers = opensim::readOsimFile(osim).markers;
         const motion::MotionTable table = motion::readMotionFile(args.file);
         motion::MotionDrivers m = motion::applyMotion(desc, table, names, o);
         if (!quiet) {

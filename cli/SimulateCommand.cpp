@@ -1,7 +1,7 @@
 // `fatiguesim simulate`: forward dynamics of a model file with fatiguing muscles.
 #include "cli/Commands.h"
-#include "cli/ModelSupport.h"
 #include "cli/LoadSupport.h"
+#include "cli/ModelSupport.h"
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"

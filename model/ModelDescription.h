@@ -206,15 +206,15 @@ struct PointLoad {
 struct ExternalLoad {
     std::string name;
     std::string body;
-    int bodyIndex = -1;            ///< index into ModelDescription::bodies (not ground)
-    int forceFrame = kGround;      ///< axes of force and torque: kGround or a body index
-    int pointFrame = kGround;      ///< frame of the point: kGround or a body index
+    int bodyIndex = -1;        ///< index into ModelDescription::bodies (not ground)
+    int forceFrame = kGround;  ///< axes of force and torque: kGround or a body index
+    int pointFrame = kGround;  ///< frame of the point: kGround or a body index
     bool hasForce = false, hasTorque = false;
     std::array<TimeFunction, 3> force;   ///< [N]
     std::array<TimeFunction, 3> point;   ///< [m]; unused without a force
     std::array<TimeFunction, 3> torque;  ///< [N m]
-    std::string source;  ///< the file it came from
-    int line = 0;        ///< 1-based line in `source`
+    std::string source;                  ///< the file it came from
+    int line = 0;                        ///< 1-based line in `source`
 };
 
 struct PathPoint {

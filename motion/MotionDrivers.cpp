@@ -76,10 +76,9 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
         if (it == byName.end()) {
             const std::string& l = table.labels[c];
             const std::size_t n = l.size();
-            const bool marker = n > 3 && l.compare(n - 3, 2, "_t") == 0 &&
-                                (l[n - 1] == 'x' || l[n - 1] == 'y' || l[n - 1] == 'z') &&
-                                std::find(options.markers.begin(), options.markers.end(), l.substr(0, n - 3)) !=
-                                    options.markers.end();
+            const bool marker =
+                n > 3 && l.compare(n - 3, 2, "_t") == 0 && (l[n - 1] == 'x' || l[n - 1] == 'y' || l[n - 1] == 'z') &&
+                std::find(options.markers.begin(), options.markers.end(), l.substr(0, n - 3)) != options.markers.end();
             (marker ? out.markerColumns : unmatched).push_back(l);
             continue;
         }

@@ -97,7 +97,8 @@ public:
         const SimTK::Rotation& R = matter_.getMobilizedBody(forceFrame_).getBodyRotation(s);
         if (load_.hasForce) {
             const SimTK::Vec3 f = R * sample(load_.force, t);
-            const SimTK::Vec3 p_G = matter_.getMobilizedBody(pointFrame_).findStationLocationInGround(s, sample(load_.point, t));
+            const SimTK::Vec3 p_G =
+                matter_.getMobilizedBody(pointFrame_).findStationLocationInGround(s, sample(load_.point, t));
             b.applyForceToBodyPoint(s, b.findStationAtGroundPoint(s, p_G), f, bodyForces);
         }
         if (load_.hasTorque) b.applyBodyTorque(s, R * sample(load_.torque, t), bodyForces);

@@ -96,8 +96,8 @@ TEST(ExternalLoadsId, Gait2354GroundReactionsTakeTheWeightOffThePelvis) {
         for (const char* c : {"pelvis_tx_force", "pelvis_ty_force", "pelvis_tz_force", "pelvis_tilt_moment",
                               "pelvis_list_moment", "pelvis_rotation_moment"}) {
             const std::vector<double> v = runs[withGrf].column(c);
-            std::printf("gait2354 id %s GRF: %-22s RMS %8.2f peak %8.2f\n", withGrf ? "with   " : "without", c,
-                        rms(v), peak(v));
+            std::printf("gait2354 id %s GRF: %-22s RMS %8.2f peak %8.2f\n", withGrf ? "with   " : "without", c, rms(v),
+                        peak(v));
         }
     }
     const double without = rms(runs[0].column("pelvis_ty_force")), with = rms(runs[1].column("pelvis_ty_force"));
@@ -145,8 +145,8 @@ void writeHandLoad(const hardening::fs::path& dir, const std::string& body = "r_
         const double t = k / 120.0;
         char row[320];
         std::snprintf(row, sizeof row, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", t,
-                      5 + 3 * std::sin(4 * t), -20 + 5 * t, 2 * std::cos(3 * t), 0.01, -0.25 + 0.05 * t, 0.02,
-                      0.1 * t, -0.2, 0.3 * std::sin(2 * t));
+                      5 + 3 * std::sin(4 * t), -20 + 5 * t, 2 * std::cos(3 * t), 0.01, -0.25 + 0.05 * t, 0.02, 0.1 * t,
+                      -0.2, 0.3 * std::sin(2 * t));
         text += row;
     }
     hardening::writeFile(dir / "hand.sto", text);
@@ -204,19 +204,20 @@ TEST(ExternalLoadsId, BadLoadFilesAreRefusedWithFileLineAndField) {
     {
         const auto dir = hardening::scratch() / "bad_load_body";
         writeHandLoad(dir, "r_radius");
-        const hardening::ToolRun r = run(base + " --external-loads " + (dir / "hand.xml").string() + " --out " +
-                                         (dir / "out").string());
+        const hardening::ToolRun r =
+            run(base + " --external-loads " + (dir / "hand.xml").string() + " --out " + (dir / "out").string());
         EXPECT_EQ(r.status, 2);
-        EXPECT_NE(r.err.find((dir / "hand.xml").string() +
-                             ":5: <ExternalForce name=\"HandLoad\">: applied_to_body 'r_radius': the model has no such body"),
-                  std::string::npos)
+        EXPECT_NE(
+            r.err.find((dir / "hand.xml").string() +
+                       ":5: <ExternalForce name=\"HandLoad\">: applied_to_body 'r_radius': the model has no such body"),
+            std::string::npos)
             << r.err;
     }
     {
         const auto dir = hardening::scratch() / "bad_load_column";
         writeHandLoad(dir, "r_ulna_radius_hand", "hand_force_w");
-        const hardening::ToolRun r = run(base + " --external-loads " + (dir / "hand.xml").string() + " --out " +
-                                         (dir / "out").string());
+        const hardening::ToolRun r =
+            run(base + " --external-loads " + (dir / "hand.xml").string() + " --out " + (dir / "out").string());
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.err.find((dir / "hand.xml").string() + ":5: "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("'hand_force_w' matches 0 columns"), std::string::npos) << r.err;
@@ -229,8 +230,8 @@ TEST(ExternalLoadsId, BadLoadFilesAreRefusedWithFileLineAndField) {
         text = text.substr(0, text.find("\n0.5")) + "\n";
         text.replace(text.find("nRows=121"), 9, "nRows=60");
         hardening::writeFile(dir / "hand.sto", text);
-        const hardening::ToolRun r = run(base + " --external-loads " + (dir / "hand.xml").string() + " --out " +
-                                         (dir / "out").string());
+        const hardening::ToolRun r =
+            run(base + " --external-loads " + (dir / "hand.xml").string() + " --out " + (dir / "out").string());
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.err.find("not the analysed 0 s to 1 s"), std::string::npos) << r.err;
     }
