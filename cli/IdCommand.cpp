@@ -79,7 +79,7 @@ int runIdCommand(const IdOptions& o) {
                                      m.motion.table.time.begin() + static_cast<long>(last) + 1);
     desc.analysis.startTime = std::min(t0, frames.front());
     desc.analysis.endTime = t1;
-    applyExternalLoadsForCommand(desc, o.loads, frames.front(), frames.back(), o.json);
+    applyExternalLoadsForCommand(desc, effectiveLoadArgs(o.model, o.loads), frames.front(), frames.back(), o.json);
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/id/" + desc.name : o.out);
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, o.formulation);
 

@@ -66,9 +66,10 @@ int runIdaCommand(const IdaCommandOptions& o) {
         desc.analysis.startTime = options.startTime;
         desc.analysis.endTime = options.endTime;
     }
-    if (!o.loads.file.empty() && o.untilFailure)
+    const LoadArgs loads = effectiveLoadArgs(o.model, o.loads);
+    if (!loads.file.empty() && o.untilFailure)
         throw io::UsageError("--until-failure runs past the end of any measured load; give --duration instead");
-    applyExternalLoadsForCommand(desc, o.loads, options.startTime, options.endTime, o.json);
+    applyExternalLoadsForCommand(desc, loads, options.startTime, options.endTime, o.json);
     if (o.injectFailureAtFrame) {
         if (*o.injectFailureAtFrame < 0)
             throw io::UsageError(fmt::format("--inject-solver-failure-at-frame must be a frame number >= 0, got {}",

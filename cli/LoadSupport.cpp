@@ -2,11 +2,14 @@
 
 #include "io/UsageError.h"
 #include "motion/ExternalLoadFunctions.h"
+#include "opensim/OsimOverlay.h"
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace fsim::cli {
 
@@ -16,6 +19,25 @@ void addExternalLoadOptions(CLI::App& cmd, LoadArgs& args) {
                    "(ground reactions)");
     cmd.add_option("--loads-lowpass", args.lowpassHz,
                    "Low-pass the load data at HZ as the coordinates are (OpenSim's ID tool leaves them unfiltered)");
+}
+
+LoadArgs effectiveLoadArgs(const std::string& modelPath, const LoadArgs& commandLine) {
+    if (!commandLine.file.empty()) return commandLine;
+    std::ifstream in(modelPath);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!opensim::isOverlay(text.str())) return commandLine;
+    LoadArgs out = commandLine;
+    try {
+        const opensim::OverlayModel o = opensim::parseOverlay(text.str(), modelPath);
+        if (o.externalLoads) {
+            out.file = o.externalLoads->file;
+            if (!out.lowpassHz) out.lowpassHz = o.externalLoads->lowpassHz;
+        }
+    } catch (const std::exception& e) {
+        throw io::UsageError(e.what());
+    }
+    return out;
 }
 
 void applyExternalLoadsForCommand(model::ModelDescription& desc, const LoadArgs& args, double t0, double t1,

@@ -22,6 +22,11 @@ struct LoadArgs {
 
 void addExternalLoadOptions(CLI::App& cmd, LoadArgs& args);
 
+/// The loads a command applies: `--external-loads` and `--loads-lowpass` when `--external-loads` is
+/// given; else the overlay's `external_loads:` section (opensim/OsimOverlay.h) with `--loads-lowpass`
+/// over it; else none.
+LoadArgs effectiveLoadArgs(const std::string& modelPath, const LoadArgs& commandLine);
+
 /// Adds the file's loads to `desc` (nothing without a file); prints on stderr (unless `quiet`)
 /// which body each load acts on. Throws io::UsageError for a bad file, a body the model lacks, a
 /// `--loads-lowpass` without a file, or load data that do not cover [t0, t1].

@@ -57,8 +57,8 @@ int runSimulateCommand(const SimulateOptions& o) {
     if (!(rate > 0) || !std::isfinite(rate))
         throw io::UsageError(fmt::format("--rate must be positive [Hz], got {}", rate));
     options.outputInterval = 1.0 / rate;
-    applyExternalLoadsForCommand(desc, o.loads, desc.analysis.startTime, desc.analysis.startTime + options.duration,
-                                 o.json);
+    applyExternalLoadsForCommand(desc, effectiveLoadArgs(o.model, o.loads), desc.analysis.startTime,
+                                 desc.analysis.startTime + options.duration, o.json);
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/simulate/" + desc.name : o.out);
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, formulation);
     installInterruptHandlers();

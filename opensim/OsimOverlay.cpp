@@ -24,7 +24,7 @@ namespace {
 
 /// Keys only an overlay has: the loader never sees them.
 const std::set<std::string> kOverlayKeys = {"osim",          "drop_wraps", "drop_muscles", "fatigue",
-                                            "initial_state", "muscles",    "motion"};
+                                            "initial_state", "muscles",    "motion",       "external_loads"};
 
 int lineOf(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
 
@@ -202,6 +202,23 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
             if (kv.second["initial_state"])
                 r.initialState(kv.second["initial_state"], field + ".initial_state", mname, muscles[i]);
         }
+    }
+    if (root["external_loads"]) {
+        const YAML::Node m = root["external_loads"];
+        r.onlyKeys(m, "external_loads", {"file", "lowpass_hz"});
+        if (!m["file"] || !m["file"].IsScalar())
+            r.fail(m, "external_loads.file", "external loads name their file (`file: LOADS.xml`)");
+        OverlayLoads ol;
+        const std::filesystem::path f(m["file"].Scalar());
+        ol.file =
+            f.is_absolute() ? f.string() : (std::filesystem::path(path).parent_path() / f).lexically_normal().string();
+        ol.line = lineOf(m);
+        if (m["lowpass_hz"]) {
+            ol.lowpassHz = r.number(m["lowpass_hz"], "external_loads.lowpass_hz");
+            if (!(*ol.lowpassHz > 0))
+                r.fail(m["lowpass_hz"], "external_loads.lowpass_hz", "a cutoff must be positive [Hz]");
+        }
+        out.externalLoads = ol;
     }
     if (root["motion"]) {
         const YAML::Node m = root["motion"];

@@ -13,6 +13,7 @@
 ///     muscles:                           # per muscle, over the two above
 ///       BRA: {fatigue: {F: 0.02, R: 0.003}, initial_state: {MA: 0, MR: 0.9, MF: 0.1}}
 ///     motion: {file: trial.mot, lowpass_hz: 6}  # optional: a measured motion drives the coordinates
+///     external_loads: {file: grf.xml}           # optional: measured loads (lowpass_hz: the loads' own)
 ///     drivers: ...   loads: ...   analysis: ...   name: ...   description: ...   (as in a model file)
 ///
 /// Everything a model file may hold besides bodies, joints and muscles is read by the model loader
@@ -39,11 +40,20 @@ struct OverlayMotion {
     int line = 0;  ///< of the section
 };
 
+/// The overlay's `external_loads` section: what `--external-loads` and `--loads-lowpass` say on
+/// the command line (the command line overrides it).
+struct OverlayLoads {
+    std::string file;  ///< the ExternalLoads .xml, resolved from the overlay's directory
+    std::optional<double> lowpassHz;
+    int line = 0;  ///< of the section
+};
+
 struct OverlayModel {
     model::ModelDescription description;
     std::string osimFile;              ///< the .osim as resolved from the overlay's directory
     std::vector<std::string> leftOut;  ///< the mapping's approximations (OsimToDescription.h)
     std::optional<OverlayMotion> motion;
+    std::optional<OverlayLoads> externalLoads;
 };
 
 /// True when `text` (a YAML model file) has a top-level `osim:` key.

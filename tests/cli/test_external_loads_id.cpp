@@ -133,6 +133,34 @@ TEST(ExternalLoadsId, Gait2dGroundReactionsTakeTheWeightOffThePelvis) {
     EXPECT_LT(vertical[1], 0.1 * weight);
 }
 
+// An overlay's `external_loads:` section stands for --external-loads: the same residuals.
+TEST(ExternalLoadsId, AnOverlayNamesItsExternalLoads) {
+    const auto dir = hardening::scratch() / "gait_overlay_loads";
+    hardening::fs::create_directories(dir);
+    hardening::writeFile(dir / "gait.yaml", "osim: " + hardening::sourceDir() +
+                                                "/opensim/models/gait2354/subject01.osim\ndrop_muscles: true\n"
+                                                "external_loads: {file: " +
+                                                kGait + "subject01_walk1_grf.xml}\n");
+    const std::string motion = " --motion " + kGait + "subject01_walk1_ik.mot --lowpass 6 --time-range 0.5 1.6";
+    hardening::ToolRun r = run("id " + (dir / "gait.yaml").string() + motion + " --out " + (dir / "a").string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("external load 'RightForce' on calcn_r"), std::string::npos) << r.err;
+    r = run("id " + hardening::sourceDir() + "/opensim/overlays/gait2354_skeleton.yaml" + motion +
+            " --external-loads " + kGait + "subject01_walk1_grf.xml --out " + (dir / "b").string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<double> a = readSto(dir / "a" / "id_simbody.sto").column("pelvis_ty_force");
+    const std::vector<double> b = readSto(dir / "b" / "id_simbody.sto").column("pelvis_ty_force");
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-6) << k;
+    hardening::writeFile(dir / "bad.yaml", "osim: " + hardening::sourceDir() +
+                                               "/opensim/models/gait2354/subject01.osim\ndrop_muscles: true\n"
+                                               "external_loads: {lowpass_hz: 6}\n");
+    r = run("id " + (dir / "bad.yaml").string() + motion + " --out " + (dir / "c").string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("bad.yaml:3: external_loads.file: external loads name their file"), std::string::npos)
+        << r.err;
+}
+
 namespace {
 /// arm26's hand pushed by a force in ground axes at a point moving in the hand's frame, and a couple.
 void writeHandLoad(const hardening::fs::path& dir, const std::string& body = "r_ulna_radius_hand",
