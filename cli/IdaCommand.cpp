@@ -2,6 +2,7 @@
 #include "cli/Commands.h"
 #include "cli/IdaFigures.h"
 #include "cli/IdaRun.h"
+#include "cli/LoadSupport.h"
 #include "cli/ModelSupport.h"
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
@@ -36,6 +37,7 @@ struct IdaCommandOptions {
     bool view = false;
     bool plot = false;
     MotionArgs motion;
+    LoadArgs loads;
 };
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
@@ -148,6 +150,10 @@ int runIdaCommand(const IdaCommandOptions& o) {
         desc.analysis.startTime = options.startTime;
         desc.analysis.endTime = options.endTime;
     }
+    const LoadArgs loads = effectiveLoadArgs(o.model, o.loads);
+    if (!loads.file.empty() && o.untilFailure)
+        throw io::UsageError("--until-failure runs past the end of any measured load; give --duration instead");
+    applyExternalLoadsForCommand(desc, loads, options.startTime, options.endTime, o.json);
     if (o.injectFailureAtFrame) {
         if (*o.injectFailureAtFrame < 0)
             throw io::UsageError(fmt::format("--inject-solver-failure-at-frame must be a frame number >= 0, got {}",
@@ -300,6 +306,7 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     cmd->add_option("--out", o->out, "Output folder (default results/ida/<model name>)");
     addMotionOptions(*cmd, o->motion, false);
     addRepeatOptions(*cmd, o->motion);
+    addExternalLoadOptions(*cmd, o->loads);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--plot", o->plot,
                   "Also draw a figure per muscle in the style of the paper's Fig. 5 (OUT/fatigue_<muscle>.png, .svg; "

@@ -40,7 +40,7 @@ std::vector<motion::CoordinateName> osimNames(const std::string& modelPath, cons
     for (const opensim::Joint& j : m.joints) {
         const int idx = desc.findJoint(j.name);
         if (idx < 0) continue;
-        const int nq = core::coordinateCount(desc.joints[static_cast<std::size_t>(idx)].type);
+        const int nq = desc.joints[static_cast<std::size_t>(idx)].coordinateCount();
         for (std::size_t k = 0; k < j.coordinates.size() && static_cast<int>(k) < nq; ++k)
             out.push_back({j.coordinates[k], idx, static_cast<int>(k)});
     }
@@ -143,6 +143,8 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
     o.processing.gcvSmoothing = args.gcv;
     const std::vector<motion::CoordinateName> names = coordinateNamesForModel(modelPath, desc);
     try {
+        if (const std::string osim = osimBehind(modelPath); !osim.empty())
+            o.markers = opensim::readOsimFile(osim).markers;
         const motion::MotionTable table = motion::readMotionFile(args.file);
         motion::MotionDrivers m = motion::applyMotion(desc, table, names, o);
         if (!quiet) {
@@ -158,6 +160,10 @@ motion::MotionDrivers applyMotionForCommand(model::ModelDescription& desc, const
                                                 : "steps already uniform",
                              *args.lowpassHz);
             if (!ignored.empty()) std::fprintf(stderr, "motion: ignored columns: %s\n", ignored.c_str());
+            std::string markers;
+            for (const std::string& s : m.markerColumns) markers += (markers.empty() ? "" : ", ") + s;
+            if (!markers.empty())
+                std::fprintf(stderr, "motion: skipped the model's marker locations: %s\n", markers.c_str());
             if (!held.empty()) std::fprintf(stderr, "motion: held at their initial value: %s\n", held.c_str());
         }
         return m;

@@ -23,7 +23,7 @@ std::string num(double v) {
 
 std::string coordinateText(const model::ModelDescription& d, int joint, int coordinate) {
     const model::Joint& j = d.joints[static_cast<std::size_t>(joint)];
-    return core::coordinateCount(j.type) == 1 ? j.name : j.name + "[" + std::to_string(coordinate) + "]";
+    return j.coordinateCount() == 1 ? j.name : j.name + "[" + std::to_string(coordinate) + "]";
 }
 
 bool spannedByMuscle(const model::ModelDescription& d, int joint) {
@@ -74,7 +74,12 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
             continue;
         }
         if (it == byName.end()) {
-            unmatched.push_back(table.labels[c]);
+            const std::string& l = table.labels[c];
+            const std::size_t n = l.size();
+            const bool marker =
+                n > 3 && l.compare(n - 3, 2, "_t") == 0 && (l[n - 1] == 'x' || l[n - 1] == 'y' || l[n - 1] == 'z') &&
+                std::find(options.markers.begin(), options.markers.end(), l.substr(0, n - 3)) != options.markers.end();
+            (marker ? out.markerColumns : unmatched).push_back(l);
             continue;
         }
         const auto [prev, fresh] = columnOf.emplace(it->second, static_cast<int>(c));
@@ -104,7 +109,7 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
     std::vector<model::Driver> drivers;
     for (std::size_t j = 0; j < desc.joints.size(); ++j) {
         const model::Joint& joint = desc.joints[j];
-        const int nq = core::coordinateCount(joint.type);
+        const int nq = joint.coordinateCount();
         for (int k = 0; k < nq; ++k) {
             model::Driver d;
             bool had = false;
@@ -130,7 +135,11 @@ MotionDrivers applyMotion(model::ModelDescription& desc, const MotionTable& tabl
                 try {
                     const std::vector<double> knots =
                         options.processing.gcvSmoothing ? smoothQuinticGcv(t.time, v).fitted : v;
-                    d.angle = QuinticSpline(t.time, knots).toTimeFunction(toRad);
+                    // A translational coordinate (a planar or custom joint's) is in metres whatever the
+                    // file says of its angles.
+                    const bool rotational = k >= static_cast<int>(joint.motion.size()) ||
+                                            joint.motion[static_cast<std::size_t>(k)] == model::MotionType::Rotational;
+                    d.angle = QuinticSpline(t.time, knots).toTimeFunction(rotational ? toRad : 1.0);
                 } catch (const std::invalid_argument& e) {
                     throw MotionError(where + table.labels[static_cast<std::size_t>(col->second)] + ": " + e.what());
                 }

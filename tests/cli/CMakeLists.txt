@@ -15,3 +15,7 @@ add_dependencies(test_motion_id fatiguesim)
 fsim_add_test(NAME test_motion_repeat LABEL cli SOURCES test_motion_repeat.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_motion_repeat fatiguesim)
+# `fatiguesim id --external-loads` (runs the built tool): gait2354's trial with and without its
+# ground reactions, arm26 with a hand load in both formulations, bad load files.
+fsim_add_test(NAME test_external_loads_id LABEL cli SOURCES test_external_loads_id.cpp)
+add_dependencies(test_external_loads_id fatiguesim)

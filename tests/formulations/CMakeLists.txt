@@ -39,3 +39,9 @@ fsim_add_test(NAME test_conditional_points LABEL formulations SOURCES test_condi
 fsim_add_test(NAME test_fda_both_formulations LABEL formulations SOURCES test_fda_both_formulations.cpp
   LIBS fsim_formulations)
 target_compile_definitions(test_fda_both_formulations PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Measured external loads (a force at a moving point, a couple) in both formulations' inverse
+# dynamics: closed forms, gravity cancelled, virtual power, the formulations agreeing.
+fsim_add_test(NAME test_external_loads LABEL formulations SOURCES test_external_loads.cpp
+  LIBS fsim_formulations)
+target_compile_definitions(test_external_loads PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
