@@ -25,7 +25,7 @@
 /// generalized forces, inverse dynamics, the static optimizer, reports) applies them along the
 /// path: F = F_PE + a RC F^_CE is the tension the path carries. The stress is that tendon-direction
 /// contractile force over the PCSA. The passive energy is F0 l_opt times the integral of fPE dl~
-/// from 1 to the fibre's l~ (dl = cos alpha dL, so its L-derivative is the tendon-direction F_PE).
+/// from the passive curve's zero to the fibre's l~ (dl = cos alpha dL, so its L-derivative is the tendon-direction F_PE).
 ///
 /// Units: SI throughout (N, m, m/s, Pa, J). No Simbody, no Eigen.
 
@@ -111,7 +111,7 @@ public:
     double calcStress(double contractileForce) const { return contractileForce / getPCSA(); }
 
     /// Energy stored in the passive element at path length L [J]:
-    /// integral of F_PE dl from l_opt to l = F0 l_opt * integral of fPE dl~.
+    /// integral of F_PE dl from the passive curve's zero to l = F0 l_opt * integral of fPE dl~.
     double calcPassiveEnergy(double pathLength) const;
 
 private:
