@@ -208,18 +208,26 @@ MappedJoint mapJoint(const OsimModel& m, const Joint& j, std::vector<std::string
 }
 
 /// The muscle's curves: a Thelen2003Muscle's own constants (OpenSim's defaults for those left out),
-/// as the named set they equal or as explicit constants; DeGrooteFregly2016 curves are carried as
-/// the opensim-thelen2003 set (a note in leftOut).
+/// as the named set they equal or as explicit constants; a DeGrooteFregly2016Muscle's as the
+/// degroote2016 set with its passive strain and active width scale (its fiber damping, which the
+/// rigid undamped fibre does not model, is a note in leftOut when it is not zero).
 std::string curveSet(const Muscle& mu, std::vector<std::string>& leftOut) {
-    if (mu.model == MuscleModel::DeGrooteFregly2016) {
-        leftOut.push_back(mu.name + ": DeGrooteFregly2016 curves carried as the opensim-thelen2003 set");
-        return "opensim-thelen2003";
-    }
-    const fsim::HillCurveConstants d = fsim::HillCurveConstants::openSimThelen2003();
     auto prop = [&](const char* k, double dflt) {
         const auto it = mu.properties.find(k);
         return it == mu.properties.end() ? dflt : it->second;
     };
+    if (mu.model == MuscleModel::DeGrooteFregly2016) {
+        const fsim::HillCurveConstants g = fsim::HillCurveConstants::deGroote2016();
+        const double damping = prop("fiber_damping", 0.0);
+        if (damping != 0.0)
+            leftOut.push_back(mu.name + ": fiber_damping " + num(damping) + " not modelled (undamped fibre)");
+        const double e0 = prop("passive_fiber_strain_at_one_norm_force", g.passiveStrainAtF0),
+                     s = prop("active_force_width_scale", g.activeWidthScale);
+        if (e0 == g.passiveStrainAtF0 && s == g.activeWidthScale) return g.name;
+        return "{set: degroote2016, passive_fiber_strain_at_one_norm_force: " + num(e0) +
+               ", active_force_width_scale: " + num(s) + "}";
+    }
+    const fsim::HillCurveConstants d = fsim::HillCurveConstants::openSimThelen2003();
     const double gamma = prop("KshapeActive", d.activeShape), kpe = prop("KshapePassive", d.passiveShape),
                  e0 = prop("FmaxMuscleStrain", d.passiveStrainAtF0), af = prop("Af", d.af), flen = prop("Flen", d.flen);
     for (const char* name : {"opensim-thelen2003", "thelen2003"}) {

@@ -25,7 +25,9 @@ std::string formatNumber(double x) {
 }
 
 /// curves: a named set, or {set: NAME (default opensim-thelen2003), KshapeActive, KshapePassive,
-/// FmaxMuscleStrain, Af, Flen} (OpenSim's Thelen2003Muscle property names), each overriding the set.
+/// FmaxMuscleStrain, Af, Flen} (OpenSim's Thelen2003Muscle property names), each overriding the set;
+/// with set: degroote2016 the keys are DeGrooteFregly2016Muscle's passive_fiber_strain_at_one_norm_force
+/// and active_force_width_scale.
 void readCurves(const Source& src, MapReader& m, MuscleParameters& p) {
     const YAML::Node c = m.get("curves");
     if (!c.IsMap()) {
@@ -61,14 +63,20 @@ void readCurves(const Source& src, MapReader& m, MuscleParameters& p) {
         }
         out.*member = probe.*member;
     };
-    constant("KshapeActive", &HillCurveConstants::activeShape);
-    constant("KshapePassive", &HillCurveConstants::passiveShape);
-    constant("FmaxMuscleStrain", &HillCurveConstants::passiveStrainAtF0);
-    constant("Af", &HillCurveConstants::af);
-    constant("Flen", &HillCurveConstants::flen);
+    if (base.family == HillCurveFamily::DeGroote2016) {
+        constant("passive_fiber_strain_at_one_norm_force", &HillCurveConstants::passiveStrainAtF0);
+        constant("active_force_width_scale", &HillCurveConstants::activeWidthScale);
+    } else {
+        constant("KshapeActive", &HillCurveConstants::activeShape);
+        constant("KshapePassive", &HillCurveConstants::passiveShape);
+        constant("FmaxMuscleStrain", &HillCurveConstants::passiveStrainAtF0);
+        constant("Af", &HillCurveConstants::af);
+        constant("Flen", &HillCurveConstants::flen);
+    }
     k.finish();
     const bool same = out.activeShape == base.activeShape && out.passiveShape == base.passiveShape &&
-                      out.passiveStrainAtF0 == base.passiveStrainAtF0 && out.af == base.af && out.flen == base.flen;
+                      out.passiveStrainAtF0 == base.passiveStrainAtF0 && out.af == base.af && out.flen == base.flen &&
+                      out.activeWidthScale == base.activeWidthScale;
     out.name = same ? base.name : "custom";
     p.curves = out;
 }

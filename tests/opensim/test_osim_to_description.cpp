@@ -160,6 +160,36 @@ TEST(OsimToDescription, TheGaitModelsMapWithAllTheirMusclesAndPathPoints) {
     }
 }
 
+TEST(OsimToDescription, DeGrooteMusclesCarryTheDeGrooteCurves) {
+    // 2D_gait's 18 DeGrooteFregly2016Muscles write active_force_width_scale 1 and leave the passive
+    // strain at OpenSim's 0.6: the degroote2016 set itself. Their fiber_damping 0.01 is the one
+    // property the mapping notes as not modelled.
+    const OsimModel gait = readOsimFile(kModels + "/gait2d/2D_gait.osim");
+    const DescriptionMapping d = toModelDescription(gait, MappingOptions{});
+    ASSERT_EQ(d.description.muscles.size(), 18u);
+    for (const fm::Muscle& mu : d.description.muscles) {
+        const fsim::HillCurveConstants& c = mu.parameters.curves;
+        EXPECT_EQ(c.family, fsim::HillCurveFamily::DeGroote2016) << mu.parameters.name;
+        EXPECT_EQ(c.name, "degroote2016") << mu.parameters.name;
+        EXPECT_EQ(c.passiveStrainAtF0, 0.6);
+        EXPECT_EQ(c.activeWidthScale, 1.0);
+    }
+    const auto count = [&](const std::string& what) {
+        return std::count_if(d.leftOut.begin(), d.leftOut.end(),
+                             [&](const std::string& s) { return s.find(what) != std::string::npos; });
+    };
+    EXPECT_EQ(count("curves"), 0) << ::testing::PrintToString(d.leftOut);
+    EXPECT_EQ(count("fiber_damping 0.01 not modelled"), 18) << ::testing::PrintToString(d.leftOut);
+    // A muscle with its own passive strain and width scale carries them as explicit constants.
+    OsimModel own = gait;
+    own.muscles[0].properties["passive_fiber_strain_at_one_norm_force"] = 0.5;
+    own.muscles[0].properties["active_force_width_scale"] = 1.25;
+    const fsim::HillCurveConstants c = toModelDescription(own, MappingOptions{}).description.muscles[0].parameters.curves;
+    EXPECT_EQ(c.family, fsim::HillCurveFamily::DeGroote2016);
+    EXPECT_EQ(c.passiveStrainAtF0, 0.5);
+    EXPECT_EQ(c.activeWidthScale, 1.25);
+}
+
 TEST(OsimToDescription, TheMovingKneeIsACustomJointWithTheSplinesOfTheKneeAngle) {
     const OsimModel gait = readOsimFile(kModels + "/gait2354/subject01.osim");
     MappingOptions o;
