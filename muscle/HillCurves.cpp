@@ -47,8 +47,8 @@ DeGroote2016Coefficients makeDeGroote() {
                                0.0,
                                0.2};
     // fL(1) = 1: b11 g1(1)/b11 = 1 - g2(1) - g3(1).
-    const double rest = gaussianLike(1.0, k.b1[1], k.b2[1], k.b3[1], k.b4[1]) +
-                        gaussianLike(1.0, k.b1[2], k.b2[2], k.b3[2], k.b4[2]);
+    const double rest =
+        gaussianLike(1.0, k.b1[1], k.b2[1], k.b3[1], k.b4[1]) + gaussianLike(1.0, k.b1[2], k.b2[2], k.b3[2], k.b4[2]);
     k.b1[0] = (1.0 - rest) / gaussianLike(1.0, 1.0, k.b2[0], k.b3[0], k.b4[0]);
     // fV(0) = d1 asinh(d3) + d4 = 1 and fV(-1) = d1 asinh(d3 - d2) + d4 = 0.
     k.d1 = 1.0 / (std::asinh(k.d3) - std::asinh(k.d3 - k.d2));
@@ -78,13 +78,13 @@ HillCurves::HillCurves(const HillCurveConstants& c) : c_(c), deGroote_(c.family 
     if (deGroote_) {
         if (!(c.activeWidthScale >= 1.0) || !std::isfinite(c.activeWidthScale)) {
             std::ostringstream os;
-            os << "Hill curve set '" << c.name << "': activeWidthScale (active_force_width_scale) must be at least 1, got "
-               << c.activeWidthScale;
+            os << "Hill curve set '" << c.name
+               << "': activeWidthScale (active_force_width_scale) must be at least 1, got " << c.activeWidthScale;
             throw std::invalid_argument(os.str());
         }
         expKpeMinus1_ = std::exp(c.passiveShape);  // unused by this family's passive curve
-        passiveOffset_ = std::exp(c.passiveShape * (DeGroote2016Coefficients::get().minFiberLength - 1.0) /
-                                  c.passiveStrainAtF0);
+        passiveOffset_ =
+            std::exp(c.passiveShape * (DeGroote2016Coefficients::get().minFiberLength - 1.0) / c.passiveStrainAtF0);
         kLen_ = 0.0;
         return;
     }

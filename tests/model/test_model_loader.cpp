@@ -424,15 +424,17 @@ TEST(Loader, PennationAndExplicitCurveConstants) {
 
 TEST(Loader, DeGrooteCurveSetByNameAndWithItsOwnConstants) {
     const auto with = [](const std::string& curves) {
-        return replaced(kWithMuscle, "    fatigue: {preset: paper}\n", "    fatigue: {preset: paper}\n    curves: " + curves + "\n");
+        return replaced(kWithMuscle, "    fatigue: {preset: paper}\n",
+                        "    fatigue: {preset: paper}\n    curves: " + curves + "\n");
     };
     const fsim::HillCurveConstants named = parseModel(with("degroote2016"), "ok.yaml").muscles[0].parameters.curves;
     EXPECT_EQ(named.family, fsim::HillCurveFamily::DeGroote2016);
     EXPECT_EQ(named.name, "degroote2016");
     EXPECT_EQ(named.passiveStrainAtF0, 0.6);
     const fsim::HillCurveConstants own =
-        parseModel(with("{set: degroote2016, passive_fiber_strain_at_one_norm_force: 0.5, active_force_width_scale: 1.5}"),
-                   "ok.yaml")
+        parseModel(
+            with("{set: degroote2016, passive_fiber_strain_at_one_norm_force: 0.5, active_force_width_scale: 1.5}"),
+            "ok.yaml")
             .muscles[0]
             .parameters.curves;
     EXPECT_EQ(own.family, fsim::HillCurveFamily::DeGroote2016);
@@ -442,8 +444,7 @@ TEST(Loader, DeGrooteCurveSetByNameAndWithItsOwnConstants) {
     // A Thelen constant does not belong to the De Groote set, nor the other way round; a width
     // scale below 1 is refused at its own line.
     expectError(with("{set: degroote2016, Af: 0.3}"), 24, "muscles[0].curves.Af", "unknown key 'Af'");
-    expectError(with("{active_force_width_scale: 2}"), 24, "muscles[0].curves.active_force_width_scale",
-                "unknown key");
+    expectError(with("{active_force_width_scale: 2}"), 24, "muscles[0].curves.active_force_width_scale", "unknown key");
     expectError(with("{set: degroote2016, active_force_width_scale: 0.5}"), 24,
                 "muscles[0].curves.active_force_width_scale", "at least 1");
 }

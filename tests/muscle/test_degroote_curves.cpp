@@ -122,15 +122,13 @@ TEST(DeGroote2016Curves, DerivativesMatchFiniteDifferences) {
             EXPECT_NEAR(c.passiveForceLengthDerivative(l),
                         centralDiff([&](double x) { return c.passiveForceLength(x); }, l), kFdTol * 10)
                 << l;
-            EXPECT_NEAR(c.passiveForceLength(l), centralDiff([&](double x) { return c.passiveEnergy(x); }, l),
-                        kFdTol)
+            EXPECT_NEAR(c.passiveForceLength(l), centralDiff([&](double x) { return c.passiveEnergy(x); }, l), kFdTol)
                 << l;
         }
     }
     const HillCurves c = deGroote();
     for (double v = -0.99; v <= 1.0; v += 0.0137)
-        EXPECT_NEAR(c.forceVelocityDerivative(v), centralDiff([&](double x) { return c.forceVelocity(x); }, v),
-                    kFdTol)
+        EXPECT_NEAR(c.forceVelocityDerivative(v), centralDiff([&](double x) { return c.forceVelocity(x); }, v), kFdTol)
             << v;
     EXPECT_EQ(c.passiveEnergy(0.2), 0.0);
 }

@@ -184,7 +184,8 @@ TEST(OsimToDescription, DeGrooteMusclesCarryTheDeGrooteCurves) {
     OsimModel own = gait;
     own.muscles[0].properties["passive_fiber_strain_at_one_norm_force"] = 0.5;
     own.muscles[0].properties["active_force_width_scale"] = 1.25;
-    const fsim::HillCurveConstants c = toModelDescription(own, MappingOptions{}).description.muscles[0].parameters.curves;
+    const fsim::HillCurveConstants c =
+        toModelDescription(own, MappingOptions{}).description.muscles[0].parameters.curves;
     EXPECT_EQ(c.family, fsim::HillCurveFamily::DeGroote2016);
     EXPECT_EQ(c.passiveStrainAtF0, 0.5);
     EXPECT_EQ(c.activeWidthScale, 1.25);
