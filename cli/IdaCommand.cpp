@@ -38,6 +38,8 @@ struct IdaCommandOptions {
     bool plot = false;
     MotionArgs motion;
     LoadArgs loads;
+    bool opensimSo = false;
+    std::optional<double> activationExponent;
 };
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
@@ -135,6 +137,20 @@ int runIdaCommand(const IdaCommandOptions& o) {
         options.endTime = options.startTime + *o.duration;
     }
     options.untilFailure = o.untilFailure;
+    if (o.activationExponent && !o.opensimSo)
+        throw io::UsageError("--activation-exponent goes with --opensim-so");
+    if (o.opensimSo) {
+        options.opensimStaticOptimization = true;
+        if (o.activationExponent) {
+            if (!(*o.activationExponent >= 2) || !std::isfinite(*o.activationExponent))
+                throw io::UsageError(
+                    fmt::format("--activation-exponent must be >= 2 (the optimizer needs a C2 cost), got {}",
+                                *o.activationExponent));
+            options.activationExponent = *o.activationExponent;
+        }
+        if (o.untilFailure || repeated)
+            throw io::UsageError("--opensim-so analyses the motion's own frames; it takes no --until-failure or --repeat");
+    }
     if (repeated) {
         // Until failure from the trial's start, at most the repetitions built (the functions end there).
         options.startTime = repeated->start;
@@ -149,6 +165,14 @@ int runIdaCommand(const IdaCommandOptions& o) {
         // inside the motion (beyond its ends the splines only continue as parabolas).
         desc.analysis.startTime = options.startTime;
         desc.analysis.endTime = options.endTime;
+        if (o.opensimSo) {
+            // OpenSim's tool analyses the motion's own rows: those within the analysis span.
+            for (double t : motion->frameTimes)
+                if (t >= options.startTime - 1e-9 && t <= options.endTime + 1e-9) options.frameTimes.push_back(t);
+            if (options.frameTimes.empty())
+                throw io::UsageError(fmt::format("--opensim-so: the motion has no row within {} s .. {} s",
+                                                 options.startTime, options.endTime));
+        }
     }
     const LoadArgs loads = effectiveLoadArgs(o.model, o.loads);
     if (!loads.file.empty() && o.untilFailure)
@@ -169,6 +193,11 @@ int runIdaCommand(const IdaCommandOptions& o) {
                      options.untilFailure ? "until the motion fails"
                                           : fmt::format("{} s to {} s", options.startTime, options.endTime).c_str(),
                      options.frameRate);
+    if (options.opensimStaticOptimization && !o.json)
+        std::fprintf(stderr,
+                     "ida[%s]: OpenSim's static-optimization conventions: no passive fibre force, sum a^%g, "
+                     "%zu frames at the motion's time stamps\n",
+                     formulation.c_str(), options.activationExponent, options.frameTimes.size());
     std::function<void(const formulations::IdaFrame&)> perRepetition;
     int repetitionsDone = 0;
     if (repeated && !o.json)
@@ -307,6 +336,13 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     addMotionOptions(*cmd, o->motion, false);
     addRepeatOptions(*cmd, o->motion);
     addExternalLoadOptions(*cmd, o->loads);
+    cmd->add_flag("--opensim-so", o->opensimSo,
+                  "OpenSim's StaticOptimization conventions (use_muscle_physiology): force a F0 fL fV cos(alpha) "
+                  "without the passive fibre force, cost sum a^p, activations within each muscle's "
+                  "[min_control, max_control], frames at the motion's own time stamps; fatigue still scales the "
+                  "capacity by RC");
+    cmd->add_option("--activation-exponent", o->activationExponent,
+                    "p of the --opensim-so cost sum a^p (default 2, OpenSim's; >= 2)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--plot", o->plot,
                   "Also draw a figure per muscle in the style of the paper's Fig. 5 (OUT/fatigue_<muscle>.png, .svg; "

@@ -77,6 +77,7 @@ std::vector<io::ResultColumn> idaColumns(const model::ModelDescription& desc) {
     for (const auto& m : desc.muscles) {
         const std::string& n = m.parameters.name;
         c.insert(c.end(), {{n + ".activation", "-"},
+                           {n + ".force", "N"},
                            {n + ".F_CE", "N"},
                            {n + ".F_PE", "N"},
                            {n + ".stress", "Pa"},
@@ -133,11 +134,12 @@ void idaRow(const model::ModelDescription& desc, const formulations::IdaFrame& f
     for (std::size_t m = 0; m < desc.muscles.size(); ++m) {
         if (m < f.muscles.size()) {
             const auto& x = f.muscles[m];
-            row.insert(row.end(), {failed ? nan : x.activation, failed ? nan : x.contractileForce, x.passiveForce,
+            row.insert(row.end(), {failed ? nan : x.activation, failed ? nan : x.force,
+                                   failed ? nan : x.contractileForce, x.passiveForce,
                                    failed ? nan : x.stress, failed ? nan : x.targetLoad, x.fatigue.MA, x.fatigue.MR,
                                    x.fatigue.MF, x.residualCapacity()});
         } else {
-            row.insert(row.end(), 9, nan);
+            row.insert(row.end(), 10, nan);
         }
     }
     appendN(row, failed ? none : f.driverEfforts, desc.drivers.size());

@@ -90,6 +90,9 @@ struct MuscleSample {
     double contractileForce = kNaN;     ///< F_CE = a RC F^_CE [N]
     double stress = kNaN;               ///< sigma = F_CE / PCSA [Pa]
     double targetLoad = kNaN;           ///< TL = a RC
+    /// The muscle's force in the equations of motion [N]: F_CE + F_PE, or F_CE alone under
+    /// OpenSim's static-optimization conventions (IdaOptions::opensimStaticOptimization).
+    double force = kNaN;
     FatigueState fatigue;               ///< in effect during this instant / frame
     double residualCapacity() const { return fatigue.residualCapacity(); }
 };
@@ -138,6 +141,15 @@ struct IdaOptions {
     /// allowed no iteration: Maximum_Iterations_Exceeded), so the run stops there with status
     /// Failed. -1: never. Maps to ida::SolverOptions::injectIterationLimitAtSolve.
     long injectSolverFailureAtFrame = -1;
+    /// OpenSim's StaticOptimization conventions (use_muscle_physiology): muscle force
+    /// a RC F0 fL fV cos(alpha) only, the passive fibre force F_PE left out of the equations of
+    /// motion; cost sum a^activationExponent (replaces `cost`); activations bounded by each
+    /// muscle's [minControl, maxControl]. Fatigue still scales the capacity by RC.
+    bool opensimStaticOptimization = false;
+    double activationExponent = 2.0;  ///< p of sum a^p under opensimStaticOptimization (>= 2)
+    /// Frame times [s], increasing; when non-empty they replace startTime + k / frameRate (the
+    /// fatigue state advances by the gap to the next frame, the last by the gap before it).
+    std::vector<double> frameTimes;
     /// Options from a model's analysis section.
     static IdaOptions fromAnalysis(const model::Analysis& a);
     /// Joint-load penalties (model file `analysis.reaction_penalty`): the cost gains

@@ -37,10 +37,34 @@ FatigueLoop::Summary FatigueLoop::run(double t0, double dt, int numFrames, const
                                       const Observer& observer, bool stopOnInfeasible) {
     if (!(dt > 0) || !std::isfinite(dt))
         throw std::invalid_argument("fsim::ida::FatigueLoop::run: dt must be positive");
+    return runFrames(
+        numFrames, [&](int k) { return t0 + k * dt; }, [&](int) { return dt; }, builder, observer, stopOnInfeasible);
+}
+
+FatigueLoop::Summary FatigueLoop::run(const std::vector<double>& times, const Builder& builder,
+                                      const Observer& observer, bool stopOnInfeasible) {
+    if (times.empty()) throw std::invalid_argument("fsim::ida::FatigueLoop::run: no frame times");
+    for (std::size_t k = 0; k < times.size(); ++k)
+        if (!std::isfinite(times[k]) || (k > 0 && !(times[k] > times[k - 1])))
+            throw std::invalid_argument("fsim::ida::FatigueLoop::run: frame times must be finite and increasing (frame " +
+                                        std::to_string(k) + ")");
+    const int n = static_cast<int>(times.size());
+    auto stepAfter = [&](int k) {
+        if (k + 1 < n) return times[k + 1] - times[k];
+        return n > 1 ? times[k] - times[k - 1] : 0.0;
+    };
+    return runFrames(
+        n, [&](int k) { return times[k]; }, stepAfter, builder, observer, stopOnInfeasible);
+}
+
+template <class TimeAt, class StepAfter>
+FatigueLoop::Summary FatigueLoop::runFrames(int numFrames, const TimeAt& timeAt, const StepAfter& stepAfter,
+                                            const Builder& builder, const Observer& observer, bool stopOnInfeasible) {
     Summary S;
     int lastSolvedFrame = -1;
     for (int k = 0; k < numFrames; ++k) {
-        const double t = t0 + k * dt;
+        const double t = timeAt(k);
+        const double dt = stepAfter(k);
         for (std::size_t m = 0; m < states_.size(); ++m) rc_[m] = states_[m].residualCapacity();
         builder(k, t, rc_, problem_);
         const FrameResult& r = opt_.solve(problem_);
@@ -78,7 +102,8 @@ FatigueLoop::Summary FatigueLoop::run(double t0, double dt, int numFrames, const
         const bool keepGoing = observer ? observer(k, t, r, states_) : true;
         if (!keepGoing) S.stoppedByObserver = true;
         const bool stopsHere = r.status == FrameStatus::Infeasible && stopOnInfeasible;
-        if (stopsHere && lastSolvedFrame == k - 1 && k > 0) S.enduranceTime = locateFailure(k, t - dt, t, builder, S);
+        if (stopsHere && lastSolvedFrame == k - 1 && k > 0)
+            S.enduranceTime = locateFailure(k, timeAt(k - 1), t, builder, S);
         if (!keepGoing || r.status == FrameStatus::Failed || stopsHere) break;
     }
     return S;

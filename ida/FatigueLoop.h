@@ -83,6 +83,11 @@ public:
     /// located only when the loop stops at the infeasible frame (stopOnInfeasible).
     Summary run(double t0, double dt, int numFrames, const Builder& builder, const Observer& observer = Observer(),
                 bool stopOnInfeasible = true);
+    /// The same at given frame times (strictly increasing, at least one): after frame k the
+    /// states advance by times[k+1] - times[k], after the last frame by the gap before it (or 0
+    /// for a single frame). Throws std::invalid_argument on times that do not increase.
+    Summary run(const std::vector<double>& times, const Builder& builder, const Observer& observer = Observer(),
+                bool stopOnInfeasible = true);
 
     const std::vector<FatigueState>& states() const { return states_; }
     void setStates(const std::vector<FatigueState>& s);
@@ -93,6 +98,10 @@ public:
 private:
     /// Bisection for t_f in (tSolved, tInfeasible] (see "Endurance time"); leaves states_,
     /// rc_ and the builder as they were for the infeasible frame.
+    /// The frame loop; frame k at timeAt(k), its advance stepAfter(k).
+    template <class TimeAt, class StepAfter>
+    Summary runFrames(int numFrames, const TimeAt& timeAt, const StepAfter& stepAfter, const Builder& builder,
+                      const Observer& observer, bool stopOnInfeasible);
     double locateFailure(int frame, double tSolved, double tInfeasible, const Builder& builder, Summary& S);
 
     StaticOptimizer& opt_;

@@ -287,6 +287,9 @@ struct Muscle {
     FatigueState initialState;      ///< (M_A, M_R, M_F) at the start time
     /// Activation for forward dynamics (`simulate`), dimensionless in [0, 1].
     TimeFunction activation = TimeFunction::constant(0.0);
+    /// Bounds of the activation under OpenSim's static-optimization conventions (`min_control`,
+    /// `max_control`; an .osim muscle's own), 0 <= minControl <= maxControl <= 1.
+    double minControl = 0.0, maxControl = 1.0;
     int line = 0;
     /// 1-based line of `tendon_slack_length` in the model file (the muscle's line when the field
     /// is absent; 0: not from a file), for the geometry check of the formulations.

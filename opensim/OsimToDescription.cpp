@@ -497,6 +497,11 @@ DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& 
             y << "    pennation_angle_deg: " << num(mu.pennationAngleAtOptimal * kDeg) << "\n";
         const auto vmax = mu.properties.find("max_contraction_velocity");
         if (vmax != mu.properties.end()) y << "    max_contraction_velocity: " << num(vmax->second) << "\n";
+        // OpenSim's controls are unbounded by default; an activation stays within [0, 1].
+        for (const char* k : {"min_control", "max_control"}) {
+            const auto c = mu.properties.find(k);
+            if (c != mu.properties.end()) y << "    " << k << ": " << num(std::clamp(c->second, 0.0, 1.0)) << "\n";
+        }
         y << "    path:\n";
         for (const PathPoint& p : mu.path.points) {
             if (p.kind == PathPointKind::Moving) {

@@ -145,9 +145,12 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
             muscleSlots.push_back(sl);
         }
     std::vector<double> exponents(static_cast<std::size_t>(m + nm), 2.0);
-    const double pExp = opt.cost == model::Cost::Sigma3 || opt.cost == model::Cost::A3 ? 3.0
-                        : opt.cost == model::Cost::A2                                  ? 2.0
-                                                                                       : opt.costPower;
+    const double pExp = activationCostExponent(opt);
+    if (!(pExp >= 2))
+        throw std::runtime_error("natural formulation: the activation exponent must be >= 2, got " +
+                                 std::to_string(pExp));
+    // OpenSim's conventions leave the passive fibre force (gPE) out of the equations of motion.
+    const bool noPassive = opt.opensimStaticOptimization;
     for (int k = 0; k < nm; ++k) exponents[static_cast<std::size_t>(m + k)] = pExp;
     ida::ProblemStructure structure(m + nm, n, jr, jc, exponents, penaltyGroups(desc_, driven, opt.reactionPenalties));
     const ida::SolverOptions so = makeSolverOptions(opt);
@@ -177,8 +180,8 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         }
     }
     for (int k = 0; k < nm; ++k) {
-        P.lower[static_cast<std::size_t>(m + k)] = 0.0;
-        P.upper[static_cast<std::size_t>(m + k)] = 1.0;
+        P.lower[static_cast<std::size_t>(m + k)] = activationLower(opt, desc_.muscles[static_cast<std::size_t>(k)]);
+        P.upper[static_cast<std::size_t>(m + k)] = activationUpper(opt, desc_.muscles[static_cast<std::size_t>(k)]);
     }
     for (std::size_t g = 0; g < opt.reactionPenalties.size(); ++g) P.groupWeights[g] = opt.reactionPenalties[g].weight;
 
@@ -224,14 +227,14 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                 const double* c = d.chiBlocks.data() + 12 * muscleSlots[sl++];
                 for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -c[i] * RC[static_cast<std::size_t>(k)];
             }
-        for (int i = 0; i < n; ++i) f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + d.gPE[i] - d.Mqdd[i];
+        for (int i = 0; i < n; ++i) f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + (noPassive ? 0.0 : d.gPE[i]) - d.Mqdd[i];
         for (int k = 0; k < nm; ++k) {
             const HillMuscle& hm = M.muscles()[static_cast<std::size_t>(k)].physics;
             const double F = d.muscleState[static_cast<std::size_t>(k)].maxContractileForce;
             fhat[static_cast<std::size_t>(k)] = F;
             f.weights[static_cast<std::size_t>(m + k)] =
-                costWeight(opt.cost, RC[static_cast<std::size_t>(k)] * F, hm.getPCSA(),
-                           hm.getParameters().maxIsometricForce, opt.costPower);
+                activationCostWeight(opt, RC[static_cast<std::size_t>(k)] * F, hm.getPCSA(),
+                                     hm.getParameters().maxIsometricForce);
         }
     };
 
@@ -246,6 +249,8 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         for (int j = 0; j < nm; ++j) {
             const double a = std::clamp(res.x[static_cast<std::size_t>(m + j)], 0.0, 1.0);
             fr.muscles.push_back(muscleSample(d, j, a, frameStates[static_cast<std::size_t>(j)]));
+            fr.muscles.back().force =
+                fr.muscles.back().contractileForce + (noPassive ? 0.0 : fr.muscles.back().passiveForce);
         }
         for (std::size_t q = 0; q < desc_.drivers.size(); ++q)
             fr.driverEfforts.push_back(
@@ -259,7 +264,9 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     };
 
     const ida::FatigueLoop::Summary s =
-        loop.run(t0, dt, static_cast<int>(frames), builder, frameObserver, /*stopOnInfeasible=*/true);
+        opt.frameTimes.empty()
+            ? loop.run(t0, dt, static_cast<int>(frames), builder, frameObserver, /*stopOnInfeasible=*/true)
+            : loop.run(opt.frameTimes, builder, frameObserver, /*stopOnInfeasible=*/true);
     std::vector<std::string> names;
     for (const model::Muscle& mu : desc_.muscles) names.push_back(mu.parameters.name);
     IdaSummary summary = makeIdaSummary(opt, s, names, loop.states());

@@ -103,24 +103,13 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
     if (neq <= 0) throw std::runtime_error("ida: the model has no equations of motion left");
 
     // Cost exponents and the weight of each activation per unit of its force scale.
-    double p = 3.0;
-    switch (options.cost) {
-        case model::Cost::Sigma3:
-            p = 3.0;
-            break;
-        case model::Cost::A2:
-            p = 2.0;
-            break;
-        case model::Cost::A3:
-            p = 3.0;
-            break;
-        case model::Cost::ForceP:
-            p = options.costPower;
-            break;
-    }
+    const double p = activationCostExponent(options);
     if (!(p >= 2.0))
         throw std::runtime_error("ida: the optimizer needs a cost exponent >= 2 (cost_power = " + std::to_string(p) +
                                  ")");
+    // OpenSim's conventions leave the passive fibre force out: R0 (which includes it, the muscles
+    // at activation 0) gets r F_PE back.
+    const bool noPassive = options.opensimStaticOptimization;
 
     // Moment arms over only the mobilities each muscle spans (IdaMomentArms.h).
     IdaMomentArms arms(m, s);
@@ -260,6 +249,10 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
                 const double* rj = arms.values(j);
                 const std::vector<int>& slot = muscleSlot[j];
                 for (size_t l = 0; l < slot.size(); ++l) f.jacobianValues[slot[l]] = rj[l] * RC[j] * fd.maxForce[j];
+                if (noPassive) {
+                    const std::vector<int>& U = arms.spannedU(j);
+                    for (size_t l = 0; l < U.size(); ++l) f.rhs[U[l]] += rj[l] * fd.passive[j];
+                }
             }
         } else {
             // Rows: an orthonormal basis of the null space of G.
@@ -288,14 +281,15 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
                 const double* Ni = &Nt[size_t(i) * nu];
                 double b = 0;
                 for (int k = 0; k < nu; ++k) b += Ni[k] * R0[k];
-                f.rhs[i] = b;
                 for (int d = 0; d < nd; ++d) f.jacobianValues[nz++] = Ni[driverU[d]];
                 for (int j = 0; j < nm; ++j) {
                     const double* rj = &r[size_t(j) * nu];
                     double v = 0;
                     for (int k = 0; k < nu; ++k) v += Ni[k] * rj[k];
                     f.jacobianValues[nz++] = v * RC[j] * fd.maxForce[j];
+                    if (noPassive) b += v * fd.passive[j];
                 }
+                f.rhs[i] = b;
             }
         }
         for (int d = 0; d < nd; ++d) {
@@ -305,9 +299,9 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
             f.weights[d] = 0.0;
         }
         for (int j = 0; j < nm; ++j) {
-            f.lower[nd + j] = 0.0;
-            f.upper[nd + j] = 1.0;
-            f.weights[nd + j] = costWeight(options.cost, RC[j] * fd.maxForce[j], pcsa[j], F0[j], p);
+            f.lower[nd + j] = activationLower(options, desc_.muscles[j]);
+            f.upper[nd + j] = activationUpper(options, desc_.muscles[j]);
+            f.weights[nd + j] = activationCostWeight(options, RC[j] * fd.maxForce[j], pcsa[j], F0[j]);
         }
     };
 
@@ -349,6 +343,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
             ms.passiveForce = fd.passive[j];
             ms.maxContractileForce = fd.maxForce[j];
             ms.contractileForce = a[j] * RC * fd.maxForce[j];
+            ms.force = ms.contractileForce + (noPassive ? 0.0 : fd.passive[j]);
             ms.stress = ms.contractileForce / pcsa[j];
             ms.targetLoad = a[j] * RC;
             ms.fatigue = fd.fatigue[j];
@@ -369,7 +364,9 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
         return observer ? observer(fr) : true;
     };
 
-    const ida::FatigueLoop::Summary S = loop.run(options.startTime, dt, numFrames, builder, loopObserver, true);
+    const ida::FatigueLoop::Summary S = options.frameTimes.empty()
+                                            ? loop.run(options.startTime, dt, numFrames, builder, loopObserver, true)
+                                            : loop.run(options.frameTimes, builder, loopObserver, true);
     std::vector<std::string> names;
     for (const model::Muscle& mu : desc_.muscles) names.push_back(mu.parameters.name);
     return makeIdaSummary(options, S, names, loop.states());

@@ -332,6 +332,12 @@ void readMuscles(Reader& r, const YAML::Node& n) {
             mu.activation = readTimeFunction(r, an, m.field("activation"), kPlain);
             checkActivationInUnitRange(r, mu.activation, an, m.field("activation"));
         }
+        if (m.has("min_control")) mu.minControl = number(src, m.get("min_control"), m.field("min_control"));
+        if (m.has("max_control")) mu.maxControl = number(src, m.get("max_control"), m.field("max_control"));
+        if (!(mu.minControl >= 0 && mu.minControl <= mu.maxControl && mu.maxControl <= 1))
+            src.fail(m.has("min_control") ? m.get("min_control") : m.get("max_control"),
+                     m.field(m.has("min_control") ? "min_control" : "max_control"),
+                     "needs 0 <= min_control <= max_control <= 1");
         m.finish();
         r.model.muscles.push_back(std::move(mu));
     }
