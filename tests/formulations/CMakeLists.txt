@@ -45,3 +45,9 @@ target_compile_definitions(test_fda_both_formulations PRIVATE FSIM_SOURCE_DIR="$
 fsim_add_test(NAME test_external_loads LABEL formulations SOURCES test_external_loads.cpp
   LIBS fsim_formulations)
 target_compile_definitions(test_external_loads PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# OpenSim's static-optimization conventions in both formulations: the one-muscle closed form
+# without the passive force, the muscle controls as bounds, frames at given times.
+fsim_add_test(NAME test_opensim_so LABEL formulations SOURCES test_opensim_so.cpp
+  LIBS fsim_formulations)
+target_compile_definitions(test_opensim_so PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
