@@ -7,6 +7,7 @@
 #include "cli/MotionSupport.h"
 #include "formulations/FormulationFactory.h"
 #include "io/UsageError.h"
+#include "motion/Processing.h"
 #include "motion/RepeatedMotion.h"
 #include "viewer/HtmlView.h"
 
@@ -166,12 +167,12 @@ int runIdaCommand(const IdaCommandOptions& o) {
         desc.analysis.startTime = options.startTime;
         desc.analysis.endTime = options.endTime;
         if (o.opensimSo) {
-            // OpenSim's tool analyses the motion's own rows: those within the analysis span.
-            for (double t : motion->frameTimes)
-                if (t >= options.startTime - 1e-9 && t <= options.endTime + 1e-9) options.frameTimes.push_back(t);
-            if (options.frameTimes.empty())
-                throw io::UsageError(fmt::format("--opensim-so: the motion has no row within {} s .. {} s",
-                                                 options.startTime, options.endTime));
+            // OpenSim's tool analyses the (processed) motion's own rows, from the last at or
+            // before the start to the last at or before the end, as `fatiguesim id` does.
+            const std::vector<double>& rows = motion->motion.table.time;
+            const auto [first, last] = motion::frameRange(rows, options.startTime, options.endTime);
+            options.frameTimes.assign(rows.begin() + static_cast<long>(first), rows.begin() + static_cast<long>(last) + 1);
+            desc.analysis.startTime = std::min(options.startTime, options.frameTimes.front());
         }
     }
     const LoadArgs loads = effectiveLoadArgs(o.model, o.loads);

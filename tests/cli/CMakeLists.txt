@@ -19,3 +19,7 @@ add_dependencies(test_motion_repeat fatiguesim)
 # ground reactions, arm26 with a hand load in both formulations, bad load files.
 fsim_add_test(NAME test_external_loads_id LABEL cli SOURCES test_external_loads_id.cpp)
 add_dependencies(test_external_loads_id fatiguesim)
+# `fatiguesim ida --opensim-so` (runs the built tool): arm26's trial in both formulations, the
+# results' columns, frames at the motion's time stamps, the passive force left out.
+fsim_add_test(NAME test_opensim_so_ida LABEL cli SOURCES test_opensim_so_ida.cpp)
+add_dependencies(test_opensim_so_ida fatiguesim)

@@ -95,6 +95,7 @@ TEST_P(OpensimSo, OneMuscleClosedFormWithoutThePassiveForce) {
 TEST_P(OpensimSo, ActivationBoundsAreTheMuscleControls) {
     model::ModelDescription desc = model::loadModelFile(std::string(FSIM_SOURCE_DIR) + "/model/models/elbow.yaml");
     desc.muscles.at(0).minControl = 0.6;
+    desc.drivers.at(1).boundedEffort = false;  // the elbow driver takes up what 0.6 over-does
     auto f = makeFormulation(desc, GetParam());
     IdaOptions o = IdaOptions::fromAnalysis(desc.analysis);
     o.untilFailure = false;
@@ -103,12 +104,12 @@ TEST_P(OpensimSo, ActivationBoundsAreTheMuscleControls) {
     int frames = 0;
     f->runStaticOptimization(o, [&](const IdaFrame& fr) {
         ++frames;
-        // The elbow's effort is bounded: a muscle held at 0.6 over-flexes, so the frame is
-        // infeasible unless the load needs at least that; either way no activation below 0.6.
-        if (fr.status == FrameStatus::Solved) EXPECT_GE(fr.muscles[0].activation, 0.6 - 1e-9);
+        // With a free elbow effort the cheapest activation is the lowest allowed: min_control.
+        EXPECT_EQ(fr.status, FrameStatus::Solved);
+        EXPECT_NEAR(fr.muscles[0].activation, 0.6, 1e-8) << fr.time;
         return true;
     });
-    EXPECT_GE(frames, 1);
+    EXPECT_EQ(frames, 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, OpensimSo, ::testing::Values("natural", "simbody"));
