@@ -138,8 +138,7 @@ int runIdaCommand(const IdaCommandOptions& o) {
         options.endTime = options.startTime + *o.duration;
     }
     options.untilFailure = o.untilFailure;
-    if (o.activationExponent && !o.opensimSo)
-        throw io::UsageError("--activation-exponent goes with --opensim-so");
+    if (o.activationExponent && !o.opensimSo) throw io::UsageError("--activation-exponent goes with --opensim-so");
     if (o.opensimSo) {
         options.opensimStaticOptimization = true;
         if (o.activationExponent) {
@@ -150,7 +149,8 @@ int runIdaCommand(const IdaCommandOptions& o) {
             options.activationExponent = *o.activationExponent;
         }
         if (o.untilFailure || repeated)
-            throw io::UsageError("--opensim-so analyses the motion's own frames; it takes no --until-failure or --repeat");
+            throw io::UsageError(
+                "--opensim-so analyses the motion's own frames; it takes no --until-failure or --repeat");
     }
     if (repeated) {
         // Until failure from the trial's start, at most the repetitions built (the functions end there).
@@ -171,7 +171,8 @@ int runIdaCommand(const IdaCommandOptions& o) {
             // before the start to the last at or before the end, as `fatiguesim id` does.
             const std::vector<double>& rows = motion->motion.table.time;
             const auto [first, last] = motion::frameRange(rows, options.startTime, options.endTime);
-            options.frameTimes.assign(rows.begin() + static_cast<long>(first), rows.begin() + static_cast<long>(last) + 1);
+            options.frameTimes.assign(rows.begin() + static_cast<long>(first),
+                                      rows.begin() + static_cast<long>(last) + 1);
             desc.analysis.startTime = std::min(options.startTime, options.frameTimes.front());
         }
     }

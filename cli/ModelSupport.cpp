@@ -134,10 +134,10 @@ void idaRow(const model::ModelDescription& desc, const formulations::IdaFrame& f
     for (std::size_t m = 0; m < desc.muscles.size(); ++m) {
         if (m < f.muscles.size()) {
             const auto& x = f.muscles[m];
-            row.insert(row.end(), {failed ? nan : x.activation, failed ? nan : x.force,
-                                   failed ? nan : x.contractileForce, x.passiveForce,
-                                   failed ? nan : x.stress, failed ? nan : x.targetLoad, x.fatigue.MA, x.fatigue.MR,
-                                   x.fatigue.MF, x.residualCapacity()});
+            row.insert(row.end(),
+                       {failed ? nan : x.activation, failed ? nan : x.force, failed ? nan : x.contractileForce,
+                        x.passiveForce, failed ? nan : x.stress, failed ? nan : x.targetLoad, x.fatigue.MA,
+                        x.fatigue.MR, x.fatigue.MF, x.residualCapacity()});
         } else {
             row.insert(row.end(), 10, nan);
         }

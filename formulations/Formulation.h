@@ -93,7 +93,7 @@ struct MuscleSample {
     /// The muscle's force in the equations of motion [N]: F_CE + F_PE, or F_CE alone under
     /// OpenSim's static-optimization conventions (IdaOptions::opensimStaticOptimization).
     double force = kNaN;
-    FatigueState fatigue;               ///< in effect during this instant / frame
+    FatigueState fatigue;  ///< in effect during this instant / frame
     double residualCapacity() const { return fatigue.residualCapacity(); }
 };
 

@@ -46,8 +46,9 @@ FatigueLoop::Summary FatigueLoop::run(const std::vector<double>& times, const Bu
     if (times.empty()) throw std::invalid_argument("fsim::ida::FatigueLoop::run: no frame times");
     for (std::size_t k = 0; k < times.size(); ++k)
         if (!std::isfinite(times[k]) || (k > 0 && !(times[k] > times[k - 1])))
-            throw std::invalid_argument("fsim::ida::FatigueLoop::run: frame times must be finite and increasing (frame " +
-                                        std::to_string(k) + ")");
+            throw std::invalid_argument(
+                "fsim::ida::FatigueLoop::run: frame times must be finite and increasing (frame " + std::to_string(k) +
+                ")");
     const int n = static_cast<int>(times.size());
     auto stepAfter = [&](int k) {
         if (k + 1 < n) return times[k + 1] - times[k];

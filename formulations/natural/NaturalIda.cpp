@@ -227,14 +227,14 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                 const double* c = d.chiBlocks.data() + 12 * muscleSlots[sl++];
                 for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -c[i] * RC[static_cast<std::size_t>(k)];
             }
-        for (int i = 0; i < n; ++i) f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + (noPassive ? 0.0 : d.gPE[i]) - d.Mqdd[i];
+        for (int i = 0; i < n; ++i)
+            f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + (noPassive ? 0.0 : d.gPE[i]) - d.Mqdd[i];
         for (int k = 0; k < nm; ++k) {
             const HillMuscle& hm = M.muscles()[static_cast<std::size_t>(k)].physics;
             const double F = d.muscleState[static_cast<std::size_t>(k)].maxContractileForce;
             fhat[static_cast<std::size_t>(k)] = F;
-            f.weights[static_cast<std::size_t>(m + k)] =
-                activationCostWeight(opt, RC[static_cast<std::size_t>(k)] * F, hm.getPCSA(),
-                                     hm.getParameters().maxIsometricForce);
+            f.weights[static_cast<std::size_t>(m + k)] = activationCostWeight(
+                opt, RC[static_cast<std::size_t>(k)] * F, hm.getPCSA(), hm.getParameters().maxIsometricForce);
         }
     };
 

@@ -51,10 +51,9 @@ const std::vector<std::string> kMuscles = {"TRIlong", "TRIlat", "TRImed", "BIClo
 
 Csv runIda(const std::string& formulation, bool opensimSo) {
     const auto out = hardening::scratch() / ("arm26_ida_" + formulation + (opensimSo ? "_so" : ""));
-    const hardening::ToolRun r = run("ida " + kOsim + " --motion " + kData +
-                                     "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns " +
-                                     (opensimSo ? "--opensim-so " : "") + "--formulation " + formulation +
-                                     " --out " + out.string());
+    const hardening::ToolRun r = run(
+        "ida " + kOsim + " --motion " + kData + "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns " +
+        (opensimSo ? "--opensim-so " : "") + "--formulation " + formulation + " --out " + out.string());
     EXPECT_EQ(r.status, 0) << r.err;
     return readCsv(out / ("ida_" + formulation + ".csv"));
 }
@@ -119,14 +118,17 @@ TEST(OpensimSoIda, PassiveForceLeftOut) {
 }
 
 TEST(OpensimSoIda, BadOptionsAreRefused) {
-    hardening::ToolRun r = run("ida " + kOsim + " --motion " + kData +
-                               "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns --activation-exponent 3 "
-                               "--out " + (hardening::scratch() / "bad1").string());
+    hardening::ToolRun r =
+        run("ida " + kOsim + " --motion " + kData +
+            "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns --activation-exponent 3 "
+            "--out " +
+            (hardening::scratch() / "bad1").string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--activation-exponent goes with --opensim-so"), std::string::npos) << r.err;
     r = run("ida " + kOsim + " --motion " + kData +
             "arm26_InverseKinematics.mot --lowpass 6 --ignore-unmatched-columns --opensim-so --activation-exponent 1.5 "
-            "--out " + (hardening::scratch() / "bad2").string());
+            "--out " +
+            (hardening::scratch() / "bad2").string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--activation-exponent must be >= 2"), std::string::npos) << r.err;
 }

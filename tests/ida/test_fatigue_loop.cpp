@@ -95,6 +95,41 @@ TEST(FatigueLoop, EnduranceTimeMatchesStandaloneFatigueModel) {
     EXPECT_NEAR(loop.states()[0].MA, ref.MA, 1e-7);
 }
 
+// Frames at given, uneven times: with the demand constant (TL constant) the fatigue state after
+// the frames is the exact solution over the whole span they cover (the gaps, the last frame's
+// the gap before it), whatever the spacing; the frames are reported at exactly those times.
+TEST(FatigueLoop, FramesAtGivenTimesAdvanceByTheirGaps) {
+    const FatigueParameters P{0.016, 0.0024, 10.0, 10.0};  // paper Table 1
+    const double r = 0.03, Fmax = 1000.0, TL = 0.6;
+    JointProblem jp;
+    jp.momentArm = {r};
+    jp.maxForce = {Fmax};
+    jp.passiveForce = {0.0};
+    jp.pcsa = {Fmax / 0.6e6};
+    jp.eps = {0.0};
+    jp.torque = {TL * r * Fmax};
+    ProblemStructure s = jp.structure();
+    StaticOptimizer opt(s);
+    FatigueLoop loop(opt, {jp.activation(0)}, {FatigueModel(P)});
+    const std::vector<double> times = {0.0, 0.1, 0.15, 2.0, 7.5, 8.0};
+    std::vector<double> seen;
+    const auto summary = loop.run(
+        times, [&](int, double, const std::vector<double>& rc, FrameProblem& f) { jp.fill(rc, f); },
+        [&](int, double t, const FrameResult& res, const std::vector<FatigueState>&) {
+            EXPECT_EQ(res.status, FrameStatus::Solved);
+            seen.push_back(t);
+            return true;
+        });
+    ASSERT_EQ(summary.framesSolved, 6);
+    EXPECT_EQ(seen, times);
+    const FatigueState exact = FatigueModel(P).advance(FatigueState{}, TL, 8.0 + 0.5);
+    EXPECT_NEAR(loop.states()[0].MA, exact.MA, 1e-7);
+    EXPECT_NEAR(loop.states()[0].MF, exact.MF, 1e-7);
+    EXPECT_THROW(
+        loop.run({0.0, 0.0}, [&](int, double, const std::vector<double>& rc, FrameProblem& f) { jp.fill(rc, f); }),
+        std::invalid_argument);
+}
+
 TEST(FatigueLoop, FatiguedMuscleSharesLessLoad) {
     // Two identical muscles; one starts half fatigued. RC enters the weights and the Jacobian, so
     // the fresh muscle must carry more force: F_i ~ (RC_i^3)^{-1/2} RC_i ... in closed form, with
