@@ -37,7 +37,7 @@ bool interruptRequested();
 int interruptSignal();
 
 /// Result-table columns and rows for a static-optimization IDA frame (see IdaCommand.cpp). The row
-/// of a "failed" frame has nan for what only the solver gives (activation, F_CE, stress, TL,
+/// of a "failed" frame has nan for what only the solver gives (activation, force, F_CE, stress, TL,
 /// driver efforts, reactions) and keeps time, q, F_PE, the fatigue state, status and iterations.
 std::vector<io::ResultColumn> idaColumns(const model::ModelDescription& desc);
 void idaRow(const model::ModelDescription& desc, const formulations::IdaFrame& f, std::vector<double>& row);
