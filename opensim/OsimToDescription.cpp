@@ -543,8 +543,12 @@ DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& 
         for (const Joint& j : m.joints)
             for (size_t k = 0; k < j.coordinates.size(); ++k) {
                 const Coordinate& c = *m.findCoordinate(j.coordinates[k]);
-                drivers += "  - {joint: " + j.name + ", coordinate: " + std::to_string(k) +
-                           ", angle: {type: constant, value_deg: " + num(c.defaultValue * kDeg) + "}}\n";
+                // A translational coordinate's value is in m, a rotational one's in degrees.
+                const bool linear = !(c.motionType == MotionType::Rotational ||
+                                      (c.motionType == MotionType::Coupled && turnsARotation(j, c.name)));
+                drivers +=
+                    "  - {joint: " + j.name + ", coordinate: " + std::to_string(k) + ", angle: {type: constant, " +
+                    (linear ? "value: " + num(c.defaultValue) : "value_deg: " + num(c.defaultValue * kDeg)) + "}}\n";
             }
         if (!drivers.empty()) y << "drivers:\n" << drivers;
     }

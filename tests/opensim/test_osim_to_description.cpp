@@ -238,3 +238,26 @@ TEST(OsimToDescription, AMovingPathPointWhoseComponentsFollowTwoCoordinatesIsRef
                                           "\">: its components follow different coordinates (r_elbow_flex, "
                                           "r_shoulder_elev); the description's moving point follows one");
 }
+
+// An .osim run alone holds every coordinate at its default value: gait2354's pelvis translations are
+// held in metres (pelvis_ty's default is about 0.95 m, which read as degrees would be 0.017 m).
+TEST(OsimToDescription, AGaitModelAloneHoldsEveryCoordinateAtItsDefaultInItsOwnUnit) {
+    const OsimModel gait = readOsimFile(kModels + "/gait2354/subject01.osim");
+    MappingOptions o;
+    o.holdDefaultPose = true;
+    const fm::ModelDescription d = toModelDescription(gait, o).description;
+    ASSERT_EQ(d.drivers.size(), gait.coordinates.size());
+    int translational = 0;
+    for (const fm::Driver& dr : d.drivers) {
+        const fm::Joint& j = d.joints[static_cast<size_t>(dr.jointIndex)];
+        const auto oj =
+            std::find_if(gait.joints.begin(), gait.joints.end(), [&](const Joint& g) { return g.name == j.name; });
+        ASSERT_NE(oj, gait.joints.end()) << j.name;
+        const std::string& name = oj->coordinates.at(static_cast<size_t>(dr.coordinate));
+        const Coordinate* c = gait.findCoordinate(name);
+        ASSERT_NE(c, nullptr) << name;
+        EXPECT_NEAR(dr.angle.value(0.0), c->defaultValue, 1e-12) << name;
+        translational += j.motion[static_cast<size_t>(dr.coordinate)] == fm::MotionType::Translational;
+    }
+    EXPECT_EQ(translational, 3);  // pelvis_tx, pelvis_ty, pelvis_tz
+}
