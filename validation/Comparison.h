@@ -51,6 +51,21 @@ struct Spec {
     double minChange = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// The result of a check that could not run: not available (NaN error) when the model or the
+/// formulation cannot give what it compares, else failed (infinite error), with the reason.
+inline CheckResult unrunCheck(const Spec& sp, bool unavailable, const std::string& reason) {
+    CheckResult c;
+    c.name = sp.name;
+    c.what = sp.what;
+    c.units = sp.units;
+    c.why = sp.why;
+    c.tolerance = sp.tolerance;
+    c.status = unavailable ? CheckStatus::NotAvailable : CheckStatus::Failed;
+    c.maxError = unavailable ? kNaN : kInf;
+    c.detail = reason;
+    return c;
+}
+
 /// Pairs of values from A and B, sample by sample (an instant or a configuration), per labelled
 /// component (a scalar or a vector; vector errors are Euclidean distances). `components` names
 /// the entries of a vector in the figures' legends (default x, y, z for three).

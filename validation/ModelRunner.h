@@ -81,18 +81,7 @@ private:
                 unavailable = false;
             }
         }
-        for (const Spec& sp : specs) {
-            CheckResult c;
-            c.name = sp.name;
-            c.what = sp.what;
-            c.units = sp.units;
-            c.why = sp.why;
-            c.tolerance = sp.tolerance;
-            c.status = unavailable ? CheckStatus::NotAvailable : CheckStatus::Failed;
-            c.maxError = unavailable ? kNaN : kInf;
-            c.detail = reason;
-            r_.checks.push_back(std::move(c));
-        }
+        for (const Spec& sp : specs) r_.checks.push_back(unrunCheck(sp, unavailable, reason));
     }
 
     /// Calls formulation i, turning what it throws into a CallError that names it.

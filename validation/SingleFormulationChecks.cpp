@@ -82,18 +82,7 @@ void ModelRunner::single(const std::vector<Spec>& specs, Body&& body) {
     } catch (const std::exception& e) {
         reason = fmt::format("the suite failed: {}", e.what());
     }
-    for (const Spec& sp : specs) {
-        CheckResult c;
-        c.name = sp.name;
-        c.what = sp.what;
-        c.units = sp.units;
-        c.why = sp.why;
-        c.tolerance = sp.tolerance;
-        c.status = unavailable ? CheckStatus::NotAvailable : CheckStatus::Failed;
-        c.maxError = unavailable ? kNaN : kInf;
-        c.detail = reason;
-        r_.checks.push_back(std::move(c));
-    }
+    for (const Spec& sp : specs) r_.checks.push_back(unrunCheck(sp, unavailable, reason));
 }
 
 bool ModelRunner::simbodyOnlyModel() const {

@@ -3,6 +3,7 @@
 // about body weight without them; arm26 with a load on the hand gives the same moments in both
 // formulations; bad load files are refused with file, line and field.
 #include "../hardening/ToolRun.h"
+#include "StoFile.h"
 
 #include <gtest/gtest.h>
 
@@ -16,37 +17,8 @@
 using hardening::run;
 
 namespace {
-struct Sto {
-    std::vector<std::string> labels;
-    std::vector<std::vector<double>> rows;
-    std::vector<double> column(const std::string& label) const {
-        for (std::size_t c = 0; c < labels.size(); ++c)
-            if (labels[c] == label) {
-                std::vector<double> v;
-                for (const auto& r : rows) v.push_back(r[c]);
-                return v;
-            }
-        ADD_FAILURE() << "no column " << label;
-        return {};
-    }
-};
-
-Sto readSto(const hardening::fs::path& p) {
-    std::istringstream in(hardening::readFile(p));
-    Sto s;
-    std::string line;
-    while (std::getline(in, line) && line != "endheader") {}
-    std::getline(in, line);
-    std::istringstream labels(line);
-    for (std::string l; labels >> l;) s.labels.push_back(l);
-    while (std::getline(in, line)) {
-        std::istringstream r(line);
-        std::vector<double> row;
-        for (double v; r >> v;) row.push_back(v);
-        if (!row.empty()) s.rows.push_back(row);
-    }
-    return s;
-}
+using clitest::readSto;
+using clitest::Sto;
 
 double rms(const std::vector<double>& v) {
     double s = 0;

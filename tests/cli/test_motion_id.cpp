@@ -3,6 +3,7 @@
 // pendulum driven by a measured quadratic against the closed form I_O q'' + m g l sin q; the
 // refusals a user meets (a column that names no coordinate, a motion shorter than the analysis).
 #include "../hardening/ToolRun.h"
+#include "StoFile.h"
 
 #include <gtest/gtest.h>
 
@@ -15,27 +16,8 @@
 using hardening::run;
 
 namespace {
-struct Sto {
-    std::vector<std::string> labels;
-    std::vector<std::vector<double>> rows;
-};
-
-Sto readSto(const hardening::fs::path& p) {
-    std::istringstream in(hardening::readFile(p));
-    Sto s;
-    std::string line;
-    while (std::getline(in, line) && line != "endheader") {}
-    std::getline(in, line);
-    std::istringstream labels(line);
-    for (std::string l; labels >> l;) s.labels.push_back(l);
-    while (std::getline(in, line)) {
-        std::istringstream r(line);
-        std::vector<double> row;
-        for (double v; r >> v;) row.push_back(v);
-        if (!row.empty()) s.rows.push_back(row);
-    }
-    return s;
-}
+using clitest::readSto;
+using clitest::Sto;
 
 int column(const Sto& s, const std::string& label) {
     for (std::size_t c = 0; c < s.labels.size(); ++c)
