@@ -20,6 +20,7 @@ add_library(fsim_model STATIC
   reader/ReadMuscles.cpp
   reader/ReadDrivers.cpp
   reader/ReadLoads.cpp
+  reader/ReadActuators.cpp
   reader/Checks.cpp)
 target_include_directories(fsim_model PUBLIC ${FSIM_LAYER_INCLUDES})
 # yaml-cpp is an implementation detail: no public header includes it (only model/reader/ does).

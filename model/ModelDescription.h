@@ -49,6 +49,7 @@
 #include "muscle/HillMuscle.h"
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -170,6 +171,22 @@ struct Driver {
     bool boundedEffort = false;
     double eps = 1e-3;             ///< [N m] (torque of the driven coordinate), >= 0
     bool spannedByMuscle = false;  ///< computed by the loader from the muscle paths
+    int line = 0;
+};
+
+/// A coordinate actuator (OpenSim's CoordinateActuator; model file `actuators`): a generalised
+/// force F_opt u on one joint coordinate, u its control (dimensionless) within
+/// [minControl, maxControl] (either may be infinite). The static optimization makes u one more
+/// unknown, entering the coordinate's equation of motion as the driver's effort does (scaled by
+/// F_opt): a reserve or residual actuator. F_opt is in N m on a rotational coordinate, N on a
+/// translational one.
+struct CoordinateActuator {
+    std::string name;
+    int jointIndex = -1;      ///< index into ModelDescription::joints
+    int coordinate = 0;       ///< of that joint
+    double optimalForce = 1;  ///< F_opt [N m or N] > 0
+    double minControl = -std::numeric_limits<double>::infinity();
+    double maxControl = std::numeric_limits<double>::infinity();
     int line = 0;
 };
 
@@ -372,6 +389,9 @@ struct ModelDescription {
     /// Measured loads (motion/ExternalLoadFunctions.h makes them from an ExternalLoads file).
     std::vector<ExternalLoad> externalLoads;
     std::vector<Muscle> muscles;
+    /// Coordinate actuators (reserves, residuals), at most one per name; after the muscles in
+    /// every IDA result.
+    std::vector<CoordinateActuator> actuators;
     Analysis analysis;
     JointGraph graph;  ///< computed by the loader
 

@@ -30,7 +30,7 @@ ModelDescription readModel(const std::string& sourceName, const YAML::Node& root
     // Misspelt sections are reported first: a misspelt `muscels` must not surface as a confusing
     // error about drivers that no muscle spans.
     top.allow({"name", "description", "gravity", "analysis", "bodies", "joints", "couplers", "wrap_objects", "muscles",
-               "drivers", "loads"});
+               "drivers", "loads", "actuators"});
     top.finish();
     if (top.has("name")) r.model.name = name(r.src, top.get("name"), "name");
     if (top.has("description")) r.model.description = text(r.src, top.get("description"), "description");
@@ -45,6 +45,7 @@ ModelDescription readModel(const std::string& sourceName, const YAML::Node& root
     if (top.has("muscles")) readMuscles(r, top.get("muscles"));
     if (top.has("drivers")) readDrivers(r, top.get("drivers"));
     if (top.has("loads")) readLoads(r, top.get("loads"));
+    if (top.has("actuators")) readActuators(r, top.get("actuators"));
     top.finish();
     return std::move(r.model);
 }

@@ -5,7 +5,7 @@
 /// filled and what later sections need from earlier ones; model/ModelLoader.cpp calls the
 /// sections in dependency order: analysis, bodies, joints, the joint graph, reaction penalties
 /// (they name joints), couplers, wrap objects, muscles, drivers (they need the muscles to know which joints are
-/// spanned), loads.
+/// spanned), loads, actuators.
 
 #include "model/reader/YamlValues.h"
 
@@ -59,6 +59,7 @@ void readMuscles(Reader& r, const YAML::Node& n);      // ReadMuscles.cpp
 void readMuscleWraps(const Reader& r, const YAML::Node& n, const std::string& field, Muscle& mu);  // ReadWraps.cpp
 void readDrivers(Reader& r, const YAML::Node& n);                                                  // ReadDrivers.cpp
 void readLoads(Reader& r, const YAML::Node& n);                                                    // ReadLoads.cpp
+void readActuators(Reader& r, const YAML::Node& n);                                                // ReadActuators.cpp
 
 /// How a time function's values are written: with a "_deg" suffix and converted to rad, or as is.
 struct ValueUnit {
