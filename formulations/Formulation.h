@@ -97,6 +97,12 @@ struct MuscleSample {
     double residualCapacity() const { return fatigue.residualCapacity(); }
 };
 
+/// One coordinate actuator (model::CoordinateActuator) in one IDA frame.
+struct ActuatorSample {
+    double control = kNaN;  ///< u [-]
+    double force = kNaN;    ///< F_opt u [N m, or N on a translational coordinate]
+};
+
 struct JointReaction {
     Vec3 force{kNaN, kNaN, kNaN};   ///< [N], ground axes, by the parent on the child
     Vec3 moment{kNaN, kNaN, kNaN};  ///< [N m], about the child's joint-frame origin
@@ -165,6 +171,8 @@ struct IdaFrame {
     std::vector<double> q, u, udot;
     std::vector<MuscleSample> muscles;  ///< activations solved; fatigue state of this frame
     std::vector<double> driverEfforts;  ///< [N m]
+    /// Description actuator order (IdaActuators.h); the last solve's values on an unsolved frame.
+    std::vector<ActuatorSample> actuators;
     std::vector<JointReaction> reactions;
     FrameStatus status = FrameStatus::Solved;  ///< toString: "solved" | "infeasible" | "failed"
     std::string solverStatus;                  ///< Ipopt's status name, or "Not_Called" (fast path)

@@ -6,9 +6,12 @@
 // A driver row is Phi = sin(angle - theta(t)) (natural_coords/Model.h): at the solution
 // dPhi/d(angle) = 1, so its multiplier is in N m and the driver effort is -lambda exactly; eps
 // bounds lambda directly, no scale conversion.
+// Coordinate actuators (IdaActuators.h): x gains u after a; actuator k's column is its
+// coordinate's driver-row gradient times -F_opt (the effort F_opt u acts as -lambda of that row).
 // Joint-load penalties (IdaOptions::reactionPenalties, the paper's conclusion): one quadratic
 // group W |F|^2 per penalised joint, see penaltyGroups().
 #include "formulations/CostWeight.h"
+#include "formulations/IdaActuators.h"
 #include "formulations/IdaSolverOptions.h"
 #include "formulations/IdaSummary.h"
 #include "formulations/natural/NaturalFormulation.h"
@@ -144,7 +147,30 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                                        " has no chi block");
             muscleSlots.push_back(sl);
         }
-    std::vector<double> exponents(static_cast<std::size_t>(m + nm), 2.0);
+    // Coordinate actuators: the driver row of each one's coordinate, and its blocks.
+    const IdaActuators actuators(desc_, opt);
+    const int na = actuators.size(), firstActuator = m + nm;
+    std::vector<Block> actuatorBlocks;  // row = the actuator's index, body = the row body
+    std::vector<int> actuatorRow(static_cast<std::size_t>(na), -1);
+    for (int a = 0; a < na; ++a) {
+        const IdaActuators::Column& c = actuators.columns()[static_cast<std::size_t>(a)];
+        for (std::size_t k = 0; k < desc_.drivers.size(); ++k)
+            if (desc_.drivers[k].jointIndex == c.joint && desc_.drivers[k].coordinate == c.coordinate)
+                actuatorRow[static_cast<std::size_t>(a)] =
+                    M.drivers()[static_cast<std::size_t>(driven.driverIndex[k])].row;
+        const int row = actuatorRow[static_cast<std::size_t>(a)];
+        if (row < 0)
+            throw std::runtime_error("natural formulation: actuator '" + c.name + "' acts on an undriven coordinate");
+        for (int b : d.rowBody[static_cast<std::size_t>(row)])
+            if (b >= 0) {
+                actuatorBlocks.push_back({a, b});
+                for (int i = 0; i < 12; ++i) {
+                    jr.push_back(12 * b + i);
+                    jc.push_back(firstActuator + a);
+                }
+            }
+    }
+    std::vector<double> exponents(static_cast<std::size_t>(m + nm + na), 2.0);
     const double pExp = activationCostExponent(opt);
     if (!(pExp >= 2))
         throw std::runtime_error("natural formulation: the activation exponent must be >= 2, got " +
@@ -152,7 +178,9 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     // OpenSim's conventions leave the passive fibre force (gPE) out of the equations of motion.
     const bool noPassive = opt.opensimStaticOptimization;
     for (int k = 0; k < nm; ++k) exponents[static_cast<std::size_t>(m + k)] = pExp;
-    ida::ProblemStructure structure(m + nm, n, jr, jc, exponents, penaltyGroups(desc_, driven, opt.reactionPenalties));
+    actuators.setExponents(exponents, firstActuator);
+    ida::ProblemStructure structure(m + nm + na, n, jr, jc, exponents,
+                                    penaltyGroups(desc_, driven, opt.reactionPenalties));
     const ida::SolverOptions so = makeSolverOptions(opt);
     ida::StaticOptimizer optimizer(structure, so);
 
@@ -173,7 +201,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     std::vector<int> boundedRow(desc_.drivers.size(), -1);
     for (std::size_t k = 0; k < desc_.drivers.size(); ++k) {
         const int row = M.drivers()[static_cast<std::size_t>(driven.driverIndex[k])].row;
-        if (desc_.drivers[k].boundedEffort) {
+        if (actuators.boundedDriver(desc_.drivers[k])) {
             P.lower[static_cast<std::size_t>(row)] = -desc_.drivers[k].eps;
             P.upper[static_cast<std::size_t>(row)] = desc_.drivers[k].eps;
             boundedRow[k] = row;
@@ -183,6 +211,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         P.lower[static_cast<std::size_t>(m + k)] = activationLower(opt, desc_.muscles[static_cast<std::size_t>(k)]);
         P.upper[static_cast<std::size_t>(m + k)] = activationUpper(opt, desc_.muscles[static_cast<std::size_t>(k)]);
     }
+    actuators.setBounds(P.lower.data(), P.upper.data(), P.weights.data(), firstActuator);
     for (std::size_t g = 0; g < opt.reactionPenalties.size(); ++g) P.groupWeights[g] = opt.reactionPenalties[g].weight;
 
     const double dt = 1.0 / opt.frameRate;
@@ -227,6 +256,11 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
                 const double* c = d.chiBlocks.data() + 12 * muscleSlots[sl++];
                 for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -c[i] * RC[static_cast<std::size_t>(k)];
             }
+        for (const Block& b : actuatorBlocks) {
+            const double* g = nc::rowGradient(d, actuatorRow[static_cast<std::size_t>(b.row)], b.body);
+            const double F = actuators.columns()[static_cast<std::size_t>(b.row)].optimalForce;
+            for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = g ? -F * g[i] : 0.0;
+        }
         for (int i = 0; i < n; ++i)
             f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + (noPassive ? 0.0 : d.gPE[i]) - d.Mqdd[i];
         for (int k = 0; k < nm; ++k) {
@@ -255,6 +289,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         for (std::size_t q = 0; q < desc_.drivers.size(); ++q)
             fr.driverEfforts.push_back(
                 -res.x[static_cast<std::size_t>(M.drivers()[static_cast<std::size_t>(driven.driverIndex[q])].row)]);
+        actuators.appendSamples(res.x.data(), firstActuator, fr);
         reactions(driven, d, fr.reactions);
         fr.status = res.status;
         fr.solverStatus = res.ipoptStatus;

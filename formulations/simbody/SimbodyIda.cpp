@@ -17,13 +17,15 @@
 // mobility is driven once (no constrained acceleration solve, which is dense in the drivers:
 // neither for R0 nor for the reactions, IdaReactions.h), and no allocation in the builder. With
 // closure constraints N^T mixes the rows: A stays dense.
-// Unknowns x = [tau (driver order); a (muscle order)], |tau_d| <= eps for bounded drivers
-// (Eq. 17), free otherwise, 0 <= a <= 1 (Eq. 18); cost sum w |a|^p from IdaOptions::cost.
+// Unknowns x = [tau (driver order); a (muscle order); u (actuator order)], |tau_d| <= eps for bounded drivers
+// (Eq. 17), free otherwise, 0 <= a <= 1 (Eq. 18); cost sum w |a|^p from IdaOptions::cost. A
+// coordinate actuator's u enters its coordinate's mobility row as F_opt u (IdaActuators.h).
 // After a solved frame the muscles are set to the solved activations and the frame's fatigue
 // state and the state is realised to Acceleration: the joint reactions are Simbody's (workless
 // part of the mobilizer reactions, closure-constraint forces).
 
 #include "formulations/CostWeight.h"
+#include "formulations/IdaActuators.h"
 #include "formulations/IdaSolverOptions.h"
 #include "formulations/IdaSummary.h"
 #include "formulations/simbody/IdaMomentArms.h"
@@ -93,7 +95,9 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
     const int nd = int(m.drivers.size());
     const int nm = m.muscles.getNumMuscles();
     const int nu = s.getNU();
-    const int n = nd + nm;
+    const IdaActuators actuators(desc_, options);
+    const int na = actuators.size(), firstActuator = nd + nm;
+    const int n = nd + nm + na;
 
     // Independent equations: nu less the enabled closure equations.
     std::vector<int> closureRows;
@@ -115,6 +119,15 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
     IdaMomentArms arms(m, s);
     std::vector<int> driverU(nd);
     for (int d = 0; d < nd; ++d) driverU[d] = m.coordinates[m.driverCoordinate[d]].uIndex;
+    std::vector<char> boundedDriver(nd);
+    for (int d = 0; d < nd; ++d) boundedDriver[d] = actuators.boundedDriver(desc_.drivers[d]);
+    std::vector<int> actuatorU(na);
+    for (int k = 0; k < na; ++k) {
+        actuatorU[k] = m.coordinates[actuators.columns()[k].layoutIndex].uIndex;
+        if (actuatorU[k] < 0)
+            throw NotSupported("ida: actuator '" + actuators.columns()[k].name +
+                               "' acts on a coordinate that is not a mobility (a closure joint's)");
+    }
 
     // The pattern of A, row by row. On a tree the rows are the mobilities themselves: (u, muscle
     // j) only where j spans u, (u, driver d) only on d's own mobility. With closure constraints
@@ -130,6 +143,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
     std::vector<int> rows, cols;
     std::vector<int> driverSlot(nd, -1);           // tree: A-value index of (driverU[d], d)
     std::vector<std::vector<int>> muscleSlot(nm);  // tree: parallel to arms.spannedU(j)
+    std::vector<int> actuatorSlot(na, -1);         // tree: A-value index of (actuatorU[k], k)
     if (tree) {
         std::vector<std::vector<int>> rowDrivers(nu);
         std::vector<std::vector<std::pair<int, int>>> rowMuscles(nu);  // (muscle, local index)
@@ -151,6 +165,11 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
                 cols.push_back(nd + jl.first);
             }
         }
+        for (int k = 0; k < na; ++k) {
+            actuatorSlot[k] = int(rows.size());
+            rows.push_back(actuatorU[k]);
+            cols.push_back(firstActuator + k);
+        }
     } else {
         for (int i = 0; i < neq; ++i)
             for (int j = 0; j < n; ++j) {
@@ -160,6 +179,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
     }
     std::vector<double> exponents(n, 2.0);
     for (int i = 0; i < nm; ++i) exponents[nd + i] = p;
+    actuators.setExponents(exponents, firstActuator);
     ida::ProblemStructure structure(n, neq, rows, cols, exponents);
     ida::SolverOptions so = makeSolverOptions(options);
     // This formulation has always run Ipopt at tol <= the optimizer's default 1e-9 (the
@@ -245,6 +265,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
             // Rows: the identity.
             for (int i = 0; i < nu; ++i) f.rhs[i] = R0[i];
             for (int d = 0; d < nd; ++d) f.jacobianValues[driverSlot[d]] = 1.0;
+            for (int k = 0; k < na; ++k) f.jacobianValues[actuatorSlot[k]] = actuators.columns()[k].optimalForce;
             for (int j = 0; j < nm; ++j) {
                 const double* rj = arms.values(j);
                 const std::vector<int>& slot = muscleSlot[j];
@@ -289,13 +310,15 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
                     f.jacobianValues[nz++] = v * RC[j] * fd.maxForce[j];
                     if (noPassive) b += v * fd.passive[j];
                 }
+                for (int k = 0; k < na; ++k)
+                    f.jacobianValues[nz++] = Ni[actuatorU[k]] * actuators.columns()[k].optimalForce;
                 f.rhs[i] = b;
             }
         }
         for (int d = 0; d < nd; ++d) {
             const model::Driver& D = desc_.drivers[d];
-            f.lower[d] = D.boundedEffort ? -D.eps : -ida::kInf;
-            f.upper[d] = D.boundedEffort ? D.eps : ida::kInf;
+            f.lower[d] = boundedDriver[d] ? -D.eps : -ida::kInf;
+            f.upper[d] = boundedDriver[d] ? D.eps : ida::kInf;
             f.weights[d] = 0.0;
         }
         for (int j = 0; j < nm; ++j) {
@@ -303,6 +326,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
             f.upper[nd + j] = activationUpper(options, desc_.muscles[j]);
             f.weights[nd + j] = activationCostWeight(options, RC[j] * fd.maxForce[j], pcsa[j], F0[j]);
         }
+        actuators.setBounds(f.lower.data(), f.upper.data(), f.weights.data(), firstActuator);
     };
 
     // Joint reactions when every mobility is driven (no loops): the mobilizer reactions from
@@ -333,6 +357,7 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
         fr.objective = res.objective;
         std::vector<double>& a = solvedA;
         for (int d = 0; d < nd; ++d) fr.driverEfforts.push_back(res.x[d]);
+        actuators.appendSamples(res.x.data(), firstActuator, fr);
         for (int j = 0; j < nm; ++j) {
             a[j] = std::min(1.0, std::max(0.0, res.x[nd + j]));
             MuscleSample ms;
