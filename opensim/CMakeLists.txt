@@ -5,7 +5,8 @@
 find_package(pugixml REQUIRED)
 find_package(yaml-cpp REQUIRED)
 add_library(fsim_opensim STATIC OsimFunction.cpp OsimModel.cpp OsimXml.cpp OsimReader.cpp OsimReaderForces.cpp
-                         OsimKinematics.cpp OsimToDescription.cpp OsimOverlay.cpp AnyModelFile.cpp)
+                         OsimKinematics.cpp OsimToDescription.cpp OsimOverlay.cpp AnyModelFile.cpp
+                         OsimForceSet.cpp)
 target_include_directories(fsim_opensim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsim_opensim PUBLIC fsim::wrap fsim_model PRIVATE pugixml::pugixml yaml-cpp)
 fsim_warnings(fsim_opensim)

@@ -23,8 +23,9 @@ namespace fsim::opensim {
 namespace {
 
 /// Keys only an overlay has: the loader never sees them.
-const std::set<std::string> kOverlayKeys = {"osim",          "drop_wraps", "drop_muscles", "fatigue",
-                                            "initial_state", "muscles",    "motion",       "external_loads"};
+const std::set<std::string> kOverlayKeys = {"osim",    "drop_wraps",     "drop_muscles",
+                                            "fatigue", "initial_state",  "muscles",
+                                            "motion",  "external_loads", "static_optimization"};
 
 int lineOf(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
 
@@ -219,6 +220,37 @@ OverlayModel parseOverlay(const std::string& text, const std::string& path) {
                 r.fail(m["lowpass_hz"], "external_loads.lowpass_hz", "a cutoff must be positive [Hz]");
         }
         out.externalLoads = ol;
+    }
+    if (root["static_optimization"]) {
+        const YAML::Node m = root["static_optimization"];
+        r.onlyKeys(m, "static_optimization", {"opensim", "activation_exponent", "actuators", "reserves"});
+        OverlayStaticOptimization so;
+        so.line = lineOf(m);
+        if (m["opensim"] && !YAML::convert<bool>::decode(m["opensim"], so.opensim))
+            r.fail(m["opensim"], "static_optimization.opensim", "expected true or false");
+        if (m["activation_exponent"]) {
+            if (!so.opensim)
+                r.fail(m["activation_exponent"], "static_optimization.activation_exponent",
+                       "goes with `opensim: true` (OpenSim's sum a^p)");
+            so.activationExponent = r.number(m["activation_exponent"], "static_optimization.activation_exponent");
+            if (!(*so.activationExponent >= 2))
+                r.fail(m["activation_exponent"], "static_optimization.activation_exponent",
+                       "must be >= 2 (the optimizer needs a C2 cost)");
+        }
+        if (m["actuators"]) {
+            if (!m["actuators"].IsScalar())
+                r.fail(m["actuators"], "static_optimization.actuators", "expected a force-set file name");
+            const std::filesystem::path f(m["actuators"].Scalar());
+            so.actuatorsFile = f.is_absolute()
+                                   ? f.string()
+                                   : (std::filesystem::path(path).parent_path() / f).lexically_normal().string();
+        }
+        if (m["reserves"]) {
+            so.reserves = r.number(m["reserves"], "static_optimization.reserves");
+            if (!(*so.reserves > 0))
+                r.fail(m["reserves"], "static_optimization.reserves", "a reserve's optimal force must be positive");
+        }
+        out.staticOptimization = so;
     }
     if (root["motion"]) {
         const YAML::Node m = root["motion"];

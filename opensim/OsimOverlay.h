@@ -15,6 +15,7 @@
 ///     motion: {file: trial.mot, lowpass_hz: 6}  # optional: a measured motion drives the coordinates
 ///                                        # (also repeat: true, blend_s: 0.25, max_repetitions: 1000)
 ///     external_loads: {file: grf.xml}           # optional: measured loads (lowpass_hz: the loads' own)
+///     static_optimization: {opensim: true, actuators: so_actuators.xml, reserves: 1}  # ida's defaults
 ///     drivers: ...   loads: ...   analysis: ...   name: ...   description: ...   (as in a model file)
 ///
 /// Everything a model file may hold besides bodies, joints and muscles is read by the model loader
@@ -54,12 +55,25 @@ struct OverlayLoads {
     int line = 0;  ///< of the section
 };
 
+/// The overlay's `static_optimization` section: what `--opensim-so`, `--activation-exponent`,
+/// `--actuators` and `--reserves` say on the command line of `ida` (the command line overrides it).
+///
+///     static_optimization: {opensim: true, activation_exponent: 2, actuators: so_actuators.xml, reserves: 1}
+struct OverlayStaticOptimization {
+    bool opensim = false;                      ///< OpenSim's conventions (IdaOptions::opensimStaticOptimization)
+    std::optional<double> activationExponent;  ///< >= 2, with opensim only
+    std::string actuatorsFile;                 ///< a force-set file (OsimForceSet.h), from the overlay's directory
+    std::optional<double> reserves;  ///< a reserve of this optimal force on every driven coordinate without one
+    int line = 0;                    ///< of the section
+};
+
 struct OverlayModel {
     model::ModelDescription description;
     std::string osimFile;              ///< the .osim as resolved from the overlay's directory
     std::vector<std::string> leftOut;  ///< the mapping's approximations (OsimToDescription.h)
     std::optional<OverlayMotion> motion;
     std::optional<OverlayLoads> externalLoads;
+    std::optional<OverlayStaticOptimization> staticOptimization;
 };
 
 /// True when `text` (a YAML model file) has a top-level `osim:` key.

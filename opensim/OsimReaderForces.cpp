@@ -66,8 +66,9 @@ void ModelReader::readForce(pugi::xml_node f) {
         a.line = x.lineOf(f);
         a.coordinate = needCoordinate(f, Xml::text(f, "coordinate"));
         a.optimalForce = x.number(f, "optimal_force", 1.0);
-        a.minControl = x.number(f, "min_control", -INFINITY);
-        a.maxControl = x.number(f, "max_control", INFINITY);
+        a.minControl = x.control(f, "min_control", -INFINITY);
+        a.maxControl = x.control(f, "max_control", INFINITY);
+        if (!(a.optimalForce > 0)) x.failField(f, "optimal_force", "must be positive");
         if (a.minControl > a.maxControl) x.fail(f, "min_control is above max_control");
         if (!x.boolean(f, "isDisabled", false) && x.boolean(f, "appliesForce", true))
             m_model.coordinateActuators.push_back(a);

@@ -552,8 +552,21 @@ DescriptionMapping toModelDescription(const OsimModel& m, const MappingOptions& 
             }
         if (!drivers.empty()) y << "drivers:\n" << drivers;
     }
-    if (!m.coordinateActuators.empty())
-        out.leftOut.push_back(std::to_string(m.coordinateActuators.size()) + " coordinate actuators not mapped");
+    // Coordinate actuators: on the joint owning the coordinate, by the coordinate's place in it.
+    std::string actuators;
+    for (const CoordinateActuator& a : m.coordinateActuators) {
+        for (const Joint& j : m.joints)
+            for (size_t k = 0; k < j.coordinates.size(); ++k)
+                if (j.coordinates[k] == a.coordinate) {
+                    actuators += "  - {name: " + a.name + ", joint: " + j.name + ", coordinate: " + std::to_string(k) +
+                                 ", optimal_force: " + num(a.optimalForce);
+                    for (const auto& [key, v] :
+                         {std::make_pair("min_control", a.minControl), std::make_pair("max_control", a.maxControl)})
+                        if (std::isfinite(v)) actuators += std::string(", ") + key + ": " + num(v);
+                    actuators += "}\n";
+                }
+    }
+    if (!actuators.empty()) y << "actuators:\n" << actuators;
     if (!m.contactForces.empty())
         out.leftOut.push_back(std::to_string(m.contactForces.size()) + " contact forces not mapped");
     out.modelText = y.str();

@@ -81,6 +81,15 @@ double Xml::number(pugi::xml_node parent, const char* field) const { return numb
 double Xml::number(pugi::xml_node parent, const char* field, double fallback) const {
     return parent.child(field) ? number(parent, field) : fallback;
 }
+double Xml::control(pugi::xml_node parent, const char* field, double fallback) const {
+    if (!parent.child(field)) return fallback;
+    std::string t = text(parent, field);
+    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+    const bool negative = !t.empty() && t[0] == '-';
+    const std::string body = !t.empty() && (t[0] == '-' || t[0] == '+') ? t.substr(1) : t;
+    if (body == "inf" || body == "infinity") return negative ? -HUGE_VAL : HUGE_VAL;
+    return number(parent, field);
+}
 Vec3 Xml::vec3(pugi::xml_node parent, const char* field) const {
     const auto v = numbers(parent, field, 3);
     return {v[0], v[1], v[2]};

@@ -35,6 +35,9 @@ public:
     double number(pugi::xml_node parent, const char* field, double fallback) const;
     /// Every number in child `field` (whitespace separated), each finite; `count` > 0 demands that many.
     std::vector<double> numbers(pugi::xml_node parent, const char* field, int count = -1) const;
+    /// A control bound in child `field`: a finite number, or an infinity as OpenSim writes it
+    /// (inf, Inf, infinity, with a sign); `fallback` when absent.
+    double control(pugi::xml_node parent, const char* field, double fallback) const;
     Vec3 vec3(pugi::xml_node parent, const char* field) const;
     Vec3 vec3(pugi::xml_node parent, const char* field, const Vec3& fallback) const;
     bool boolean(pugi::xml_node parent, const char* field, bool fallback) const;
