@@ -6,7 +6,7 @@ target_link_libraries(fsim_cli_models PUBLIC fsim_io fsim_formulations PRIVATE f
 fsim_warnings(fsim_cli_models)
 
 add_executable(fatiguesim main.cpp XiaCommand.cpp SimulateCommand.cpp IdaCommand.cpp IdaFigures.cpp IdCommand.cpp
-                          MotionSupport.cpp LoadSupport.cpp
+                          MotionSupport.cpp LoadSupport.cpp ActuatorSupport.cpp
                           ElbowCommand.cpp
                           ValidateCommand.cpp ViewCommand.cpp SweepCommand.cpp
                           InspectCommand.cpp InspectOsim.cpp InspectYaml.cpp)

@@ -1,4 +1,5 @@
 // `fatiguesim ida`: static-optimization inverse dynamics with fatigue on a model file.
+#include "cli/ActuatorSupport.h"
 #include "cli/Commands.h"
 #include "cli/IdaFigures.h"
 #include "cli/IdaRun.h"
@@ -39,8 +40,8 @@ struct IdaCommandOptions {
     bool plot = false;
     MotionArgs motion;
     LoadArgs loads;
-    bool opensimSo = false;
-    std::optional<double> activationExponent;
+    StaticOptimizationArgs so;
+    std::optional<double> startTime, endTime;
 };
 
 nlohmann::json stateJson(const FatigueState& s) { return {{"MA", s.MA}, {"MR", s.MR}, {"MF", s.MF}}; }
@@ -106,7 +107,9 @@ nlohmann::json repeatJson(const motion::RepeatedMotion& r, const formulations::I
     return j;
 }
 
-int runIdaCommand(const IdaCommandOptions& o) {
+int runIdaCommand(const IdaCommandOptions& cmdOptions) {
+    IdaCommandOptions o = cmdOptions;
+    o.so = effectiveStaticOptimizationArgs(o.model, cmdOptions.so);
     model::ModelDescription desc = loadModelForCommand(o.model);
     std::optional<motion::MotionDrivers> motion;
     std::optional<motion::RepeatedMotion> repeated;
@@ -137,16 +140,26 @@ int runIdaCommand(const IdaCommandOptions& o) {
             throw io::UsageError(fmt::format("--duration must be positive [s], got {}", *o.duration));
         options.endTime = options.startTime + *o.duration;
     }
+    if (o.startTime || o.endTime) {
+        if (o.duration) throw io::UsageError("--duration goes without --start-time/--end-time");
+        if (o.startTime) options.startTime = *o.startTime;
+        if (o.endTime) options.endTime = *o.endTime;
+        if (!std::isfinite(options.startTime) || !std::isfinite(options.endTime) ||
+            !(options.endTime > options.startTime))
+            throw io::UsageError(
+                fmt::format("--start-time {} s must be before --end-time {} s", options.startTime, options.endTime));
+    }
     options.untilFailure = o.untilFailure;
-    if (o.activationExponent && !o.opensimSo) throw io::UsageError("--activation-exponent goes with --opensim-so");
-    if (o.opensimSo) {
+    if (o.so.activationExponent && !o.so.opensimSo)
+        throw io::UsageError("--activation-exponent goes with --opensim-so");
+    if (o.so.opensimSo) {
         options.opensimStaticOptimization = true;
-        if (o.activationExponent) {
-            if (!(*o.activationExponent >= 2) || !std::isfinite(*o.activationExponent))
+        if (o.so.activationExponent) {
+            if (!(*o.so.activationExponent >= 2) || !std::isfinite(*o.so.activationExponent))
                 throw io::UsageError(
                     fmt::format("--activation-exponent must be >= 2 (the optimizer needs a C2 cost), got {}",
-                                *o.activationExponent));
-            options.activationExponent = *o.activationExponent;
+                                *o.so.activationExponent));
+            options.activationExponent = *o.so.activationExponent;
         }
         if (o.untilFailure || repeated)
             throw io::UsageError(
@@ -166,7 +179,7 @@ int runIdaCommand(const IdaCommandOptions& o) {
         // inside the motion (beyond its ends the splines only continue as parabolas).
         desc.analysis.startTime = options.startTime;
         desc.analysis.endTime = options.endTime;
-        if (o.opensimSo) {
+        if (o.so.opensimSo) {
             // OpenSim's tool analyses the (processed) motion's own rows, from the last at or
             // before the start to the last at or before the end, as `fatiguesim id` does.
             const std::vector<double>& rows = motion->motion.table.time;
@@ -176,6 +189,7 @@ int runIdaCommand(const IdaCommandOptions& o) {
             desc.analysis.startTime = std::min(options.startTime, options.frameTimes.front());
         }
     }
+    applyActuatorsForCommand(desc, o.model, o.so, o.json);
     const LoadArgs loads = effectiveLoadArgs(o.model, o.loads);
     if (!loads.file.empty() && o.untilFailure)
         throw io::UsageError("--until-failure runs past the end of any measured load; give --duration instead");
@@ -197,13 +211,19 @@ int runIdaCommand(const IdaCommandOptions& o) {
                      options.frameRate);
     if (options.opensimStaticOptimization && !o.json)
         std::fprintf(stderr,
-                     "ida[%s]: OpenSim's static-optimization conventions: no passive fibre force, sum a^%g, "
-                     "%zu frames at the motion's time stamps\n",
-                     formulation.c_str(), options.activationExponent, options.frameTimes.size());
+                     "ida[%s]: OpenSim's static-optimization conventions: no passive fibre force, sum a^%g over %zu "
+                     "muscles and %zu actuators, %zu frames at the motion's time stamps\n",
+                     formulation.c_str(), options.activationExponent, desc.muscles.size(), desc.actuators.size(),
+                     options.frameTimes.size());
+    // Per actuator over the solved frames: sum of force^2, peak |force| and its time.
+    const std::size_t na = desc.actuators.size();
+    std::vector<double> actSq(na, 0.0), actPeak(na, 0.0), actPeakTime(na, 0.0);
+    int actFrames = 0;
     std::function<void(const formulations::IdaFrame&)> perRepetition;
     int repetitionsDone = 0;
+    std::function<void(const formulations::IdaFrame&)> perRepeatFrame;
     if (repeated && !o.json)
-        perRepetition = [&](const formulations::IdaFrame& frame) {
+        perRepeatFrame = [&](const formulations::IdaFrame& frame) {
             const int k = static_cast<int>(std::floor((frame.time - repeated->start) / repeated->period + 1e-9));
             if (k <= repetitionsDone || frame.status != formulations::FrameStatus::Solved) return;
             repetitionsDone = k;
@@ -217,6 +237,17 @@ int runIdaCommand(const IdaCommandOptions& o) {
             std::fprintf(stderr, "repeat: repetition %d done at t = %.3f s, lowest residual capacity %.3f (%s)\n", k,
                          frame.time, rc, weakest.c_str());
         };
+    perRepetition = [&](const formulations::IdaFrame& frame) {
+        if (frame.status == formulations::FrameStatus::Solved && frame.actuators.size() == na) {
+            ++actFrames;
+            for (std::size_t a = 0; a < na; ++a) {
+                const double F = frame.actuators[a].force;
+                actSq[a] += F * F;
+                if (std::abs(F) > std::abs(actPeak[a])) actPeak[a] = F, actPeakTime[a] = frame.time;
+            }
+        }
+        if (perRepeatFrame) perRepeatFrame(frame);
+    };
     const IdaRunResult r = runIdaToFiles(*f, options, dir, "ida_" + formulation, !o.json, perRepetition);
 
     const std::string summaryPath = dir + "/summary.json";
@@ -250,6 +281,22 @@ int runIdaCommand(const IdaCommandOptions& o) {
                         {"solver_status", r.lastFrame.solverStatus},
                         {"iterations", r.lastFrame.iterations}};
     s["peak_activation"] = r.peakActivation;
+    {
+        // Residual and reserve sizes: what a user checks first.
+        nlohmann::json acts = nlohmann::json::object();
+        for (std::size_t a = 0; a < na; ++a) {
+            const model::CoordinateActuator& A = desc.actuators[a];
+            const bool linear =
+                desc.joints[static_cast<std::size_t>(A.jointIndex)].motion[static_cast<std::size_t>(A.coordinate)] ==
+                model::MotionType::Translational;
+            acts[A.name] = {{"unit", linear ? "N" : "N*m"},
+                            {"optimal_force", A.optimalForce},
+                            {"rms_force", actFrames > 0 ? std::sqrt(actSq[a] / actFrames) : 0.0},
+                            {"peak_force", actPeak[a]},
+                            {"peak_time_s", actPeakTime[a]}};
+        }
+        s["actuators"] = acts;
+    }
     s["frames_per_second"] = r.framesPerSecond;
     nlohmann::json finals = nlohmann::json::object();
     for (std::size_t m = 0; m < r.summary.finalStates.size() && m < desc.muscles.size(); ++m)
@@ -338,12 +385,20 @@ void addIdaCommand(CLI::App& app, CommandAction& run) {
     addMotionOptions(*cmd, o->motion, false);
     addRepeatOptions(*cmd, o->motion);
     addExternalLoadOptions(*cmd, o->loads);
-    cmd->add_flag("--opensim-so", o->opensimSo,
+    cmd->add_option("--start-time", o->startTime, "First analysed time [s] (default: the model's analysis start)");
+    cmd->add_option("--end-time", o->endTime, "Last analysed time [s] (default: the model's analysis end)");
+    cmd->add_option("--actuators", o->so.actuatorsFile,
+                    "OpenSim force-set file (.xml) of CoordinateActuators (reserves, pelvis residuals) added to the "
+                    "static optimization: control u within [min_control, max_control], force optimal_force * u");
+    cmd->add_option("--reserves", o->so.reserves,
+                    "Add a reserve actuator of this optimal force [N m, or N] with unbounded control on every driven "
+                    "coordinate that has no actuator (OpenSim/Moco's \"add reserves\")");
+    cmd->add_flag("--opensim-so", o->so.opensimSo,
                   "OpenSim's StaticOptimization conventions (use_muscle_physiology): force a F0 fL fV cos(alpha) "
                   "without the passive fibre force, cost sum a^p, activations within each muscle's "
                   "[min_control, max_control], frames at the motion's own time stamps; fatigue still scales the "
                   "capacity by RC");
-    cmd->add_option("--activation-exponent", o->activationExponent,
+    cmd->add_option("--activation-exponent", o->so.activationExponent,
                     "p of the --opensim-so cost sum a^p (default 2, OpenSim's; >= 2)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--plot", o->plot,

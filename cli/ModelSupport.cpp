@@ -87,6 +87,12 @@ std::vector<io::ResultColumn> idaColumns(const model::ModelDescription& desc) {
                            {n + ".MF", "-"},
                            {n + ".RC", "-"}});
     }
+    for (const auto& a : desc.actuators) {
+        const bool linear =
+            desc.joints[static_cast<std::size_t>(a.jointIndex)].motion[static_cast<std::size_t>(a.coordinate)] ==
+            model::MotionType::Translational;
+        c.insert(c.end(), {{a.name + ".control", "-"}, {a.name + ".force", linear ? "N" : "N*m"}});
+    }
     for (std::size_t d = 0; d < desc.drivers.size(); ++d) {
         const auto& drv = desc.drivers[d];
         c.push_back({(drv.name.empty() ? drv.joint : drv.name) + ".effort", "N*m"});
@@ -141,6 +147,10 @@ void idaRow(const model::ModelDescription& desc, const formulations::IdaFrame& f
         } else {
             row.insert(row.end(), 10, nan);
         }
+    }
+    for (std::size_t a = 0; a < desc.actuators.size(); ++a) {
+        const bool have = !failed && a < f.actuators.size();
+        row.insert(row.end(), {have ? f.actuators[a].control : nan, have ? f.actuators[a].force : nan});
     }
     appendN(row, failed ? none : f.driverEfforts, desc.drivers.size());
     const model::Vec3 nan3{nan, nan, nan};
