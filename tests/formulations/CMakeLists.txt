@@ -51,3 +51,8 @@ target_compile_definitions(test_external_loads PRIVATE FSIM_SOURCE_DIR="${PROJEC
 fsim_add_test(NAME test_opensim_so LABEL formulations SOURCES test_opensim_so.cpp
   LIBS fsim_formulations)
 target_compile_definitions(test_opensim_so PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Coordinate actuators (reserves) in both formulations: the muscle/reserve split of the KKT closed
+# form, the reserve at its control bound, an actuated driver bounded by its eps.
+fsim_add_test(NAME test_reserves LABEL formulations SOURCES test_reserves.cpp LIBS fsim_formulations)
+target_compile_definitions(test_reserves PRIVATE FSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
