@@ -2,7 +2,7 @@
 # OpenSim's functions, the kinematics and moment arms, the mapping into the model description.
 fsim_add_test(NAME test_opensim LABEL opensim
   SOURCES test_osim_functions.cpp test_osim_reader.cpp test_osim_errors.cpp test_osim_kinematics.cpp test_osim_to_description.cpp
-           test_osim_overlay.cpp
+           test_osim_overlay.cpp test_osim_actuators.cpp
   LIBS fsim::opensim)
 target_compile_definitions(test_opensim PRIVATE
   FSIM_OSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/opensim/models"
