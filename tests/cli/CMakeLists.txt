@@ -23,3 +23,9 @@ add_dependencies(test_external_loads_id fatiguesim)
 # results' columns, frames at the motion's time stamps, the passive force left out.
 fsim_add_test(NAME test_opensim_so_ida LABEL cli SOURCES test_opensim_so_ida.cpp)
 add_dependencies(test_opensim_so_ida fatiguesim)
+# gait2354 with its ground reactions, residuals and reserves (opensim/overlays/gait2354_so_actuators.xml):
+# infeasible without them; with them every frame solved, the equations of motion balanced by
+# independently computed terms, the vertical residual well below body weight.
+fsim_add_test(NAME test_gait2354_reserves LABEL cli SOURCES test_gait2354_reserves.cpp
+  LIBS fsim::opensim fsim_formulations fsim_motion)
+target_compile_definitions(test_gait2354_reserves PRIVATE FSIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
