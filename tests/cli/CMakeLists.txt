@@ -29,3 +29,7 @@ add_dependencies(test_opensim_so_ida fatiguesim)
 fsim_add_test(NAME test_gait2354_reserves LABEL cli SOURCES test_gait2354_reserves.cpp
   LIBS fsim::opensim fsim_formulations fsim_motion)
 target_compile_definitions(test_gait2354_reserves PRIVATE FSIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+# `fatiguesim ida` with actuators (runs the built tool): arm26 --reserves in both formulations, the
+# actuator columns and summary figures, bad force-set files, the gait2354 overlay's window.
+fsim_add_test(NAME test_reserves_ida LABEL cli SOURCES test_reserves_ida.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_reserves_ida fatiguesim)
