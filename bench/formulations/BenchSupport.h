@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -39,6 +40,7 @@ inline constexpr double kTargetFullBodySimbody = 5000.0;  // frames/s of the fas
 inline constexpr double kTargetFullBodyNatural = 2000.0;
 /// OpenSim's arm26 on its measured trial with fatigue, fastest method [frames/s].
 inline constexpr double kTargetOpenSimArm26 = 20000.0;
+inline constexpr double kTargetOpenSimGait2354 = 2000.0;
 inline constexpr double kTargetFdaLoose = 100.0;  // x real time (CPU) at integrator accuracy 1e-6
 inline constexpr double kTargetFdaTight = 30.0;   // x real time (CPU) at integrator accuracy 1e-8
 
@@ -120,13 +122,19 @@ struct CaseOptions {
 /// (IdaCases.cpp); toFailure: until the motion fails, else over the model's analysis span.
 json idaCase(const std::string& label, const std::string& path, const CaseOptions& co, bool toFailure = true);
 /// The same on a description already prepared (`path` names it in the output).
+/// `adjust`, if given, changes the options of every run (e.g. OpenSim's conventions).
 json idaCaseOn(const std::string& label, const model::ModelDescription& desc, const std::string& path,
-               const CaseOptions& co, bool toFailure);
+               const CaseOptions& co, bool toFailure, const std::function<void(IdaOptions&)>& adjust = {});
 /// OpenSim's arm26 on its measured trial (an overlay with a `motion:` section, e.g.
 /// examples/arm26_repeat/arm26_repeat.yaml), the trial repeated `repetitions` times
 /// (motion/RepeatedMotion.h), with fatigue, over those repetitions: idaCaseOn's figures
 /// (OpenSimCase.cpp).
 json opensimIdaCase(const std::string& overlayPath, int repetitions, const CaseOptions& co);
+/// gait2354 walking with its ground reactions under OpenSim's static-optimization conventions with
+/// the overlay's residuals and reserves (opensim/overlays/gait2354_so.yaml), frames at `frameRate`
+/// over the overlay's window, fatigue evolving: idaCaseOn's figures for the Simbody formulation, and
+/// the natural formulation's refusal as its status (OpenSimGaitCase.cpp).
+json opensimGaitCase(const std::string& overlayPath, double frameRate, const CaseOptions& co);
 /// Item 3: IDA cost of synthetic planar chains against their size (ScalingAndFda.cpp).
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
              json& extra);

@@ -57,7 +57,7 @@ json idaCase(const std::string& label, const std::string& path, const CaseOption
 }
 
 json idaCaseOn(const std::string& label, const model::ModelDescription& desc, const std::string& path,
-               const CaseOptions& co, bool toFailure) {
+               const CaseOptions& co, bool toFailure, const std::function<void(IdaOptions&)>& adjust) {
     json per = json::object();
     json headline;
     double headlineBest = -1;
@@ -73,6 +73,7 @@ json idaCaseOn(const std::string& label, const model::ModelDescription& desc, co
     for (const std::string& name : co.formulations) {
         IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
         opt.untilFailure = toFailure;
+        if (adjust) adjust(opt);
         std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
 
         opt.referenceSolver = true;

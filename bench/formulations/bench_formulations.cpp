@@ -145,6 +145,9 @@ void usage() {
                  "  --opensim FILE        OpenSim overlay with a measured trial (default\n"
                  "                        examples/arm26_repeat/arm26_repeat.yaml)\n"
                  "  --opensim-repetitions N  repetitions of its trial (default 20)\n"
+                 "  --gait FILE           gait2354 overlay with GRF and actuators (default\n"
+                 "                        opensim/overlays/gait2354_so.yaml)\n"
+                 "  --gait-rate HZ        its frame rate (default 600, the GRF's)\n"
                  "  --best-repeats K      runs of the fastest method, median reported (default 3)\n"
                  "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 64)\n"
                  "  --scaling-formulations LIST  (default natural,simbody)\n"
@@ -171,6 +174,8 @@ int main(int argc, char** argv) {
     std::string fullBodyPath = src + "/bench/models/full_body.yaml";
     std::string opensimPath = src + "/examples/arm26_repeat/arm26_repeat.yaml";
     int opensimRepetitions = 20;
+    std::string gaitPath = src + "/opensim/overlays/gait2354_so.yaml";
+    double gaitRate = 600.0;
     std::string pluginJson, fatigueJson, outPath = "results/bench/bench.json", memShort, memLong;
     CaseOptions co;
     int scalingMax = 64, scalingMin = 1;
@@ -195,6 +200,8 @@ int main(int argc, char** argv) {
             else if (a == "--full-body") fullBodyPath = next();
             else if (a == "--opensim") opensimPath = next();
             else if (a == "--opensim-repetitions") opensimRepetitions = std::max(1, std::stoi(next()));
+            else if (a == "--gait") gaitPath = next();
+            else if (a == "--gait-rate") gaitRate = std::stod(next());
             else if (a == "--best-repeats") co.bestRepeats = std::stoi(next());
             else if (a == "--scaling-max") scalingMax = std::stoi(next());
             else if (a == "--scaling-min") scalingMin = std::max(1, std::stoi(next()));
@@ -231,7 +238,10 @@ int main(int argc, char** argv) {
         if (sections.count("arm")) result["arm_ida"] = idaCase("Arm6", armPath, co);
         if (sections.count("full_body"))
             result["full_body_ida"] = idaCase("Full body", fullBodyPath, co, /*toFailure=*/false);
-        if (sections.count("opensim")) result["opensim_ida"] = opensimIdaCase(opensimPath, opensimRepetitions, co);
+        if (sections.count("opensim")) {
+            result["opensim_ida"] = opensimIdaCase(opensimPath, opensimRepetitions, co);
+            result["opensim_ida"]["gait2354"] = opensimGaitCase(gaitPath, gaitRate, co);
+        }
         if (sections.count("scaling")) {
             json extra;
             result["scaling"] =
@@ -301,6 +311,11 @@ int main(int argc, char** argv) {
             target("OpenSim arm26 " + name + " fastest [frames/s]",
                    j["best_frames_per_s"].is_number() ? j["best_frames_per_s"].get<double>() : kNaN,
                    kTargetOpenSimArm26, true);
+        if (result["opensim_ida"].contains("gait2354"))
+            for (const auto& [name, j] : result["opensim_ida"]["gait2354"]["per_formulation"].items())
+                target("OpenSim gait2354 " + name + " fastest [frames/s]",
+                       j["best_frames_per_s"].is_number() ? j["best_frames_per_s"].get<double>() : kNaN,
+                       kTargetOpenSimGait2354, true);
     }
     if (result.contains("scaling_other") && result["scaling_other"].contains("largest_doubling_ratio"))
         for (const auto& [name, v] : result["scaling_other"]["largest_doubling_ratio"].items())

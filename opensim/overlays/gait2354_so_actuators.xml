@@ -13,9 +13,11 @@ is this project's own choice, written for this reader, which takes CoordinateAct
   forces [N] along ground X, Y, Z at the pelvis origin (the pelvis translations are along the
   ground axes). MZ, MX, MY act on pelvis_tilt, list, rotation: generalised torques [N m] about the
   pelvis joint's body-fixed Z-X-Y rotation axes, not the ground axes a TorqueActuator would use.
-  Optimal force 1, control unbounded: the control is the residual itself. No muscle spans the
-  pelvis joint, so the residuals are what the motion and the ground reactions leave over; their
-  cost term does not change the muscles.
+  Optimal force 100 (N or N m per unit control), control unbounded. No muscle spans the pelvis
+  joint, so the residuals are what the motion and the ground reactions leave over whatever their
+  optimal force; 100 keeps their controls near 1, in scale with the activations (with 1 their
+  controls of ~100 dominate the optimizer's scaling and its answers near the activation bounds
+  lose accuracy).
 - Reserves: one CoordinateActuator per joint coordinate (hips, knees, ankles, subtalar, mtp,
   lumbar), optimal force 1 N m, control unbounded. With OpenSim's cost sum a^2 a reserve torque
   tau costs tau^2, far more than the muscles' share of a moment of tens of N m, so the reserves
@@ -26,37 +28,37 @@ is this project's own choice, written for this reader, which takes CoordinateAct
 		<objects>
 			<CoordinateActuator name="MZ">
 				<coordinate>pelvis_tilt</coordinate>
-				<optimal_force>1</optimal_force>
+				<optimal_force>100</optimal_force>
 				<min_control>-Inf</min_control>
 				<max_control>Inf</max_control>
 			</CoordinateActuator>
 			<CoordinateActuator name="MX">
 				<coordinate>pelvis_list</coordinate>
-				<optimal_force>1</optimal_force>
+				<optimal_force>100</optimal_force>
 				<min_control>-Inf</min_control>
 				<max_control>Inf</max_control>
 			</CoordinateActuator>
 			<CoordinateActuator name="MY">
 				<coordinate>pelvis_rotation</coordinate>
-				<optimal_force>1</optimal_force>
+				<optimal_force>100</optimal_force>
 				<min_control>-Inf</min_control>
 				<max_control>Inf</max_control>
 			</CoordinateActuator>
 			<CoordinateActuator name="FX">
 				<coordinate>pelvis_tx</coordinate>
-				<optimal_force>1</optimal_force>
+				<optimal_force>100</optimal_force>
 				<min_control>-Inf</min_control>
 				<max_control>Inf</max_control>
 			</CoordinateActuator>
 			<CoordinateActuator name="FY">
 				<coordinate>pelvis_ty</coordinate>
-				<optimal_force>1</optimal_force>
+				<optimal_force>100</optimal_force>
 				<min_control>-Inf</min_control>
 				<max_control>Inf</max_control>
 			</CoordinateActuator>
 			<CoordinateActuator name="FZ">
 				<coordinate>pelvis_tz</coordinate>
-				<optimal_force>1</optimal_force>
+				<optimal_force>100</optimal_force>
 				<min_control>-Inf</min_control>
 				<max_control>Inf</max_control>
 			</CoordinateActuator>
