@@ -6,7 +6,9 @@
 // the elbow driver's slack eps. The KKT conditions p a^(p-1) = lambda k, p u^(p-1) = lambda F give,
 // for T > 0, u / a = (F / k)^(1/(p-1)) and a = T / (k + F (F/k)^(1/(p-1))): for p = 2,
 // a = T k / (k^2 + F^2), u = T F / (k^2 + F^2). With the control bounded, u = max_control and
-// a = (T - F max_control) / k where the unbounded u would exceed it.
+// a = (T - F max_control) / k where the unbounded u would exceed it. Under the paper's default
+// cost sum sigma^3 (passive force kept, T = tau0) the terms are w_m a^3 + w_r u^3 with
+// w_m = (RC F^_CE / PCSA)^3 and w_r = sigma_max^3 (IdaActuators.h), so (u / a)^2 = w_m F / (w_r k).
 #include "formulations/FormulationFactory.h"
 #include "model/ModelLoader.h"
 
@@ -47,10 +49,10 @@ struct Split {
     double a, u;
 };
 
-/// The closed form above (T > 0), with the control bound `umax` applied.
-Split expected(double T, double k, double p, double umax) {
+/// The closed form above (T > 0), with the control bound `umax` applied; wRatio = w_m / w_r.
+Split expected(double T, double k, double p, double umax, double wRatio) {
     if (T <= 0) return {0.0, std::max(-umax, T / kReserve)};
-    const double rho = std::pow(kReserve / k, 1.0 / (p - 1));
+    const double rho = std::pow(wRatio * kReserve / k, 1.0 / (p - 1));
     Split s{T / (k + kReserve * rho), 0};
     s.u = rho * s.a;
     if (s.u > umax) s = {(T - kReserve * umax) / k, umax};
@@ -58,11 +60,15 @@ Split expected(double T, double k, double p, double umax) {
 }
 
 /// Runs frames `times` and checks each against expected(); returns how many had the bound active.
+/// p = 0: the paper's default cost sum sigma^3 instead of OpenSim's sum a^p.
 int checkFrames(Formulation& f, double p, double umax, const std::vector<double>& times) {
     IdaOptions o = IdaOptions::fromAnalysis(f.description().analysis);
     o.untilFailure = false;
     o.frameTimes = times;
-    o.opensimStaticOptimization = true;
+    const bool sigma3 = p == 0;
+    o.opensimStaticOptimization = !sigma3;
+    o.cost = model::Cost::Sigma3;
+    if (sigma3) p = 3;
     o.activationExponent = p;
     o.solver.tolerance = 1e-11;  // tighter than the default 1e-8, so the comparison is with the closed form
     const int elbow = 1;         // coordinateLayout: shoulder, elbow
@@ -77,8 +83,11 @@ int checkFrames(Formulation& f, double p, double umax, const std::vector<double>
         f.setDrivenState(fr.time);
         const double r = f.calcMomentArm(0, elbow);
         const double k = r * m.residualCapacity() * m.maxContractileForce;
-        const double T = tau0 + r * m.passiveForce;
-        const Split s = expected(T, k, p, umax);
+        const double T = tau0 + (sigma3 ? 0.0 : r * m.passiveForce);
+        // w_m / w_r = (RC F^ / PCSA)^3 / sigma^3 = (RC F^ / F0)^3, PCSA = F0 / sigma (one muscle).
+        const double F0 = f.description().muscles.at(0).parameters.maxIsometricForce;
+        const double wRatio = sigma3 ? std::pow(m.residualCapacity() * m.maxContractileForce / F0, 3) : 1.0;
+        const Split s = expected(T, k, p, umax, wRatio);
         EXPECT_LT(s.a, 1.0) << "the closed form assumes the activation below its bound";
         if (s.u == umax) ++active;
         // The slack eps moves T by at most eps: a by eps / k, u by eps / F; 1e-8 for Ipopt's and the
@@ -91,9 +100,9 @@ int checkFrames(Formulation& f, double p, double umax, const std::vector<double>
     });
     EXPECT_EQ(frames, static_cast<int>(times.size()));
     std::printf(
-        "%s p = %g, max_control %g: muscle/reserve split within %.2e of the KKT closed form, %d frames "
+        "%s %s p = %g, max_control %g: muscle/reserve split within %.2e of the KKT closed form, %d frames "
         "with the bound active\n",
-        f.name().c_str(), p, umax, worst, active);
+        f.name().c_str(), sigma3 ? "sum sigma^p," : "OpenSim sum a^p,", p, umax, worst, active);
     return active;
 }
 
@@ -106,6 +115,7 @@ class Reserves : public ::testing::TestWithParam<const char*> {};
 TEST_P(Reserves, MuscleAndReserveSplitAsTheKktConditionsSay) {
     auto f = makeFormulation(elbowWithReserve(HUGE_VAL), GetParam());
     for (double p : {2.0, 4.0}) EXPECT_EQ(checkFrames(*f, p, HUGE_VAL, kTimes), 0);
+    EXPECT_EQ(checkFrames(*f, 0.0, HUGE_VAL, kTimes), 0);  // sum sigma^3, the paper's default
 }
 
 TEST_P(Reserves, ReserveAtItsControlBound) {
