@@ -131,7 +131,7 @@ json idaCaseOn(const std::string& label, const model::ModelDescription& desc, co
 /// (OpenSimCase.cpp).
 json opensimIdaCase(const std::string& overlayPath, int repetitions, const CaseOptions& co);
 /// gait2354 walking with its ground reactions under OpenSim's static-optimization conventions with
-/// the overlay's residuals and reserves (opensim/overlays/gait2354_so.yaml), frames at `frameRate`
+/// the overlay's residuals and reserves (examples/gait2354_so/gait2354_so.yaml), frames at `frameRate`
 /// over the overlay's window, fatigue evolving: idaCaseOn's figures for the Simbody formulation, and
 /// the natural formulation's refusal as its status (OpenSimGaitCase.cpp).
 json opensimGaitCase(const std::string& overlayPath, double frameRate, const CaseOptions& co);

@@ -146,7 +146,7 @@ void usage() {
                  "                        examples/arm26_repeat/arm26_repeat.yaml)\n"
                  "  --opensim-repetitions N  repetitions of its trial (default 20)\n"
                  "  --gait FILE           gait2354 overlay with GRF and actuators (default\n"
-                 "                        opensim/overlays/gait2354_so.yaml)\n"
+                 "                        examples/gait2354_so/gait2354_so.yaml)\n"
                  "  --gait-rate HZ        its frame rate (default 600, the GRF's)\n"
                  "  --best-repeats K      runs of the fastest method, median reported (default 3)\n"
                  "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 64)\n"
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     std::string fullBodyPath = src + "/bench/models/full_body.yaml";
     std::string opensimPath = src + "/examples/arm26_repeat/arm26_repeat.yaml";
     int opensimRepetitions = 20;
-    std::string gaitPath = src + "/opensim/overlays/gait2354_so.yaml";
+    std::string gaitPath = src + "/examples/gait2354_so/gait2354_so.yaml";
     double gaitRate = 600.0;
     std::string pluginJson, fatigueJson, outPath = "results/bench/bench.json", memShort, memLong;
     CaseOptions co;

@@ -23,7 +23,7 @@ add_dependencies(test_external_loads_id fatiguesim)
 # results' columns, frames at the motion's time stamps, the passive force left out.
 fsim_add_test(NAME test_opensim_so_ida LABEL cli SOURCES test_opensim_so_ida.cpp)
 add_dependencies(test_opensim_so_ida fatiguesim)
-# gait2354 with its ground reactions, residuals and reserves (opensim/overlays/gait2354_so_actuators.xml):
+# gait2354 with its ground reactions, residuals and reserves (examples/gait2354_so/gait2354_so_actuators.xml):
 # infeasible without them; with them every frame solved, the equations of motion balanced by
 # independently computed terms, the vertical residual well below body weight.
 fsim_add_test(NAME test_gait2354_reserves LABEL cli SOURCES test_gait2354_reserves.cpp

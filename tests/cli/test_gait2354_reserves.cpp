@@ -1,8 +1,8 @@
 // gait2354 (54 muscles) on its walking trial with its ground reactions, OpenSim's static-
 // optimization conventions and the pelvis residuals and joint reserves of
-// opensim/overlays/gait2354_so_actuators.xml, in the Simbody formulation (the natural one refuses
+// examples/gait2354_so/gait2354_so_actuators.xml, in the Simbody formulation (the natural one refuses
 // the custom joints), over 0.5 to 0.6 s of OpenSim's window (7 frames at the motion's time
-// stamps; the whole window runs as `fatiguesim ida opensim/overlays/gait2354_so.yaml`). Without
+// stamps; the whole window runs as `fatiguesim ida examples/gait2354_so/gait2354_so.yaml`). Without
 // the actuators frame 0 is infeasible. With them every frame is solved and:
 //   - on every coordinate c the equation of motion holds with independently computed terms:
 //       sum_m r_mc F_m + u_c F_opt,c + tau_d,c = tau0_c + sum_m r_mc F_PE,m     to 1e-6 N m (N)
@@ -60,7 +60,7 @@ GaitCase gaitSetup(bool withActuators) {
     motion::applyExternalLoads(s.desc, kData + "subject01_walk1_grf.xml");
     if (withActuators) {
         const opensim::ForceSetFile set =
-            opensim::readForceSetFile(kRoot + "/opensim/overlays/gait2354_so_actuators.xml");
+            opensim::readForceSetFile(kRoot + "/examples/gait2354_so/gait2354_so_actuators.xml");
         for (const opensim::CoordinateActuator& a : set.actuators) {
             model::CoordinateActuator m;
             for (const motion::CoordinateName& n : names)

@@ -118,7 +118,7 @@ TEST(ReservesIda, BadForceSetFilesAreRefusedWithFileLineAndElement) {
 TEST(ReservesIda, Gait2354OverlayWindowFromTheCommandLine) {
     const auto out = hardening::scratch() / "gait2354_so";
     const hardening::ToolRun r = run("ida " + hardening::sourceDir() +
-                                     "/opensim/overlays/gait2354_so.yaml --end-time 0.6 --out " + out.string());
+                                     "/examples/gait2354_so/gait2354_so.yaml --end-time 0.6 --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json s = nlohmann::json::parse(hardening::readFile(out / "summary.json"));
     EXPECT_EQ(s.at("status"), "completed");
