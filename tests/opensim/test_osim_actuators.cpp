@@ -1,7 +1,9 @@
 // Coordinate actuators from OpenSim: an .osim's own CoordinateActuators mapped into the model
 // description (2D_gait's lumbarAct), and force-set files as OpenSim's tools take them, good and bad
 // (each error naming the file, the XML line and the element).
+#include "model/ModelLoader.h"
 #include "opensim/OsimForceSet.h"
+#include "opensim/OsimOverlay.h"
 #include "opensim/OsimReader.h"
 #include "opensim/OsimToDescription.h"
 
@@ -9,6 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 using namespace fsim::opensim;
@@ -118,4 +123,37 @@ TEST(OsimActuators, BadForceSetFilesAreRefusedWithFileLineAndElement) {
               0u);
     EXPECT_EQ(errorOf("<ExternalLoads/>"),
               "set.xml: not a force-set file (no <ForceSet>, nor an <OpenSimDocument> holding one)");
+}
+
+TEST(OsimActuators, OverlayStaticOptimizationSection) {
+    const std::string path = kModels + "/../overlays/arm26_fatigue.yaml";
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    // Line 1 of the composed overlay; the force-set file resolves from the overlay's folder.
+    const OverlayModel o = parseOverlay(
+        "static_optimization: {opensim: true, activation_exponent: 3, actuators: so.xml, reserves: 2}\n" + text.str(),
+        path);
+    ASSERT_TRUE(o.staticOptimization);
+    EXPECT_TRUE(o.staticOptimization->opensim);
+    EXPECT_EQ(o.staticOptimization->activationExponent, 3.0);
+    EXPECT_EQ(o.staticOptimization->reserves, 2.0);
+    EXPECT_EQ(o.staticOptimization->actuatorsFile,
+              std::filesystem::path(kModels + "/../overlays/so.xml").lexically_normal().string());
+    const auto error = [&](const std::string& line) {
+        try {
+            parseOverlay(line + "\n" + text.str(), path);
+        } catch (const fsim::model::ModelError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(error("static_optimization: {activation_exponent: 3}"),
+              path + ":1: static_optimization.activation_exponent: goes with `opensim: true` (OpenSim's sum a^p)");
+    EXPECT_EQ(error("static_optimization: {opensim: true, activation_exponent: 1.5}"),
+              path + ":1: static_optimization.activation_exponent: must be >= 2 (the optimizer needs a C2 cost)");
+    EXPECT_EQ(error("static_optimization: {reserves: 0}"),
+              path + ":1: static_optimization.reserves: a reserve's optimal force must be positive");
+    EXPECT_EQ(
+        error("static_optimization: {reserve: 1}").rfind(path + ":1: static_optimization.reserve: unknown key", 0), 0u);
 }
