@@ -112,10 +112,21 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemTopologyImpl(SimTK::State& s) 
     pc.pointU.assign(np, -1);
     pc.effCount.assign(nm, 0);
     for (const MuscleDef& d : muscles_) pc.wrapWork.push_back(d.wrapWork);
+    // The bodies whose pose and velocity the paths read (points and wrap surfaces).
+    const int nb = getMultibodySystem().getMatterSubsystem().getNumBodies();
+    std::vector<char> onPath(nb, 0);
+    for (SimTK::MobilizedBodyIndex b : pointBody_) onPath[b] = 1;
+    for (const MuscleDef& d : muscles_)
+        for (const MusclePathWrap& w : d.path.getWraps()) onPath[w.body] = 1;
+    pathBodies_.clear();
+    for (int b = 0; b < nb; ++b)
+        if (onPath[b]) pathBodies_.push_back(SimTK::MobilizedBodyIndex(b));
+    pc.X_GB.assign(nb, SimTK::Transform());
     positionCX_ = allocateCacheEntry(s, SimTK::Stage::Position, new SimTK::Value<PositionCache>(pc));
     VelocityCache vc;
     vc.speed.resize(nm);
     vc.forceState.resize(nm);
+    vc.V_GB.assign(nb, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
     velocityCX_ = allocateCacheEntry(s, SimTK::Stage::Velocity, new SimTK::Value<VelocityCache>(vc));
     DynamicsCache dc;
     for (auto* v : {&dc.activation, &dc.excitation, &dc.targetLoad, &dc.contractileForce, &dc.tension}) v->resize(nm);
@@ -151,8 +162,9 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::Stat
     const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
     PositionCache& pc = updValue<PositionCache>(updCacheEntry(s, positionCX_));
     const int np = int(pointBody_.size());
+    for (SimTK::MobilizedBodyIndex b : pathBodies_) pc.X_GB[b] = matter.getMobilizedBody(b).getBodyTransform(s);
     for (int k = 0; k < np; ++k) {
-        const SimTK::Transform& X_GB = matter.getMobilizedBody(pointBody_[k]).getBodyTransform(s);
+        const SimTK::Transform& X_GB = pc.X_GB[pointBody_[k]];
         const MusclePathPoint& pd = pointDefs_[k];
         if (pd.movingQ < 0) {
             pc.p_BP_G[k] = X_GB.R() * pointStation_[k];
@@ -203,13 +215,14 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemVelocityImpl(const SimTK::Stat
     const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
     const PositionCache& pc = getPositionCache(s);
     VelocityCache& vc = updValue<VelocityCache>(updCacheEntry(s, velocityCX_));
+    for (SimTK::MobilizedBodyIndex b : pathBodies_) vc.V_GB[b] = matter.getMobilizedBody(b).getBodyVelocity(s);
     for (int m = 0; m < int(muscles_.size()); ++m) {
         const MuscleDef& d = muscles_[m];
         double speed = 0;
         SimTK::Vec3 v_prev(0);
         for (int i = 0; i < pc.effCount[m]; ++i) {
             const int k = d.firstEff + i;
-            const SimTK::SpatialVec& V_GB = matter.getMobilizedBody(pc.effBody[k]).getBodyVelocity(s);
+            const SimTK::SpatialVec& V_GB = vc.V_GB[pc.effBody[k]];
             SimTK::Vec3 v_GP = V_GB[1] + V_GB[0] % pc.effP_BP_G[k];
             if (pc.effU[k] >= 0) v_GP += pc.effDp_G[k] * s.getU()[pc.effU[k]];
             if (i > 0) speed += SimTK::dot(pc.effE_G[k - 1], v_GP - v_prev);
@@ -250,6 +263,12 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemDynamicsImpl(const SimTK::Stat
             step = advanceCoupled(d.fatigue, rec.M, tc, dt, LinearActivation(tc, rec.aCommit, t, a), fatigueAccuracy_);
         } else if (d.activationFn) {
             step = advanceCoupled(d.fatigue, rec.M, tc, dt, FunctionActivation(*this, d), fatigueAccuracy_);
+        } else if (a == 0.0 && dt > 0) {
+            // At rest TL = a RC = 0 whatever RC is: TL is constant over the step, so one
+            // FatigueModel::advance is exact (the coupled pieces would reproduce it to round-off).
+            step.M = d.fatigue.advance(rec.M, 0.0, dt);
+            step.targetLoad = 0.0;
+            step.pieces = 1;
         } else {
             step = advanceCoupled(d.fatigue, rec.M, tc, dt, ConstantActivation(a), fatigueAccuracy_);
         }

@@ -55,11 +55,15 @@ struct PositionCache {
     std::vector<int> effU;
     std::vector<int> effCount;
     std::vector<MuscleWrapWork> wrapWork;  // per muscle (empty for a muscle without wraps)
+    // X_GB of each body a path point or wrap surface is on (indexed by MobilizedBodyIndex; the
+    // others unset), read from the matter once per realization instead of once per point.
+    std::vector<SimTK::Transform> X_GB;
 };
 
 struct VelocityCache {
     std::vector<double> speed;  // per muscle
     std::vector<MuscleForceState> forceState;
+    std::vector<SimTK::SpatialVec> V_GB;  // per body, as PositionCache::X_GB
 };
 
 struct DynamicsCache {
@@ -168,6 +172,7 @@ private:
     std::vector<SimTK::Vec3> pointStation_;
     std::vector<MusclePathPoint> pointDefs_;  // flattened like pointBody_: conditions, moving points
     int totalEff_ = 0;
+    mutable std::vector<SimTK::MobilizedBodyIndex> pathBodies_;  // distinct bodies of points and wraps
 
     // Topology-stage indices (mutable: filled in by the const realizeTopology, Simbody style).
     mutable std::vector<SimTK::DiscreteVariableIndex> inputDV_, fatigueDV_;

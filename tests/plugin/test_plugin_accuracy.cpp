@@ -101,3 +101,39 @@ TEST(PluginAccuracy, SineActivationFatigueErrorShrinksWithAccuracy) {
     EXPECT_LT(err[2], 0.5 * err[1]);
     EXPECT_GT(ref.MF, 0.2) << "the muscle must fatigue for the test to mean much";
 }
+
+// At rest (a = 0, the muscle's default, no function) TL = a RC = 0 over every step, so each step
+// advances the fatigue state in one exact piece. Relax branch of Eq. 26 (M_A > TL = 0):
+// M_A' = -(L_R + F) M_A, M_F' = F M_A - R M_F, so with k = L_R + F
+//   M_A(t) = M_A0 e^{-k t},   M_F(t) = M_F0 e^{-R t} + F M_A0 (e^{-R t} - e^{-k t}) / (k - R).
+// The run must match that to round-off (each step's closed form composes; ~100 steps of a few
+// ulps each), whatever the integrator's accuracy.
+TEST(PluginAccuracy, RestRecoveryMatchesClosedFormInOnePiecePerStep) {
+    PendulumModel model(fsim::test::holdingMuscle(), 2.0);
+    SimTK::State s = model.system.realizeTopology();
+    FatigueState M0;
+    M0.MA = 0.3;
+    M0.MR = 0.5;
+    M0.MF = 0.2;
+    model.muscles.setFatigueState(s, model.muscle, M0);
+    SimTK::RungeKuttaFeldbergIntegrator integ(model.system);
+    integ.setAccuracy(1e-6);
+    SimTK::TimeStepper ts(model.system, integ);
+    ts.initialize(s);
+    const double T = 5.0;
+    model.muscles.stepTo(ts, T);
+    const SimTK::State& sf = integ.getState();
+    model.system.realize(sf, SimTK::Stage::Dynamics);
+    const FatigueState M = model.muscles.getFatigueState(sf, model.muscle);
+    const fsim::FatigueParameters p;
+    const double k = p.LR + p.F;
+    const double MA = M0.MA * std::exp(-k * T);
+    const double MF = M0.MF * std::exp(-p.R * T) + p.F * M0.MA * (std::exp(-p.R * T) - std::exp(-k * T)) / (k - p.R);
+    std::printf("rest recovery over 5 s (%d steps): M_A %.3e (closed form %.3e), M_F %.15f (closed form %.15f)\n",
+                integ.getNumStepsTaken(), M.MA, MA, M.MF, MF);
+    EXPECT_NEAR(M.MA, MA, 1e-13);
+    EXPECT_NEAR(M.MF, MF, 1e-13);
+    EXPECT_NEAR(M.MA + M.MR + M.MF, 1.0, 1e-14);
+    EXPECT_EQ(model.muscles.getNumFatiguePieces(sf, model.muscle), 1);
+    EXPECT_EQ(model.muscles.getTargetLoad(sf, model.muscle), 0.0);
+}
