@@ -437,6 +437,21 @@ FatigueMuscleSubsystem::PathPolyline FatigueMuscleSubsystem::getPathPolyline(con
                         &pc.effE_G[d.firstEff], &pc.effDp_G[d.firstEff], &pc.effU[d.firstEff]};
 }
 
+void FatigueMuscleSubsystem::addInPathForces(const SimTK::State& s, MuscleIndex m, double tension,
+                                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                             SimTK::Vector& mobilityForces) const {
+    FSIM_CHECKED(Position, "addInPathForces");
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    if (bodyForces.size() != matter.getNumBodies() || mobilityForces.size() != s.getNU()) {
+        std::ostringstream os;
+        os << "addInPathForces: bodyForces has " << bodyForces.size() << " entries and mobilityForces "
+           << mobilityForces.size() << "; the system has " << matter.getNumBodies() << " bodies and " << s.getNU()
+           << " mobilities";
+        throw std::invalid_argument(g.muscleMessage(getMuscleName(m), os.str()));
+    }
+    g.addInPathForces(g.getPositionCache(s), m, tension, bodyForces, mobilityForces);
+}
+
 double FatigueMuscleSubsystem::getLengtheningSpeed(const SimTK::State& s, MuscleIndex m) const {
     FSIM_CHECKED(Velocity, "getLengtheningSpeed");
     return g.getVelocityCache(s).speed[m];

@@ -176,6 +176,15 @@ public:
         const int* u = nullptr;
     };
     PathPolyline getPathPolyline(const SimTK::State& state, MuscleIndex muscle) const;
+    /// Adds the forces of the muscle's path carrying tension T [N] (paper Eq. 4-6: at each
+    /// polyline point T times the difference of its adjacent segments' unit vectors, on the point's
+    /// body, about the body origin, in Ground; a moving point's share f . dp_G on the mobility it
+    /// follows) to `bodyForces` (indexed by MobilizedBodyIndex) and `mobilityForces` (by system
+    /// u). The subsystem applies exactly this with T = getTension at Stage::Dynamics; with another
+    /// T it gives, e.g., the active part of the force at another activation without changing the
+    /// State. Needs Stage::Position; the vectors must have the system's body and mobility counts.
+    void addInPathForces(const SimTK::State& state, MuscleIndex muscle, double tension,
+                         SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector& mobilityForces) const;
     /// @}
 
     /// @name Velocity-stage results
@@ -236,6 +245,10 @@ public:
         return getPathPointLocations(s, index(m));
     }
     PathPolyline getPathPolyline(const SimTK::State& s, int m) const { return getPathPolyline(s, index(m)); }
+    void addInPathForces(const SimTK::State& s, int m, double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                         SimTK::Vector& mobilityForces) const {
+        addInPathForces(s, index(m), tension, bodyForces, mobilityForces);
+    }
     double getLengtheningSpeed(const SimTK::State& s, int m) const { return getLengtheningSpeed(s, index(m)); }
     double getFiberVelocity(const SimTK::State& s, int m) const { return getFiberVelocity(s, index(m)); }
     double getPassiveForce(const SimTK::State& s, int m) const { return getPassiveForce(s, index(m)); }

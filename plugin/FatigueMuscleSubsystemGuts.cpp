@@ -241,6 +241,7 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemDynamicsImpl(const SimTK::Stat
     const VelocityCache& vc = getVelocityCache(s);
     DynamicsCache& dc = updValue<DynamicsCache>(updCacheEntry(s, dynamicsCX_));
     SimTK::Vector_<SimTK::SpatialVec>& F_G = mbs.updRigidBodyForces(s, SimTK::Stage::Dynamics);
+    SimTK::Vector& mobilityForces = mbs.updMobilityForces(s, SimTK::Stage::Dynamics);
     const double t = s.getTime();
     for (int m = 0; m < int(muscles_.size()); ++m) {
         const MuscleDef& d = muscles_[m];
@@ -298,18 +299,24 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemDynamicsImpl(const SimTK::Stat
         markDiscreteVarUpdateValueRealized(s, fatigueDV_[m]);
 
         // Eq. 4-6: point forces along the adjacent segment unit vectors.
-        const SimTK::Vec3* e_G = &pc.effE_G[d.firstEff];
-        const int ne = pc.effCount[m];
-        for (int i = 0; i < ne; ++i) {
-            const int k = d.firstEff + i;
-            const SimTK::Vec3 f_G = path_geometry::calcPointForce(e_G, ne, i, F);
-            F_G[pc.effBody[k]] += SimTK::SpatialVec(pc.effP_BP_G[k] % f_G, f_G);
-            if (pc.effU[k] >= 0)
-                mbs.updMobilityForces(s, SimTK::Stage::Dynamics)[pc.effU[k]] += SimTK::dot(f_G, pc.effDp_G[k]);
-        }
+        addInPathForces(pc, m, F, F_G, mobilityForces);
     }
     markCacheValueRealized(s, dynamicsCX_);
     return 0;
+}
+
+void FatigueMuscleSubsystem::Guts::addInPathForces(const PositionCache& pc, int m, double T,
+                                                   SimTK::Vector_<SimTK::SpatialVec>& F_G,
+                                                   SimTK::Vector& mobilityForces) const {
+    const MuscleDef& d = muscles_[m];
+    const SimTK::Vec3* e_G = &pc.effE_G[d.firstEff];
+    const int ne = pc.effCount[m];
+    for (int i = 0; i < ne; ++i) {
+        const int k = d.firstEff + i;
+        const SimTK::Vec3 f_G = path_geometry::calcPointForce(e_G, ne, i, T);
+        F_G[pc.effBody[k]] += SimTK::SpatialVec(pc.effP_BP_G[k] % f_G, f_G);
+        if (pc.effU[k] >= 0) mobilityForces[pc.effU[k]] += SimTK::dot(f_G, pc.effDp_G[k]);
+    }
 }
 
 int FatigueMuscleSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(

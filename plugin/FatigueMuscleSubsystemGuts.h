@@ -139,6 +139,10 @@ public:
     double calcMomentArm(const SimTK::State& s, int m, const SimTK::MobilizedBody& mobod,
                          SimTK::MobilizerUIndex which) const;
     double calcPassiveEnergy(const SimTK::State& s) const;
+    /// Eq. 4-6 for muscle m at tension T: adds its point forces to F_G (per body) and a moving
+    /// point's share to the mobility forces (FatigueMuscleSubsystem::addInPathForces).
+    void addInPathForces(const PositionCache& pc, int m, double T, SimTK::Vector_<SimTK::SpatialVec>& F_G,
+                         SimTK::Vector& mobilityForces) const;
 
     // realize
     int realizeSubsystemTopologyImpl(SimTK::State& s) const override;

@@ -3,10 +3,14 @@
 namespace fsim::formulations::simbody {
 
 void TreeReactions::calc(const SimTK::State& s, const SimTK::Vector& udot, SimTK::Vector_<SimTK::SpatialVec>& atM) {
+    calc(s, udot, m_.system.getRigidBodyForces(s, SimTK::Stage::Dynamics), atM);
+}
+
+void TreeReactions::calc(const SimTK::State& s, const SimTK::Vector& udot,
+                         const SimTK::Vector_<SimTK::SpatialVec>& applied, SimTK::Vector_<SimTK::SpatialVec>& atM) {
     const SimTK::SimbodyMatterSubsystem& matter = m_.matter;
     const int nb = matter.getNumBodies();
     matter.calcBodyAccelerationFromUDot(s, udot, A_GB_);
-    const SimTK::Vector_<SimTK::SpatialVec>& applied = m_.system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
     F_Bo_.resize(nb);
     atM.resize(nb);
     // Each body's own required force about its origin, in Ground.

@@ -25,6 +25,10 @@ public:
     /// generalised accelerations of the motion. Fills atM as calcMobilizerReactionForces does
     /// (one entry per mobilized body, Ground's zero-based entry the base bodies' total).
     void calc(const SimTK::State& s, const SimTK::Vector& udot, SimTK::Vector_<SimTK::SpatialVec>& atM);
+    /// The same with the applied body forces given (per mobilized body, in Ground, about the body
+    /// origins) instead of read from `s`, which then needs Stage::Velocity only.
+    void calc(const SimTK::State& s, const SimTK::Vector& udot, const SimTK::Vector_<SimTK::SpatialVec>& applied,
+              SimTK::Vector_<SimTK::SpatialVec>& atM);
 
 private:
     const SimbodyModel& m_;

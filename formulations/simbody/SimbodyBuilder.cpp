@@ -21,6 +21,34 @@ SimTK::Transform toTransform(const model::JointFrame& f) {
     return SimTK::Transform(R, toVec3(f.location));
 }
 
+int orthonormalBasisInto(const double* in, int count, int n, double tol, double* out, double* v) {
+    int size = 0;
+    for (int i = 0; i < count; ++i) {
+        const double* x = in + size_t(i) * n;
+        double n0 = 0;
+        for (int k = 0; k < n; ++k) {
+            v[k] = x[k];
+            n0 += v[k] * v[k];
+        }
+        n0 = std::sqrt(n0);
+        for (int pass = 0; pass < 2; ++pass)
+            for (int b = 0; b < size; ++b) {
+                const double* e = out + size_t(b) * n;
+                double d = 0;
+                for (int k = 0; k < n; ++k) d += v[k] * e[k];
+                for (int k = 0; k < n; ++k) v[k] -= d * e[k];
+            }
+        double norm = 0;
+        for (int k = 0; k < n; ++k) norm += v[k] * v[k];
+        norm = std::sqrt(norm);
+        if (norm <= tol * std::max(1.0, n0)) continue;
+        double* o = out + size_t(size) * n;
+        for (int k = 0; k < n; ++k) o[k] = v[k] / norm;
+        ++size;
+    }
+    return size;
+}
+
 std::vector<std::vector<double>> orthonormalBasis(const std::vector<std::vector<double>>& vectors, double tol,
                                                   std::vector<int>* independent) {
     std::vector<std::vector<double>> basis;
@@ -342,7 +370,14 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
             path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
                          toPathWrap(desc.wrapObjects[w.objectIndex], w));
         const int ix = m.muscles.addMuscle(mu.parameters, path, mu.fatigue, mu.initialState);
-        if (options.activationFunctions) m.muscles.setActivationFunction(ix, new TimeFunctionAdapter(mu.activation));
+        if (options.activationFunctions) {
+            // A constant activation is the muscle's default (a discrete variable nobody changes in
+            // simulate): the plugin then knows a(t) is constant over every step, and at a = 0 it
+            // advances the fatigue in one exact step (FatigueMuscleSubsystemGuts.cpp).
+            if (mu.activation.getType() == core::TimeFunction::Type::Constant)
+                m.muscles.setDefaultActivation(ix, mu.activation.evaluate(0.0));
+            else m.muscles.setActivationFunction(ix, new TimeFunctionAdapter(mu.activation));
+        }
     }
 
     // ---------------------------------------------------------------- state

@@ -128,4 +128,10 @@ inline model::Vec3 fromVec3(const SimTK::Vec3& v) { return model::Vec3{v[0], v[1
 std::vector<std::vector<double>> orthonormalBasis(const std::vector<std::vector<double>>& vectors, double tol,
                                                   std::vector<int>* independent);
 
+/// orthonormalBasis on row-major buffers, without allocation: the same arithmetic in the same
+/// order (Gram-Schmidt, two passes; a vector is dependent when its remainder is below tol times
+/// max(1, its norm)). `in` holds `count` vectors of size n; the basis goes to `out` (room for
+/// `count` vectors); `v` is scratch of size n. Returns the basis size.
+int orthonormalBasisInto(const double* in, int count, int n, double tol, double* out, double* v);
+
 }  // namespace fsim::formulations::simbody

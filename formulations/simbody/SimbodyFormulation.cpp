@@ -199,8 +199,19 @@ void SimbodyFormulation::requireFullyDriven(const char* what) const {
     if (!undriven_.empty()) throw std::runtime_error(std::string(what) + " needs a fully driven model: " + undriven_);
 }
 
+void SimbodyFormulation::setDriversEnabled(bool on) {
+    if (driversDisabled_ == !on) return;
+    for (SimTK::ConstraintIndex c : id_->drivers) {
+        const SimTK::Constraint& con = id_->matter.getConstraint(c);
+        if (on) con.enable(idState_);
+        else con.disable(idState_);
+    }
+    driversDisabled_ = !on;
+}
+
 void SimbodyFormulation::setMuscleInputs(const SimbodyModel& m, SimTK::State& s, const std::vector<double>& a,
                                          const std::vector<FatigueState>& fatigue) const {
+    ++muscleInputSets_;
     const int nm = m.muscles.getNumMuscles();
     if (!a.empty() && int(a.size()) != nm) {
         std::ostringstream os;
@@ -231,8 +242,14 @@ JointReaction SimbodyFormulation::treeJointReaction(const SimbodyModel& m, const
     if (m.reversed[j]) r = -r;
     SimTK::Vec3 M = r[0];
     const SimTK::Vec3 F = r[1];
-    std::vector<std::vector<double>> H;
-    auto axis = [&](const SimTK::Vec3& a) { H.push_back({a[0], a[1], a[2]}); };
+    // The joint's rotation axes (at most three, row-major), no allocation: this runs per joint
+    // per IDA frame.
+    double H[9], basis[9], work[3];
+    int nAxes = 0;
+    auto axis = [&](const SimTK::Vec3& a) {
+        for (int k = 0; k < 3; ++k) H[3 * nAxes + k] = a[k];
+        ++nAxes;
+    };
     switch (J.type) {
         case model::JointType::Revolute:
             axis(R_GP.z());
@@ -255,8 +272,9 @@ JointReaction SimbodyFormulation::treeJointReaction(const SimbodyModel& m, const
         default:  // weld: nothing moves; custom: reported whole (ModelDescription.h, Formulation.h)
             break;
     }
-    for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
-        const SimTK::Vec3 ev(e[0], e[1], e[2]);
+    const int nBasis = orthonormalBasisInto(H, nAxes, 3, 1e-9, basis, work);
+    for (int b = 0; b < nBasis; ++b) {
+        const SimTK::Vec3 ev(basis[3 * b], basis[3 * b + 1], basis[3 * b + 2]);
         M -= (~M * ev) * ev;
     }
     SimTK::Vec3 Fc = F;
@@ -404,6 +422,7 @@ void SimbodyFormulation::simulate(const SimulationOptions& options,
 
 InverseDynamicsSample SimbodyFormulation::calcInverseDynamics(double t, const std::vector<double>& activations) {
     requireFullyDriven("inverse dynamics");
+    setDriversEnabled(true);
     placeDriven(t);
     SimbodyModel& m = *id_;
     SimTK::State& s = idState_;

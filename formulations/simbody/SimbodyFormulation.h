@@ -55,6 +55,11 @@ private:
     void placeDriven(double t);
     // Throws naming the coordinates the drivers leave free (IDA and ID need a fully driven model).
     void requireFullyDriven(const char* what) const;
+    // Enables or disables the drivers' PrescribedMotion constraints in the ID state. The static
+    // optimization disables them while every mobility is driven once (nothing there reads their
+    // multipliers or errors); calcInverseDynamics, which needs them, enables them again, also when
+    // an IDA observer calls it in the middle of a run.
+    void setDriversEnabled(bool on);
     // Activation and fatigue state of every muscle (an empty activation vector: all zero).
     void setMuscleInputs(const SimbodyModel& m, SimTK::State& s, const std::vector<double>& a,
                          const std::vector<FatigueState>& fatigue) const;
@@ -76,7 +81,9 @@ private:
     const SimbodyModel* cur_ = nullptr;
     const SimTK::State* curState_ = nullptr;
     double lastDrivenTime_ = 0.0;
-    std::string undriven_;  ///< empty when the drivers determine the motion
+    bool driversDisabled_ = false;               ///< see setDriversEnabled
+    mutable unsigned long muscleInputSets_ = 0;  ///< calls of setMuscleInputs so far
+    std::string undriven_;                       ///< empty when the drivers determine the motion
 };
 
 }  // namespace fsim::formulations::simbody

@@ -34,43 +34,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <utility>
 
 namespace fsim::formulations::simbody {
 
 namespace {
 
-// orthonormalBasis (SimbodyBuilder.h) on row-major buffers, without allocation: the same
-// arithmetic in the same order (Gram-Schmidt, two passes; a vector is dependent when its
-// remainder is below tol times max(1, its norm)). `in` holds `count` vectors of size n; the basis
-// goes to `out` (room for `count` vectors); `v` is scratch of size n. Returns the basis size.
-int orthonormalBasisInto(const double* in, int count, int n, double tol, double* out, double* v) {
-    int size = 0;
-    for (int i = 0; i < count; ++i) {
-        const double* x = in + size_t(i) * n;
-        double n0 = 0;
-        for (int k = 0; k < n; ++k) {
-            v[k] = x[k];
-            n0 += v[k] * v[k];
-        }
-        n0 = std::sqrt(n0);
-        for (int pass = 0; pass < 2; ++pass)
-            for (int b = 0; b < size; ++b) {
-                const double* e = out + size_t(b) * n;
-                double d = 0;
-                for (int k = 0; k < n; ++k) d += v[k] * e[k];
-                for (int k = 0; k < n; ++k) v[k] -= d * e[k];
-            }
-        double norm = 0;
-        for (int k = 0; k < n; ++k) norm += v[k] * v[k];
-        norm = std::sqrt(norm);
-        if (norm <= tol * std::max(1.0, n0)) continue;
-        double* o = out + size_t(size) * n;
-        for (int k = 0; k < n; ++k) o[k] = v[k] / norm;
-        ++size;
-    }
-    return size;
-}
+// Runs `f` when the scope ends, also by an exception.
+class AtScopeExit {
+public:
+    explicit AtScopeExit(std::function<void()> f) : f_(std::move(f)) {}
+    ~AtScopeExit() { f_(); }
+    AtScopeExit(const AtScopeExit&) = delete;
+    AtScopeExit& operator=(const AtScopeExit&) = delete;
+
+private:
+    std::function<void()> f_;
+};
 
 struct FrameData {
     std::vector<double> q, u, udot;
@@ -127,6 +109,21 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
         for (int d = 0; d < nd; ++d) ++drivenTimes[driverU[d]];
         for (int i = 0; i < nu; ++i) prescribedUDot = prescribedUDot && drivenTimes[i] == 1;
     }
+    // While every mobility is driven once (no loops) a frame needs neither the drivers'
+    // multipliers nor their position and velocity errors (placeDriven sets q and u from the
+    // drivers exactly, udot comes from them too): their PrescribedMotion constraints are disabled
+    // for the run, so that realizing Position and Velocity does not evaluate 2 x (number of
+    // drivers) constraint errors per frame. Enabled again (the state realized to Velocity, as
+    // placeDriven leaves it) when the run ends or throws.
+    if (prescribedUDot) setDriversEnabled(false);
+    const AtScopeExit enableDrivers([&]() {
+        if (!driversDisabled_) return;
+        setDriversEnabled(true);
+        try {
+            m.system.realize(s, SimTK::Stage::Velocity);
+        } catch (...) {  // the next placeDriven realizes again
+        }
+    });
     std::vector<int> rows, cols;
     std::vector<int> driverSlot(nd, -1);           // tree: A-value index of (driverU[d], d)
     std::vector<std::vector<int>> muscleSlot(nm);  // tree: parallel to arms.spannedU(j)
@@ -213,10 +210,18 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
         work.assign(nu, 0.0);
     }
 
+    unsigned long zeroActivationsSet = muscleInputSets_ - 1;  // after the builder's last full set (none yet)
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         placeDriven(t);
         fd.fatigue = loop.states();
-        setMuscleInputs(m, s, noActivations, fd.fatigue);
+        if (prescribedUDot && muscleInputSets_ == zeroActivationsSet) {
+            // The activations are still the 0 set by this builder (treeJointReactions leaves
+            // them, and nothing else called setMuscleInputs since): only the fatigue states change.
+            for (int j = 0; j < nm; ++j) m.muscles.setFatigueState(s, j, fd.fatigue[j]);
+        } else {
+            setMuscleInputs(m, s, noActivations, fd.fatigue);
+            zeroActivationsSet = muscleInputSets_;
+        }
         if (prescribedUDot) {
             // Every mobility is driven: udot is the drivers' second derivative, and Simbody's
             // constrained acceleration solve (dense in the number of drivers) is not needed.
@@ -310,10 +315,19 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
     // driver constraints' dense multiplier solve; then as calcReactions (SimbodyFormulation.cpp,
     // tree joints): the reaction on the child at the child joint-frame origin, the workless part
     // (the components along the joint's rotation axes removed).
+    //   The State stays as the builder left it (activations 0, realized to Dynamics): the applied
+    // forces are the builder's passive ones plus each muscle's active tension a RC F^ along its
+    // path (the plugin's addInPathForces), so the activations are never set and no second
+    // Dynamics realization is needed per frame.
     TreeReactions treeReactions(m);
-    SimTK::Vector_<SimTK::SpatialVec> atM;
-    auto treeJointReactions = [&]() {
-        treeReactions.calc(s, udot, atM);
+    SimTK::Vector_<SimTK::SpatialVec> atM, applied;
+    SimTK::Vector mobilityScratch(nu, 0.0);  // moving points' share: not part of a reaction
+    auto treeJointReactions = [&](const std::vector<MuscleSample>& active) {
+        applied = m.system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
+        for (int j = 0; j < nm; ++j)
+            if (active[j].contractileForce != 0.0)
+                m.muscles.addInPathForces(s, j, active[j].contractileForce, applied, mobilityScratch);
+        treeReactions.calc(s, udot, applied, atM);
         std::vector<JointReaction> out(desc_.joints.size());
         for (int j = 0; j < int(desc_.joints.size()); ++j) out[j] = treeJointReaction(m, s, j, atM);
         return out;
@@ -350,11 +364,10 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
             fr.muscles.push_back(ms);
         }
         if (res.status == ida::FrameStatus::Solved) {
-            setMuscleInputs(m, s, a, fd.fatigue);
             if (prescribedUDot) {
-                m.system.realize(s, SimTK::Stage::Dynamics);
-                fr.reactions = treeJointReactions();
+                fr.reactions = treeJointReactions(fr.muscles);
             } else {
+                setMuscleInputs(m, s, a, fd.fatigue);
                 m.system.realize(s, SimTK::Stage::Acceleration);
                 fr.reactions = calcReactions(m, s);
             }

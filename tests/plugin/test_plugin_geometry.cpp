@@ -187,6 +187,48 @@ TEST(PluginGeometry, VirtualPowerEqualsMinusTensionTimesLengtheningSpeed) {
     EXPECT_NEAR(f[1], F * model.muscles.calcMomentArm(s, m, model.link2), 1e-12 * F);
 }
 
+// addInPathForces at tension T, Position stage only: the generalized force J^T F_G + (moving
+// points' share) is T times -dL/dq by central differences (h = 1e-6, tolerance as above: 1e-8 m
+// times T), and a second call adds the same again (it adds in, it does not overwrite).
+TEST(PluginGeometry, AddInPathForcesGivesTensionTimesFiniteDifferenceMomentArms) {
+    TwoLinkModel model;
+    MusclePath path(model.matter.Ground(), SimTK::Vec3(0.0, 0.05, 0.02), model.link2, SimTK::Vec3(0.08, 0.02, 0));
+    path.addViaPoint(model.link1, SimTK::Vec3(0.15, 0.04, 0));
+    const int m = model.muscles.addMuscle(makeMuscle("biarticular", 800, 0.3), path);
+    SimTK::State s = model.system.realizeTopology();
+    SimTK::Vector q(2);
+    q[0] = 0.4;
+    q[1] = 0.9;
+    s.updQ() = q;
+    model.system.realize(s, SimTK::Stage::Position);
+    const double T = 250.0;
+    const int nb = model.matter.getNumBodies();
+    SimTK::Vector_<SimTK::SpatialVec> F_G(nb, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    SimTK::Vector mobility(s.getNU(), 0.0);
+    model.muscles.addInPathForces(s, m, T, F_G, mobility);
+    SimTK::Vector f;
+    model.matter.multiplyBySystemJacobianTranspose(s, F_G, f);
+    f += mobility;
+    const double h = 1e-6;
+    for (int i = 0; i < 2; ++i) {
+        SimTK::Vector qp = q, qm = q;
+        qp[i] += h;
+        qm[i] -= h;
+        const double dLdq = (pathLengthAt(model.system, model.muscles, s, m, qp) -
+                             pathLengthAt(model.system, model.muscles, s, m, qm)) /
+                            (2 * h);
+        EXPECT_NEAR(f[i], -T * dLdq, 1e-8 * T) << "mobility " << i;
+        EXPECT_GT(std::abs(dLdq), 1e-3) << "the muscle must cross joint " << i;
+    }
+    s.updQ() = q;
+    model.system.realize(s, SimTK::Stage::Position);
+    SimTK::Vector_<SimTK::SpatialVec> twice = F_G;
+    model.muscles.addInPathForces(s, m, T, twice, mobility);
+    for (int b = 0; b < nb; ++b) EXPECT_NEAR((twice[b][1] - 2 * F_G[b][1]).norm(), 0.0, 1e-12 * T);  // round-off
+    SimTK::Vector_<SimTK::SpatialVec> wrongSize(nb - 1);
+    EXPECT_THROW(model.muscles.addInPathForces(s, m, T, wrongSize, mobility), std::invalid_argument);
+}
+
 // A path whose points all lie on one (free) body is internal: zero net force and moment on it.
 TEST(PluginGeometry, PathOnOneBodyExertsNoNetForceOrMoment) {
     SimTK::MultibodySystem system;
