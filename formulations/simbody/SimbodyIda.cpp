@@ -242,8 +242,9 @@ IdaSummary SimbodyFormulation::runStaticOptimization(const IdaOptions& options,
         for (int i = 0; i < nm; ++i) {
             fd.length[i] = m.muscles.getPathLength(s, i);
             fd.speed[i] = m.muscles.getLengtheningSpeed(s, i);
-            fd.passive[i] = m.muscles.getPassiveForce(s, i);
-            fd.maxForce[i] = m.muscles.getMaxContractileForce(s, i);
+            const MuscleForceState& fs = m.muscles.getForceState(s, i);  // one checked query for both
+            fd.passive[i] = fs.passiveForce;
+            fd.maxForce[i] = fs.maxContractileForce;
         }
         arms.update(s);
         if (tree) {
