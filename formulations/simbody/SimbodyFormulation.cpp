@@ -159,19 +159,22 @@ void SimbodyFormulation::placeDriven(double t) {
     for (int i = 1; i <= steps; ++i) {
         const double ti = (i == steps) ? t : t0 + (t - t0) * i / steps;
         s.setTime(ti);
+        // One invalidation of Position and of Velocity each, not one per coordinate written.
+        SimTK::Vector& q = s.updQ();
+        SimTK::Vector& u = s.updU();
         for (size_t k = 0; k < layout_.size(); ++k) {
             const CoordinateMap& c = m.coordinates[k];
             if (c.closure) continue;
             const model::Joint& J = desc_.joints[c.joint];
             if (!driven[k] && !m.closure.empty()) continue;  // loop: keep the last assembled value
-            s.updQ()[c.qIndex] = J.initialAngles.at(c.coordinate);
-            s.updU()[c.uIndex] = J.initialRates.at(c.coordinate);
+            q[c.qIndex] = J.initialAngles.at(c.coordinate);
+            u[c.uIndex] = J.initialRates.at(c.coordinate);
         }
         for (size_t d = 0; d < m.drivers.size(); ++d) {
             const CoordinateMap& c = m.coordinates[m.driverCoordinate[d]];
             const model::TimeFunction& f = desc_.drivers[d].angle;
-            s.updQ()[c.qIndex] = f.evaluate(ti, 0);
-            s.updU()[c.uIndex] = f.evaluate(ti, 1);
+            q[c.qIndex] = f.evaluate(ti, 0);
+            u[c.uIndex] = f.evaluate(ti, 1);
         }
         if (!m.closure.empty()) {
             m.system.realize(s, SimTK::Stage::Time);
