@@ -55,11 +55,15 @@ struct PositionCache {
     std::vector<int> effU;
     std::vector<int> effCount;
     std::vector<MuscleWrapWork> wrapWork;  // per muscle (empty for a muscle without wraps)
+    // X_GB of each body a path point or wrap surface is on (indexed by MobilizedBodyIndex; the
+    // others unset), read from the matter once per realization instead of once per point.
+    std::vector<SimTK::Transform> X_GB;
 };
 
 struct VelocityCache {
     std::vector<double> speed;  // per muscle
     std::vector<MuscleForceState> forceState;
+    std::vector<SimTK::SpatialVec> V_GB;  // per body, as PositionCache::X_GB
 };
 
 struct DynamicsCache {
@@ -135,6 +139,10 @@ public:
     double calcMomentArm(const SimTK::State& s, int m, const SimTK::MobilizedBody& mobod,
                          SimTK::MobilizerUIndex which) const;
     double calcPassiveEnergy(const SimTK::State& s) const;
+    /// Eq. 4-6 for muscle m at tension T: adds its point forces to F_G (per body) and a moving
+    /// point's share to the mobility forces (FatigueMuscleSubsystem::addInPathForces).
+    void addInPathForces(const PositionCache& pc, int m, double T, SimTK::Vector_<SimTK::SpatialVec>& F_G,
+                         SimTK::Vector& mobilityForces) const;
 
     // realize
     int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
@@ -168,6 +176,7 @@ private:
     std::vector<SimTK::Vec3> pointStation_;
     std::vector<MusclePathPoint> pointDefs_;  // flattened like pointBody_: conditions, moving points
     int totalEff_ = 0;
+    mutable std::vector<SimTK::MobilizedBodyIndex> pathBodies_;  // distinct bodies of points and wraps
 
     // Topology-stage indices (mutable: filled in by the const realizeTopology, Simbody style).
     mutable std::vector<SimTK::DiscreteVariableIndex> inputDV_, fatigueDV_;

@@ -159,19 +159,22 @@ void SimbodyFormulation::placeDriven(double t) {
     for (int i = 1; i <= steps; ++i) {
         const double ti = (i == steps) ? t : t0 + (t - t0) * i / steps;
         s.setTime(ti);
+        // One invalidation of Position and of Velocity each, not one per coordinate written.
+        SimTK::Vector& q = s.updQ();
+        SimTK::Vector& u = s.updU();
         for (size_t k = 0; k < layout_.size(); ++k) {
             const CoordinateMap& c = m.coordinates[k];
             if (c.closure) continue;
             const model::Joint& J = desc_.joints[c.joint];
             if (!driven[k] && !m.closure.empty()) continue;  // loop: keep the last assembled value
-            s.updQ()[c.qIndex] = J.initialAngles.at(c.coordinate);
-            s.updU()[c.uIndex] = J.initialRates.at(c.coordinate);
+            q[c.qIndex] = J.initialAngles.at(c.coordinate);
+            u[c.uIndex] = J.initialRates.at(c.coordinate);
         }
         for (size_t d = 0; d < m.drivers.size(); ++d) {
             const CoordinateMap& c = m.coordinates[m.driverCoordinate[d]];
             const model::TimeFunction& f = desc_.drivers[d].angle;
-            s.updQ()[c.qIndex] = f.evaluate(ti, 0);
-            s.updU()[c.uIndex] = f.evaluate(ti, 1);
+            q[c.qIndex] = f.evaluate(ti, 0);
+            u[c.uIndex] = f.evaluate(ti, 1);
         }
         if (!m.closure.empty()) {
             m.system.realize(s, SimTK::Stage::Time);
@@ -199,8 +202,19 @@ void SimbodyFormulation::requireFullyDriven(const char* what) const {
     if (!undriven_.empty()) throw std::runtime_error(std::string(what) + " needs a fully driven model: " + undriven_);
 }
 
+void SimbodyFormulation::setDriversEnabled(bool on) {
+    if (driversDisabled_ == !on) return;
+    for (SimTK::ConstraintIndex c : id_->drivers) {
+        const SimTK::Constraint& con = id_->matter.getConstraint(c);
+        if (on) con.enable(idState_);
+        else con.disable(idState_);
+    }
+    driversDisabled_ = !on;
+}
+
 void SimbodyFormulation::setMuscleInputs(const SimbodyModel& m, SimTK::State& s, const std::vector<double>& a,
                                          const std::vector<FatigueState>& fatigue) const {
+    ++muscleInputSets_;
     const int nm = m.muscles.getNumMuscles();
     if (!a.empty() && int(a.size()) != nm) {
         std::ostringstream os;
@@ -231,8 +245,14 @@ JointReaction SimbodyFormulation::treeJointReaction(const SimbodyModel& m, const
     if (m.reversed[j]) r = -r;
     SimTK::Vec3 M = r[0];
     const SimTK::Vec3 F = r[1];
-    std::vector<std::vector<double>> H;
-    auto axis = [&](const SimTK::Vec3& a) { H.push_back({a[0], a[1], a[2]}); };
+    // The joint's rotation axes (at most three, row-major), no allocation: this runs per joint
+    // per IDA frame.
+    double H[9], basis[9], work[3];
+    int nAxes = 0;
+    auto axis = [&](const SimTK::Vec3& a) {
+        for (int k = 0; k < 3; ++k) H[3 * nAxes + k] = a[k];
+        ++nAxes;
+    };
     switch (J.type) {
         case model::JointType::Revolute:
             axis(R_GP.z());
@@ -255,8 +275,9 @@ JointReaction SimbodyFormulation::treeJointReaction(const SimbodyModel& m, const
         default:  // weld: nothing moves; custom: reported whole (ModelDescription.h, Formulation.h)
             break;
     }
-    for (const auto& e : orthonormalBasis(H, 1e-9, nullptr)) {
-        const SimTK::Vec3 ev(e[0], e[1], e[2]);
+    const int nBasis = orthonormalBasisInto(H, nAxes, 3, 1e-9, basis, work);
+    for (int b = 0; b < nBasis; ++b) {
+        const SimTK::Vec3 ev(basis[3 * b], basis[3 * b + 1], basis[3 * b + 2]);
         M -= (~M * ev) * ev;
     }
     SimTK::Vec3 Fc = F;
@@ -404,6 +425,7 @@ void SimbodyFormulation::simulate(const SimulationOptions& options,
 
 InverseDynamicsSample SimbodyFormulation::calcInverseDynamics(double t, const std::vector<double>& activations) {
     requireFullyDriven("inverse dynamics");
+    setDriversEnabled(true);
     placeDriven(t);
     SimbodyModel& m = *id_;
     SimTK::State& s = idState_;
