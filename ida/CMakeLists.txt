@@ -14,6 +14,7 @@ add_library(fsim_ida STATIC
   ProblemStructure.cpp
   FrameTnlp.cpp
   KktPolisher.cpp
+  KktBorders.cpp
   FatigueLoop.cpp)
 target_include_directories(fsim_ida PUBLIC ${FSIM_LAYER_INCLUDES})
 target_link_libraries(fsim_ida PUBLIC fsim_muscle PkgConfig::IPOPT Eigen3::Eigen)

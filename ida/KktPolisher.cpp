@@ -1,8 +1,7 @@
 #include "ida/KktPolisher.h"
 
 #include "ida/FrameTnlp.h"
-
-#include <suitesparse/klu.h>
+#include "ida/KluFactor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,40 +11,13 @@
 namespace fsim::ida {
 
 namespace {
-constexpr double kRegularization = 1e-12;
+constexpr double kRegularization = kKktRegularization;
 // max(m, |v|) that propagates NaN (std::max would drop it).
 inline double maxAbs(double m, double v) {
     const double a = std::fabs(v);
     return (a <= m) ? m : a;
 }
 }  // namespace
-
-struct KktPolisher::Klu {
-    klu_common common;
-    klu_symbolic* symbolic = nullptr;
-    klu_numeric* numeric = nullptr;
-    bool unchecked = false;  ///< the numeric object came from klu_refactor: check the solve
-    Klu() { klu_defaults(&common); }
-    ~Klu() {
-        if (numeric) klu_free_numeric(&numeric, &common);
-        if (symbolic) klu_free_symbolic(&symbolic, &common);
-    }
-    /// Full factorisation with fresh pivoting.
-    bool factor(Eigen::SparseMatrix<double>& K) {
-        if (numeric) klu_free_numeric(&numeric, &common);
-        numeric = klu_factor(K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(), symbolic, &common);
-        unchecked = false;
-        return numeric != nullptr;
-    }
-    /// The previous pivot sequence with new values (or a full factorisation if there is none).
-    bool refactor(Eigen::SparseMatrix<double>& K) {
-        if (!numeric) return factor(K);
-        if (klu_refactor(K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(), symbolic, numeric, &common) != 1)
-            return factor(K);
-        unchecked = true;
-        return true;
-    }
-};
 
 KktPolisher::~KktPolisher() = default;
 
@@ -64,6 +36,8 @@ KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgeb
       r_(m_),
       atl_(n_),
       sliding_(n_, 0),
+      xStart_(n_),
+      lambdaStart_(m_),
       costed_(n_, 0),
       factorActive_(n_, 0) {
     for (const QuadraticGroup& g : s.groups())
@@ -113,6 +87,36 @@ KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgeb
         posJacCol_[e] = pos(jc[e], n_ + jr[e]);
     }
     check_.resize(N);
+    // Borders (KktBorders.cpp): the Jacobian by column, which variables the Hessian couples.
+    jacColStart_.assign(n_ + 1, 0);
+    for (int c : jc) ++jacColStart_[c + 1];
+    for (int i = 0; i < n_; ++i) {
+        maxColumn_ = std::max(maxColumn_, jacColStart_[i + 1]);
+        jacColStart_[i + 1] += jacColStart_[i];
+    }
+    jacColEntry_.resize(jc.size());
+    {
+        std::vector<int> next(jacColStart_.begin(), jacColStart_.end() - 1);
+        for (std::size_t e = 0; e < jc.size(); ++e) jacColEntry_[next[jc[e]]++] = static_cast<int>(e);
+    }
+    hessCoupled_.assign(n_, 0);
+    hessDiagEntry_.assign(n_, -1);
+    for (std::size_t e = 0; e < hr.size(); ++e) {
+        if (hr[e] == hc[e]) hessDiagEntry_[hr[e]] = static_cast<int>(e);
+        else hessCoupled_[hr[e]] = hessCoupled_[hc[e]] = 1;
+    }
+    borderOf_.assign(n_, -1);
+    borderVar_.assign(kMaxBorders, -1);
+    borderFreed_.assign(kMaxBorders, 0);
+    borderStamp_.assign(kMaxBorders, -1);
+    borderValues_.assign(std::size_t(kMaxBorders) * std::size_t(std::max(maxColumn_, 1)), 0.0);
+    W_.setZero(N, kMaxBorders);
+    BtW_.setZero(kMaxBorders, kMaxBorders);
+    schur_.setZero(kMaxBorders, kMaxBorders);
+    schurPivot_.assign(kMaxBorders, 0);
+    y0_.setZero(N);
+    rb_.setZero(kMaxBorders);
+    checkRhs_.setZero(N);
     klu_ = std::make_unique<Klu>();
     klu_->symbolic = klu_analyze(N, Ks_.outerIndexPtr(), Ks_.innerIndexPtr(), &klu_->common);
     if (!klu_->symbolic) throw std::runtime_error("fsim::ida::KktPolisher: KLU could not order the KKT pattern");
@@ -123,25 +127,9 @@ bool KktPolisher::solveSystem() {
         sol_.noalias() = lu_.solve(rhs_);
         return true;
     }
-    const int N = n_ + m_;
+    if (borders_ > 0) return borderedSolve();
     sol_ = rhs_;
-    if (klu_solve(klu_->symbolic, klu_->numeric, N, 1, sol_.data(), &klu_->common) != 1) return false;
-    if (klu_->unchecked) {
-        // A refactorisation with stale pivots can be inaccurate: compare its residual with
-        // the right-hand side and redo the factorisation with pivoting if it is not small.
-        // 1e-6: fresh factorisations of these KKT matrices (d = 1e-12 on the diagonal) leave
-        // ~1e-7 relative; Newton on the true residual absorbs that, not a pivot breakdown.
-        check_.noalias() = Ks_ * sol_;
-        check_ -= rhs_;
-        const double scale = rhs_.lpNorm<Eigen::Infinity>();
-        if (!(check_.lpNorm<Eigen::Infinity>() <= 1e-6 * scale)) {
-            if (!klu_->factor(Ks_)) return false;
-            sol_ = rhs_;
-            if (klu_solve(klu_->symbolic, klu_->numeric, N, 1, sol_.data(), &klu_->common) != 1) return false;
-        }
-        klu_->unchecked = false;
-    }
-    return true;
+    return kluSolveInPlace(sol_.data());
 }
 
 bool KktPolisher::assembleAndFactorize(const ActiveSet& active) {
@@ -253,8 +241,13 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
     // active set is used for the first steps: a chord step with last frame's A and Hessian.
     // Its steps do not meet A x = b exactly, so the infeasibility test waits for a step with
     // this frame's own factorisation (exactA).
-    bool factored = haveFactor_ && factorActive_ == active;
-    bool exactA = false, lastWasNewton = false;
+    // On the KLU path a factorisation made for another active set serves too, bordered by the
+    // variables whose status changed (syncBorders); its A rows are exact when it and every
+    // newly free variable's border were made in this solve() call.
+    bool factored = haveFactor_ && (algebra_ == LinearAlgebra::Sparse ? syncBorders(active) : factorActive_ == active);
+    bool exactA = factored && algebra_ == LinearAlgebra::Sparse && factorStamp_ == solveCalls_;
+    for (int b = 0; exactA && b < borders_; ++b) exactA = !borderFreed_[b] || borderStamp_[b] == solveCalls_;
+    bool lastWasNewton = false;
     for (int it = 0;; ++it) {
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
@@ -315,14 +308,38 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         // Dense: tenfold per step. Sparse: a factorisation costs ~10 solves (KLU, N = 64 chain:
         // 650 us vs 60 us), so slower chord steps (up to 0.5 contraction) still beat one.
         lastWasNewton = !factored || !(lastStep <= (algebra_ == LinearAlgebra::Sparse ? 0.5 : 0.1) * prevStep);
-        if (lastWasNewton) {
+        auto refactor = [&] {
             hessian(x);
             haveFactor_ = false;
-            if (!assembleAndFactorize(active)) return NewtonResult::Failed;
+            if (algebra_ == LinearAlgebra::Sparse) clearBorders();
+            if (!assembleAndFactorize(active)) return false;
             factored = exactA = haveFactor_ = true;
             factorActive_ = active;
+            factorStamp_ = solveCalls_;
+            return true;
+        };
+        if (lastWasNewton) {
+            if (!refactor()) return NewtonResult::Failed;
+        } else if (borders_ > 0) {
+            hessian(x);  // the newly free variables' curvature (the border's D) is current
         }
-        if (!solveSystem()) return NewtonResult::Failed;
+        const bool bordered = borders_ > 0;
+        bool solved = solveSystem();
+        if (solved && bordered) {
+            // A bordered step that would move a variable by more than 1e4 (1 + |x|) comes from
+            // a nearly singular Schur complement (an active set with too many bounds, where the
+            // KKT matrix is only held regular by d): the Schur complement amplifies K_R's
+            // round-off far beyond what a factorisation of K_S gives, so take that instead
+            // (its blown-up step is what tells which bound to release).
+            for (int i = 0; i < n_ && solved; ++i)
+                solved = active[i] != 0 || std::fabs(sol_[i]) <= 1e4 * (1.0 + std::fabs(x[i]));
+        }
+        if (!solved) {
+            // A bordered solve can fail where the KKT matrix itself is fine (a singular Schur
+            // complement of an intermediate active set): retry with a factorisation of its own.
+            if (lastWasNewton || !refactor() || !solveSystem()) return NewtonResult::Failed;
+            lastWasNewton = true;
+        }
         for (int k = 0; k < N; ++k)
             if (!std::isfinite(sol_[k])) return NewtonResult::Failed;
         prevStep = lastStep;
@@ -341,6 +358,7 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
                                         std::vector<double>& zL, std::vector<double>& zU, const Settings& st) {
     const FrameProblem& f = *t_.frame();
     Outcome out;
+    ++solveCalls_;
     // Active sets must be consistent with this frame's bounds.
     for (int i = 0; i < n_; ++i) {
         if (f.lower[i] == f.upper[i]) active[i] = -1;
@@ -352,6 +370,8 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
             if (active[i] < 0) x[i] = f.lower[i];
             if (active[i] > 0) x[i] = f.upper[i];
         }
+        std::copy(x.begin(), x.end(), xStart_.begin());
+        std::copy(lambda.begin(), lambda.end(), lambdaStart_.begin());
         const NewtonResult nr = newton(x, active, lambda, st, out.newtonIterations);
         if (nr == NewtonResult::Failed) return out;
         if (nr == NewtonResult::SlidingToBound) {
@@ -366,7 +386,11 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
             const int w = worstMultiplier(active, 0.0);
             if (w < 0 || ++out.activeSetChanges > st.maxActiveSetChanges) return out;
             active[w] = 0;
-            std::fill(lambda.begin(), lambda.end(), 0.0);  // the blown-up multipliers
+            // The blown-up step left x and lambda far off (activations of ~30 were seen, which
+            // Newton then halved back over ~20 refactorisations under sum sigma^3): restart
+            // from where this active set started.
+            std::copy(xStart_.begin(), xStart_.end(), x.begin());
+            std::copy(lambdaStart_.begin(), lambdaStart_.end(), lambda.begin());
             continue;
         }
 

@@ -41,6 +41,13 @@
 /// the next frame starts from the last factorisation when its active set is the same (its A
 /// differs by one frame of motion). A frame then often needs no factorisation at all; the
 /// answer is still Newton's, since every test is on the true residuals.
+///
+/// On the KLU path an active-set change does not refactorise either: the factorisation of the
+/// active set R it was made for is bordered by one row and column per variable whose status
+/// differs in the new set S, and the bordered system is solved through its k x k Schur
+/// complement (syncBorders; at most kMaxBorders, else a refactorisation). Each changed variable
+/// costs one KLU solve once; every later step costs one KLU solve and O(k N). A bordered step
+/// that blows up (a nearly singular Schur complement) is redone with a factorisation of S.
 
 #include "ida/StaticOptimizer.h"
 
@@ -127,8 +134,33 @@ private:
     /// Fill the KKT matrix for this active set (x rows 0..n-1, then the m rows of A) and
     /// factorise it; false if the factorisation failed.
     bool assembleAndFactorize(const ActiveSet& active);
-    /// sol_ = K^{-1} rhs_ with the current factorisation; false if it failed.
+    /// sol_ = K^{-1} rhs_ with the current factorisation (bordered when borders are in use);
+    /// false if it failed.
     bool solveSystem();
+
+    // Bordered updates of the KLU factorisation (KktBorders.cpp). The factorised matrix K_R
+    // belongs to the active set R = factorActive_; the KKT matrix of another active set S is
+    // K_R bordered by one row and column per variable whose status differs:
+    //   [K_R  B] [y]   [r ]      B_k = e_i, D_kk = 0             (i free in R, active in S:
+    //   [B^T  D] [t] = [r_b]                                       the row forces y_i = 0)
+    //                            B_k = column i of K_S, D_kk = H_ii  (i active in R, free in S:
+    //                                                              t_k is its step)
+    // solved through the Schur complement C = D - B^T K_R^{-1} B (k x k, dense LU):
+    // t = C^{-1} (r_b - B^T y0), y = y0 - W t, with y0 = K_R^{-1} r and W = K_R^{-1} B kept
+    // per border. An active-set change then costs one KLU solve per changed variable instead
+    // of a refactorisation.
+    /// Make the borders describe `active` against factorActive_; false when that is not
+    /// possible (more than kMaxBorders changes, or a changed variable with off-diagonal
+    /// Hessian entries) and a refactorisation is needed.
+    bool syncBorders(const ActiveSet& active);
+    /// v = K_R^{-1} v with KLU, checking a klu_refactor's accuracy on first use.
+    bool kluSolveInPlace(double* v);
+    /// LU with partial pivoting of the k x k Schur complement in schur_ (in place).
+    bool factorSchur();
+    bool borderedSolve();
+    void clearBorders();
+    /// Border columns at most; a refactorisation is due past this many changed variables.
+    static constexpr int kMaxBorders = 48;
 
     const ProblemStructure& s_;
     FrameTNLP& t_;
@@ -147,13 +179,32 @@ private:
     std::vector<int> posHessLo_, posHessUp_;  ///< Hessian entry e at (a, b) and (b, a); -1 on the diagonal
     std::vector<int> posJacRow_, posJacCol_;  ///< Jacobian entry e at (n + row, col) and (col, n + row)
     std::vector<double> g_, hv_, r_, atl_;
-    ActiveSet sliding_;  ///< SlidingToBound: the variables heading to a bound (-1, +1)
+    ActiveSet sliding_;                         ///< SlidingToBound: the variables heading to a bound (-1, +1)
+    std::vector<double> xStart_, lambdaStart_;  ///< x and lambda where the current active set's Newton began
     /// Variables in a quadratic group; with weight > 0 in the frame also costed (the step test
     /// is on these: variables without cost, e.g. constraint multipliers, only need the
     /// residual tests, and on long chains their steps stall at round-off ~1e-8).
     std::vector<char> costed_;
     bool haveFactor_ = false;  ///< a factorisation (of some earlier frame) is in lu_ / klu_
     ActiveSet factorActive_;   ///< the active set it was made for
+    // Borders (Sparse only; see syncBorders).
+    std::vector<int> jacColStart_, jacColEntry_;  ///< Jacobian entries by column (CSC index)
+    std::vector<char> hessCoupled_;               ///< the variable has off-diagonal Hessian entries
+    std::vector<int> hessDiagEntry_;              ///< Hessian entry of (i, i), or -1
+    std::vector<int> borderOf_;                   ///< each variable's border, or -1
+    int borders_ = 0;                             ///< k
+    std::vector<int> borderVar_;                  ///< the variable of each border
+    std::vector<char> borderFreed_;               ///< 1: active in R, free in S; 0: the reverse
+    std::vector<long> borderStamp_;               ///< solveCalls_ when its column was computed
+    std::vector<double> borderValues_;            ///< B_k's Jacobian values (freed), maxColumn_ each
+    int maxColumn_ = 0;                           ///< most Jacobian entries in one column
+    Eigen::MatrixXd W_;                           ///< N x kMaxBorders: K_R^{-1} B
+    Eigen::MatrixXd BtW_;                         ///< kMaxBorders^2: B^T W (the last k x k)
+    Eigen::MatrixXd schur_;                       ///< kMaxBorders^2: C, then its LU
+    std::vector<int> schurPivot_;
+    Eigen::VectorXd y0_, rb_, checkRhs_;
+    long solveCalls_ = 0;    ///< solve() calls so far (a frame's A may change between them)
+    long factorStamp_ = -1;  ///< solveCalls_ when the KLU factorisation was made
 };
 
 }  // namespace fsim::ida

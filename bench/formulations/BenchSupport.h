@@ -128,8 +128,13 @@ json idaCaseOn(const std::string& label, const model::ModelDescription& desc, co
 /// (OpenSimCase.cpp).
 json opensimIdaCase(const std::string& overlayPath, int repetitions, const CaseOptions& co);
 /// Item 3: IDA cost of synthetic planar chains against their size (ScalingAndFda.cpp).
+/// `instructionsFile`: instruction counts of scalingCallgrind's run (scripts/bench), or empty.
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
-             json& extra);
+             json& extra, const std::string& instructionsFile = {});
+/// The same chains under `valgrind --tool=callgrind --instr-atstart=no`: each run's frames after
+/// the first `skip` are instrumented and dumped with the description
+/// "fsim-scaling <formulation> <N> <frames>" (scripts/bench reads the dumps' totals).
+void scalingCallgrind(int minN, int maxN, const std::vector<std::string>& formulations, double duration, int skip);
 /// Item 5: forward dynamics of the elbow arm against real time (ScalingAndFda.cpp).
 /// `reference`: also run each case untimed at a 100x tighter accuracy and check the answers
 /// (off: timing only, e.g. under callgrind).

@@ -1,6 +1,13 @@
 // The chain-scaling and forward-dynamics cases of bench_formulations.
 #include "bench/formulations/BenchSupport.h"
 
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define FSIM_BENCH_HAVE_CALLGRIND 1
+#else
+#define FSIM_BENCH_HAVE_CALLGRIND 0
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -70,20 +77,70 @@ std::string chainYaml(int N) {
     return y.str();
 }
 
+namespace {
+/// "formulation N" -> instructions per steady frame, from the file scripts/bench writes after
+/// its callgrind pass (lines "formulation N instructions frames"); empty when there is none.
+std::map<std::string, double> readInstructions(const std::string& path) {
+    std::map<std::string, double> perFrame;
+    if (path.empty()) return perFrame;
+    std::FILE* fp = std::fopen(path.c_str(), "r");
+    if (!fp) throw std::runtime_error("cannot read the scaling instruction counts '" + path + "'");
+    char name[64];
+    int N = 0;
+    double instructions = 0, frames = 0;
+    while (std::fscanf(fp, "%63s %d %lf %lf", name, &N, &instructions, &frames) == 4)
+        if (frames > 0) perFrame[std::string(name) + " " + std::to_string(N)] = instructions / frames;
+    std::fclose(fp);
+    return perFrame;
+}
+}  // namespace
+
+void scalingCallgrind(int minN, int maxN, const std::vector<std::string>& formulations, double duration, int skip) {
+#if FSIM_BENCH_HAVE_CALLGRIND
+    for (const std::string& name : formulations)
+        for (int N = minN; N <= maxN; N *= 2) {
+            const model::ModelDescription desc = model::parseModel(chainYaml(N), "chain" + std::to_string(N) + ".yaml");
+            std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
+            IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
+            opt.startTime = 0;
+            opt.endTime = duration;
+            opt.untilFailure = false;
+            progress("scaling instructions " + name + ": N = " + std::to_string(N) + " ...");
+            int frames = 0;
+            f->runStaticOptimization(opt, [&](const IdaFrame&) {
+                // Frames skip+1 .. end are counted: the same steady part as the timed runs.
+                if (++frames == skip) {
+                    CALLGRIND_ZERO_STATS;
+                    CALLGRIND_START_INSTRUMENTATION;
+                }
+                return true;
+            });
+            const std::string label =
+                "fsim-scaling " + name + " " + std::to_string(N) + " " + std::to_string(frames - skip);
+            CALLGRIND_DUMP_STATS_AT(label.c_str());
+            CALLGRIND_STOP_INSTRUMENTATION;
+        }
+#else
+    (void)minN, (void)maxN, (void)formulations, (void)duration, (void)skip;
+    throw std::runtime_error("--scaling-callgrind: built without valgrind/callgrind.h");
+#endif
+}
+
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
-             json& extra) {
+             json& extra, const std::string& instructionsFile) {
+    const std::map<std::string, double> instructions = readInstructions(instructionsFile);
     out("\nScaling: planar chains, IDA with fatigue, up to %.0f s at 100 Hz (at most ~%.0f s of CPU time each),\n"
         "steady-state CPU time per frame (frames after the 5th)\n",
         duration, budget);
-    out("  %-8s %6s %8s %13s %10s %12s %9s %s\n", "formul.", "bodies", "muscles", "us/frame", "x(N/2)", "us/muscle",
-        "fastpath", "status");
+    out("  %-8s %6s %8s %13s %10s %12s %14s %10s %9s %s\n", "formul.", "bodies", "muscles", "us/frame", "x(N/2)",
+        "us/muscle", "instr./frame", "x(N/2)", "fastpath", "status");
     json natural = json::array();
     extra = json::object();
-    std::map<std::string, double> worstDoubling;
+    std::map<std::string, double> worstDoubling, worstInstrDoubling;
     for (const std::string& name : formulations) {
         json list = json::array();
-        double prev = kNaN;
-        double worst = 0;
+        double prev = kNaN, prevInstr = kNaN;
+        double worst = 0, worstInstr = 0;
         for (int N = minN; N <= maxN; N *= 2) {
             const model::ModelDescription desc = model::parseModel(chainYaml(N), "chain" + std::to_string(N) + ".yaml");
             std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
@@ -97,8 +154,14 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             const double dbl = us / prev;
             if (std::isfinite(dbl)) worst = std::max(worst, dbl);
             const int M = int(desc.muscles.size());
-            out("  %-8s %6d %8d %13.1f %10s %12.2f %9d %s\n", name.c_str(), N, M, us,
-                std::isfinite(dbl) ? fmtDouble("%.2f", dbl).c_str() : "-", us / M, r.fastPath,
+            const auto ic = instructions.find(name + " " + std::to_string(N));
+            const double instr = ic == instructions.end() ? kNaN : ic->second;
+            const double dblInstr = instr / prevInstr;
+            if (std::isfinite(dblInstr)) worstInstr = std::max(worstInstr, dblInstr);
+            out("  %-8s %6d %8d %13.1f %10s %12.2f %14s %10s %9d %s\n", name.c_str(), N, M, us,
+                std::isfinite(dbl) ? fmtDouble("%.2f", dbl).c_str() : "-", us / M,
+                std::isfinite(instr) ? fmtDouble("%.4g", instr).c_str() : "-",
+                std::isfinite(dblInstr) ? fmtDouble("%.2f", dblInstr).c_str() : "-", r.fastPath,
                 r.status == "completed" && r.solved == r.frames ? "all solved" : r.status.c_str());
             check("scaling " + name + " N=" + std::to_string(N) + ": every frame solved",
                   r.status == "completed" && r.solved == r.frames && r.frames >= 10,
@@ -108,19 +171,30 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             e["muscles"] = M;
             e["us_per_frame"] = number(us);
             e["doubling_ratio"] = number(dbl);
+            e["instructions_per_frame"] = number(instr);
+            e["instructions_doubling_ratio"] = number(dblInstr);
             e["frames"] = r.frames;
             e["fast_path_frames"] = r.fastPath;
             list.push_back(e);
             prev = us;
+            prevInstr = instr;
         }
         worstDoubling[name] = worst;
-        out("  %-8s largest doubling ratio %.2f (target <= %.1f)\n", name.c_str(), worst, kTargetDoubling);
+        if (worstInstr > 0) worstInstrDoubling[name] = worstInstr;
+        out("  %-8s largest doubling ratio %.2f (target <= %.1f)", name.c_str(), worst, kTargetDoubling);
+        if (worstInstr > 0) out("; in instructions %.2f", worstInstr);
+        out("\n");
         if (name == "natural") natural = list;
         else extra[name] = list;
     }
     json w = json::object();
     for (const auto& [k, v] : worstDoubling) w[k] = v;
     extra["largest_doubling_ratio"] = w;
+    if (!worstInstrDoubling.empty()) {
+        json wi = json::object();
+        for (const auto& [k, v] : worstInstrDoubling) wi[k] = v;
+        extra["largest_instructions_doubling_ratio"] = wi;
+    }
     if (!natural.is_array() || natural.empty()) natural = extra.value(formulations.front(), json::array());
     return natural;
 }

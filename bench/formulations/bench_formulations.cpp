@@ -146,10 +146,12 @@ void usage() {
                  "                        examples/arm26_repeat/arm26_repeat.yaml)\n"
                  "  --opensim-repetitions N  repetitions of its trial (default 20)\n"
                  "  --best-repeats K      runs of the fastest method, median reported (default 3)\n"
-                 "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 64)\n"
+                 "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 128)\n"
                  "  --scaling-formulations LIST  (default natural,simbody)\n"
                  "  --scaling-duration S  simulated seconds per chain (default 2)\n"
                  "  --scaling-budget S    CPU seconds of steady frames per chain at most (default 3)\n"
+                 "  --scaling-instructions FILE  instructions per chain run (scripts/bench's callgrind pass)\n"
+                 "  --scaling-callgrind   only that pass: run the chains under callgrind, dump each run\n"
                  "  --fda-duration S      (default 10)\n"
                  "  --fda-accuracies LIST integrator accuracies of the fda runs (default 1e-8,1e-6)\n"
                  "  --fda-no-reference    skip the untimed 100x tighter fda runs and their checks\n"
@@ -173,8 +175,10 @@ int main(int argc, char** argv) {
     int opensimRepetitions = 20;
     std::string pluginJson, fatigueJson, outPath = "results/bench/bench.json", memShort, memLong;
     CaseOptions co;
-    int scalingMax = 64, scalingMin = 1;
+    int scalingMax = 128, scalingMin = 1;
     double scalingDuration = 2.0, scalingBudget = 3.0, fdaDuration = 10.0;
+    std::string scalingInstructions;
+    bool scalingCallgrindOnly = false;
     std::vector<double> fdaAccuracies{1e-8, 1e-6};
     bool fdaReference = true;
     bool jsonOut = false;
@@ -200,6 +204,8 @@ int main(int argc, char** argv) {
             else if (a == "--scaling-min") scalingMin = std::max(1, std::stoi(next()));
             else if (a == "--scaling-duration") scalingDuration = std::stod(next());
             else if (a == "--scaling-budget") scalingBudget = std::stod(next());
+            else if (a == "--scaling-instructions") scalingInstructions = next();
+            else if (a == "--scaling-callgrind") scalingCallgrindOnly = true;
             else if (a == "--fda-duration") fdaDuration = std::stod(next());
             else if (a == "--fda-no-reference") fdaReference = false;
             else if (a == "--fda-accuracies") {
@@ -222,6 +228,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (jsonOut) g_table = stderr;
+    if (scalingCallgrindOnly) {
+        try {
+            scalingCallgrind(scalingMin, scalingMax, scalingFormulations, scalingDuration, 5);
+            return 0;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "bench_formulations: %s\n", e.what());
+            return 2;
+        }
+    }
     co.formulations = formulations;
 
     json result;
@@ -234,8 +249,8 @@ int main(int argc, char** argv) {
         if (sections.count("opensim")) result["opensim_ida"] = opensimIdaCase(opensimPath, opensimRepetitions, co);
         if (sections.count("scaling")) {
             json extra;
-            result["scaling"] =
-                scaling(scalingMin, scalingMax, scalingFormulations, scalingDuration, scalingBudget, extra);
+            result["scaling"] = scaling(scalingMin, scalingMax, scalingFormulations, scalingDuration, scalingBudget,
+                                        extra, scalingInstructions);
             result["scaling_other"] = extra;
         }
         double pluginRatio = kNaN, xia = kNaN;

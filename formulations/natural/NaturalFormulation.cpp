@@ -8,6 +8,7 @@
 #include "natural_coords/Kinematics.h"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseQR>
 
 #include <algorithm>
 #include <cmath>
@@ -328,6 +329,27 @@ void NaturalFormulation::simulate(const SimulationOptions& opt, const std::funct
     }
 }
 
+namespace {
+/// Rank of the constraint Jacobian Phi_q (m x n) by a sparse QR (COLAMD column order) of Phi_q
+/// or of its transpose, whichever is not wide: O(nonzeros of R), linear along a chain, where a
+/// dense full-pivot LU costs n^3 (1.7e9 instructions at 64 bodies). A diagonal entry of R at
+/// most 1e-9 of the largest column norm counts as zero (the rows are unit vectors and
+/// positions of O(1) scale; the dense test used the same relative threshold on its pivots).
+int jacobianRank(const Eigen::SparseMatrix<double>& J) {
+    Eigen::SparseMatrix<double> T =
+        J.rows() >= J.cols() ? Eigen::SparseMatrix<double>(J) : Eigen::SparseMatrix<double>(J.transpose());
+    T.makeCompressed();
+    double largest = 0;
+    for (int c = 0; c < T.outerSize(); ++c) largest = std::max(largest, T.col(c).norm());
+    Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
+    qr.setPivotThreshold(1e-9 * std::max(largest, 1e-300));
+    qr.compute(T);
+    if (qr.info() != Eigen::Success)
+        throw std::runtime_error("natural formulation: QR of the constraint Jacobian failed");
+    return static_cast<int>(qr.rank());
+}
+}  // namespace
+
 void NaturalFormulation::requireFullyDriven() {
     if (fullyDriven_ == 1) return;
     if (fullyDriven_ == 0) {
@@ -348,10 +370,7 @@ void NaturalFormulation::requireFullyDriven() {
     }
     nc::Data dd(driven.model);
     solveDriven(driven, dd, desc_.analysis.startTime);
-    const Eigen::MatrixXd J(nc::assembleJacobian(dd));
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
-    lu.setThreshold(1e-9);
-    const int free = dd.n - static_cast<int>(lu.rank());
+    const int free = dd.n - jacobianRank(nc::assembleJacobian(dd));
     if (free > 0) {
         std::string undriven;
         for (int k = 0; k < static_cast<int>(layout_.size()); ++k) {
