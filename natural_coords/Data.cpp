@@ -61,6 +61,7 @@ Data::Data(const Model& model) {
     jointReactions.resize(model.joints().size());
     driverEfforts.resize(model.drivers().size());
     A.init(model, rowBody);
+    minNormA.init(model, rowBody, /*musclePairs=*/false);
     for (VecX* v : {&wn1, &wn2, &wn3, &wn4, &wn5, &rkQ, &rkQd, &qhatd, &qhatdd}) *v = VecX::Zero(n);
     for (int k = 0; k < 4; ++k) {
         rkK[k] = VecX::Zero(n);

@@ -94,7 +94,12 @@ public:
 
     // ---- workspace (no allocation in loops) ----
     SystemMatrix A;  ///< D + c Phi_q^T Phi_q, block Cholesky (LinearAlgebra.h)
-    /// A holds eps I + Phi_q^T Phi_q factorised at (minNormT, minNormQ) (see prepareMinimumNorm).
+    /// eps I + Phi_q^T Phi_q for the minimum-norm solves (kinematics, inverse dynamics): the
+    /// same matrix without the muscle blocks, which only the forward dynamics' rank-one terms
+    /// fill; on a tree with muscles over several joints those blocks and their fill-in made
+    /// most of the factorisation (full-body model: 28.6e6 instructions per IDA frame).
+    SystemMatrix minNormA;
+    /// minNormA holds eps I + Phi_q^T Phi_q factorised at (minNormT, minNormQ) (see prepareMinimumNorm).
     bool minNormValid = false;
     double minNormT = 0;
     /// eps = minNormRegularization (1 + max diag Phi_q^T Phi_q) in the minimum-norm solves. Each

@@ -70,7 +70,7 @@ void inverseDynamics(const Model& model, Data& D) {
         D.idaResidual = res;
         if (res <= 1e-14 * scale || res > 0.5 * prev) break;
         prev = res;
-        D.A.solve(D.wn1, D.wn2);
+        D.minNormA.solve(D.wn1, D.wn2);
         D.wn5 += D.wn2;
         applyJacobian(D, D.wn5, D.lambda);
     }

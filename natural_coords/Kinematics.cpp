@@ -19,8 +19,8 @@ void prepareMinimumNorm(Data& D) {
             if (b >= 0) D.wn1.segment<12>(12 * b) += D.jac.row(r).segment<12>(12 * k).transpose().cwiseAbs2();
         }
     const double eps = D.minNormRegularization * (1.0 + D.wn1.maxCoeff());
-    D.A.assemble(D.jac, 1.0, false, eps);
-    D.A.factorize();
+    D.minNormA.assemble(D.jac, 1.0, false, eps);
+    D.minNormA.factorize();
     D.minNormValid = true;
     D.minNormT = D.t;
     D.minNormQ = D.q;
@@ -39,7 +39,7 @@ int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x, int maxSteps) {
         if (res <= 1e-15 * (1.0 + rhs.lpNorm<Eigen::Infinity>()) || res > 0.5 * prev) break;
         prev = res;
         applyJacobianTranspose(D, D.wm1, D.wn1);
-        D.A.solve(D.wn1, D.wn2);
+        D.minNormA.solve(D.wn1, D.wn2);
         x += D.wn2;
     }
     return k;

@@ -17,7 +17,7 @@ int SystemMatrix::blockIndex(int bi, int bj) const {
     return colBlocks_[bj][static_cast<std::size_t>(it - rows.begin())];
 }
 
-void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>>& rowBody) {
+void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>>& rowBody, bool musclePairs) {
     nb_ = model.numBodies();
     rowBody_ = rowBody;
     mbar_.clear();
@@ -30,9 +30,10 @@ void SystemMatrix::init(const Model& model, const std::vector<std::array<int, 2>
     for (const Muscle& mu : model.muscles()) {
         const std::vector<int> bodies = mu.bodies();
         muscleBodies_.emplace_back(bodies.begin(), bodies.end());
-        for (int b1 : bodies)
-            for (int b2 : bodies)
-                if (b1 < b2) pattern[b1].insert(b2);
+        if (musclePairs)
+            for (int b1 : bodies)
+                for (int b2 : bodies)
+                    if (b1 < b2) pattern[b1].insert(b2);
     }
     // Symbolic block Cholesky: eliminating column j couples every pair of its rows.
     for (int j = 0; j < nb_; ++j) {

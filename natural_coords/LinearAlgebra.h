@@ -30,8 +30,9 @@ public:
 
     SystemMatrix() = default;
     /// Builds the block pattern for the model's constraint rows (rowBody as in Data.h: first
-    /// body < second body, -1 when absent) and for every pair of bodies on one muscle path.
-    void init(const Model& model, const std::vector<std::array<int, 2>>& rowBody);
+    /// body < second body, -1 when absent) and, with musclePairs, for every pair of bodies on
+    /// one muscle path (needed by addRankOne only).
+    void init(const Model& model, const std::vector<std::array<int, 2>>& rowBody, bool musclePairs = true);
 
     /// A = D + c sum_r g_r g_r^T with g_r the Jacobian rows `jac` (layout of Data.h);
     /// D = mass matrix if useMass, else 0; plus diagShift * I in both cases.
