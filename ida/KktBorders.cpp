@@ -150,6 +150,7 @@ bool KktPolisher::factorSchur() {
 
 bool KktPolisher::borderedSolve() {
     const int k = borders_;
+    ++borderedSteps_;
     const auto& jr = s_.jacobianRows();
     // y0 = K_R^{-1} r, where a newly free variable's own row of K_R is the identity (r_i = 0)
     // and its right-hand side goes to the border.

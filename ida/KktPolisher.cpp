@@ -247,7 +247,7 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
     bool factored = haveFactor_ && (algebra_ == LinearAlgebra::Sparse ? syncBorders(active) : factorActive_ == active);
     bool exactA = factored && algebra_ == LinearAlgebra::Sparse && factorStamp_ == solveCalls_;
     for (int b = 0; exactA && b < borders_; ++b) exactA = !borderFreed_[b] || borderStamp_[b] == solveCalls_;
-    bool lastWasNewton = false;
+    bool lastWasNewton = false, prevWasNewton = false, lastBordered = false;
     for (int it = 0;; ++it) {
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
@@ -265,7 +265,13 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         }
         for (int j = 0; j < m_; ++j) pmax = maxAbs(pmax, r_[j]);
         if (!std::isfinite(smax) || !std::isfinite(pmax)) return NewtonResult::Failed;
-        if (it > 0 && exactA && pmax > 0.01 * st.constraintTolerance) return NewtonResult::PrimalInfeasible;
+        // After a bordered step, A x = b can miss by the Schur complement's round-off: only a
+        // step with a factorisation of this active set's own matrix proves infeasibility.
+        bool forceFactor = false;
+        if (it > 0 && exactA && pmax > 0.01 * st.constraintTolerance) {
+            if (!lastBordered) return NewtonResult::PrimalInfeasible;
+            forceFactor = true;
+        }
         const bool withinTolerance =
             smax <= st.stationarityTolerance * std::max(1.0, gmax) && pmax <= 0.01 * st.constraintTolerance;
         if (withinTolerance && lastStep <= st.stepTolerance) return NewtonResult::Converged;
@@ -293,8 +299,12 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
                 any = any || sliding_[i] != 0;
             }
             if (any) return NewtonResult::SlidingToBound;
-            // Round-off floor: a fresh Newton step that did not shrink the last one.
-            if (it > 1 && !(lastStep < 0.9 * prevStep)) return NewtonResult::Converged;
+            // Round-off floor: a fresh Newton step that did not shrink the fresh Newton step
+            // before it. (After a chord step the comparison says nothing: a chord step made with
+            // another matrix can be shorter than the exact step that follows; taking that as the
+            // floor accepted answers whose last step was ~1e-6, e.g. an activation 1e-6 off on
+            // the full-body model.)
+            if (it > 1 && prevWasNewton && !(lastStep < 0.9 * prevStep)) return NewtonResult::Converged;
         }
         if (it >= st.maxNewtonIterations) return withinTolerance ? NewtonResult::Converged : NewtonResult::Failed;
 
@@ -307,11 +317,14 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         for (int j = 0; j < m_; ++j) rhs_[n_ + j] = -r_[j];
         // Dense: tenfold per step. Sparse: a factorisation costs ~10 solves (KLU, N = 64 chain:
         // 650 us vs 60 us), so slower chord steps (up to 0.5 contraction) still beat one.
-        lastWasNewton = !factored || !(lastStep <= (algebra_ == LinearAlgebra::Sparse ? 0.5 : 0.1) * prevStep);
+        prevWasNewton = lastWasNewton;
+        lastWasNewton =
+            forceFactor || !factored || !(lastStep <= (algebra_ == LinearAlgebra::Sparse ? 0.5 : 0.1) * prevStep);
         auto refactor = [&] {
             hessian(x);
             haveFactor_ = false;
             if (algebra_ == LinearAlgebra::Sparse) clearBorders();
+            ++factorisations_;
             if (!assembleAndFactorize(active)) return false;
             factored = exactA = haveFactor_ = true;
             factorActive_ = active;
@@ -324,6 +337,7 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
             hessian(x);  // the newly free variables' curvature (the border's D) is current
         }
         const bool bordered = borders_ > 0;
+        lastBordered = bordered;
         bool solved = solveSystem();
         if (solved && bordered) {
             // A bordered step that would move a variable by more than 1e4 (1 + |x|) comes from
@@ -339,6 +353,7 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
             // complement of an intermediate active set): retry with a factorisation of its own.
             if (lastWasNewton || !refactor() || !solveSystem()) return NewtonResult::Failed;
             lastWasNewton = true;
+            lastBordered = false;
         }
         for (int k = 0; k < N; ++k)
             if (!std::isfinite(sol_[k])) return NewtonResult::Failed;

@@ -100,6 +100,10 @@ public:
     KktPolisher& operator=(const KktPolisher&) = delete;
     /// The factorisation in use (Auto resolved).
     LinearAlgebra linearAlgebra() const { return algebra_; }
+    /// KKT factorisations made since construction (bordered updates are not counted).
+    long factorisations() const { return factorisations_; }
+    /// Newton steps solved with a bordered factorisation since construction.
+    long borderedSteps() const { return borderedSteps_; }
 
     /// Guess the active set from an interior-point solution: a variable is active at a bound if
     /// its distance to it is below its bound multiplier or below 1e-4 of the bound range (or of
@@ -203,6 +207,7 @@ private:
     Eigen::MatrixXd schur_;                       ///< kMaxBorders^2: C, then its LU
     std::vector<int> schurPivot_;
     Eigen::VectorXd y0_, rb_, checkRhs_;
+    long factorisations_ = 0, borderedSteps_ = 0;
     long solveCalls_ = 0;    ///< solve() calls so far (a frame's A may change between them)
     long factorStamp_ = -1;  ///< solveCalls_ when the KLU factorisation was made
 };

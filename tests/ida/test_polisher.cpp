@@ -180,6 +180,43 @@ TEST(KktPolisher, DenseAndSparseFactorisationsAgreeOnAChain) {
     }
 }
 
+// Active-set changes on the KLU path are bordered updates of the last factorisation
+// (KktBorders.cpp), not refactorisations. Warm from one frame's answer, frames whose torques
+// changed enough to switch muscles over must reach the KKT point that the dense LU (a
+// factorisation of the frame's own KKT matrix at every Newton step) reaches: first a violent
+// change (every third torque reversed: dozens of active-set changes), then a mild one (one joint
+// reversed, the others +2 %). Both must have taken bordered steps. 1e-9 on activations as above.
+TEST(KktPolisher, BorderedActiveSetChangesAgreeWithTheDenseSolve) {
+    PolishSetup D(chain(40), KktPolisher::LinearAlgebra::Dense);
+    PolishSetup S(chain(40));
+    ASSERT_EQ(S.p.linearAlgebra(), KktPolisher::LinearAlgebra::Sparse);
+    KktPolisher::Settings st;
+    st.maxActiveSetChanges = 500;
+    ASSERT_TRUE(D.solve(st).verified);
+    ASSERT_TRUE(S.solve(st).verified);
+    for (int frame = 0; frame < 2; ++frame) {
+        for (PolishSetup* P : {&D, &S}) {
+            for (int j = 0; j < P->jp.joints; ++j) {
+                double& tau = P->jp.torque[static_cast<std::size_t>(j)];
+                tau *= frame == 0 ? (j % 3 == 0 ? -0.5 : 1.3) : (j == 17 ? -1.0 : 1.02);
+            }
+            P->jp.fill(P->f);
+        }
+        const long before = S.p.borderedSteps();
+        const auto od = D.solve(st);
+        const auto os = S.solve(st);
+        ASSERT_TRUE(od.verified) << "frame " << frame;
+        ASSERT_TRUE(os.verified) << "frame " << frame;
+        EXPECT_GE(os.activeSetChanges, 2) << "frame " << frame;
+        EXPECT_GT(S.p.borderedSteps(), before) << "frame " << frame;
+        for (int k = 0; k < S.jp.muscles; ++k) {
+            const auto i = static_cast<std::size_t>(S.jp.activation(k));
+            EXPECT_NEAR(D.x[i], S.x[i], 1e-9) << "frame " << frame << ", muscle " << k;
+            EXPECT_EQ(D.active[i], S.active[i]) << "frame " << frame << ", muscle " << k;
+        }
+    }
+}
+
 // The fast path on a chain whose drivers have tight bounds (|tau| <= 1e-3 N m) and whose torques
 // move frame by frame: muscles switch on and off and some sit at a = 0 where sigma^3 is flat.
 // Regression (Simbody benchmark chains, N >= 4): the linear-convergence-to-a-bound rule once
