@@ -56,10 +56,17 @@ std::string chainYaml(int N) {
         return p.str();
     };
     y << "muscles:\n";
+    // A joint's gravity moment grows like the square of the chain below it, times the tilt the
+    // joints above give it: past 64 links the 10 kN uniarticular muscles (400 N m at 4 cm) cannot
+    // hold every frame (the 128-link chain's first frame was infeasible with them 4x and 8x
+    // stronger), so chains longer than 64 links get uniarticular muscles (N / 64)^4 stronger
+    // (16x at N = 128). Chains up to 64 links are unchanged.
     for (int i = 0; i < N; ++i)
         for (int s = -1; s <= 1; s += 2) {
+            const double strength = std::max(1.0, std::pow(N / 64.0, 4));
             y << "  - name: u" << i << (s > 0 ? "f" : "e") << "\n"
-              << "    max_isometric_force: 10000\n    optimal_fiber_length: 0.2\n    tendon_slack_length: 0\n"
+              << "    max_isometric_force: " << 10000 * strength
+              << "\n    optimal_fiber_length: 0.2\n    tendon_slack_length: 0\n"
               << "    path:\n      - " << parentPoint(i, 0.1, 0.04 * s) << "\n"
               << "      - {body: b" << i << ", location: [0.1, " << 0.04 * s << ", 0]}\n"
               << "    fatigue: {preset: paper}\n";
