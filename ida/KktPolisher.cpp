@@ -35,6 +35,7 @@ KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgeb
       hv_(s.numHessianNonzeros()),
       r_(m_),
       atl_(n_),
+      rAbs_(m_),
       sliding_(n_, 0),
       xStart_(n_),
       lambdaStart_(m_),
@@ -252,11 +253,23 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
         std::fill(atl_.begin(), atl_.end(), 0.0);
-        for (int j = 0; j < m_; ++j) r_[j] = -f.rhs[j];
+        for (int j = 0; j < m_; ++j) {
+            r_[j] = -f.rhs[j];
+            rAbs_[j] = std::fabs(f.rhs[j]);
+        }
         for (std::size_t e = 0; e < jr.size(); ++e) {
             atl_[jc[e]] += f.jacobianValues[e] * lambda[jr[e]];
-            r_[jr[e]] += f.jacobianValues[e] * x[jc[e]];
+            const double t = f.jacobianValues[e] * x[jc[e]];
+            r_[jr[e]] += t;
+            rAbs_[jr[e]] += std::fabs(t);
         }
+        // The inner test on A x = b: 0.01 of the acceptance tolerance, but not below the
+        // round-off of evaluating A x - b (45 eps of the largest row's sum |b| + sum |A x|):
+        // on the 128-link natural chain (forces ~1e5) round-off alone exceeded 1e-10, so no step
+        // met the inner test and exact steps were taken for infeasibility.
+        double rowScale = 0;
+        for (int j = 0; j < m_; ++j) rowScale = std::max(rowScale, rAbs_[j]);
+        const double innerTol = std::max(0.01 * st.constraintTolerance, 1e-14 * rowScale);
         double gmax = 0, smax = 0, pmax = 0;
         for (int i = 0; i < n_; ++i) {
             if (active[i] != 0) continue;
@@ -268,12 +281,11 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         // After a bordered step, A x = b can miss by the Schur complement's round-off: only a
         // step with a factorisation of this active set's own matrix proves infeasibility.
         bool forceFactor = false;
-        if (it > 0 && exactA && pmax > 0.01 * st.constraintTolerance) {
+        if (it > 0 && exactA && pmax > innerTol) {
             if (!lastBordered) return NewtonResult::PrimalInfeasible;
             forceFactor = true;
         }
-        const bool withinTolerance =
-            smax <= st.stationarityTolerance * std::max(1.0, gmax) && pmax <= 0.01 * st.constraintTolerance;
+        const bool withinTolerance = smax <= st.stationarityTolerance * std::max(1.0, gmax) && pmax <= innerTol;
         if (withinTolerance && lastStep <= st.stepTolerance) return NewtonResult::Converged;
         if (withinTolerance && it > 0 && lastWasNewton) {
             // Where the cost is flat at a bound (a -> 0 under sum sigma^3), Newton only halves

@@ -183,6 +183,7 @@ private:
     std::vector<int> posHessLo_, posHessUp_;  ///< Hessian entry e at (a, b) and (b, a); -1 on the diagonal
     std::vector<int> posJacRow_, posJacCol_;  ///< Jacobian entry e at (n + row, col) and (col, n + row)
     std::vector<double> g_, hv_, r_, atl_;
+    std::vector<double> rAbs_;                  ///< per row: |b_j| + sum |A_e x| (the round-off scale of r_)
     ActiveSet sliding_;                         ///< SlidingToBound: the variables heading to a bound (-1, +1)
     std::vector<double> xStart_, lambdaStart_;  ///< x and lambda where the current active set's Newton began
     /// Variables in a quadratic group; with weight > 0 in the frame also costed (the step test
