@@ -1,6 +1,7 @@
 #include "io/ResultTable.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -13,10 +14,15 @@ std::FILE* openOrThrow(const std::string& path) {
     if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
     return f;
 }
-void writeNumber(std::FILE* f, double v) {
-    if (std::isnan(v)) std::fputs("nan", f);
-    else if (std::isinf(v)) std::fputs(v > 0 ? "inf" : "-inf", f);
-    else std::fprintf(f, "%.10g", v);
+/// Writes v into buf as printf's "%.10g" would (std::to_chars with a precision is specified as
+/// printf in the C locale, and is several times faster than glibc's printf), "nan", "inf" or
+/// "-inf" for the non-finite values; returns the length. buf holds at least kNumberChars.
+constexpr std::size_t kNumberChars = 32;
+std::size_t formatNumber(char* buf, double v) {
+    if (std::isnan(v)) return std::strlen(std::strcpy(buf, "nan"));
+    if (std::isinf(v)) return std::strlen(std::strcpy(buf, v > 0 ? "inf" : "-inf"));
+    return static_cast<std::size_t>(std::to_chars(buf, buf + kNumberChars, v, std::chars_format::general, 10).ptr -
+                                    buf);
 }
 }  // namespace
 
@@ -56,14 +62,16 @@ void ResultTable::append(const std::vector<double>& row) {
     if (row.size() != columns_.size())
         throw std::invalid_argument("ResultTable: row of " + std::to_string(row.size()) + " values for " +
                                     std::to_string(columns_.size()) + " columns");
+    char buf[kNumberChars];
     for (std::size_t i = 0; i < row.size(); ++i) {
+        const std::size_t n = formatNumber(buf, row[i]);  // once for both files
         if (csv_) {
             if (i) std::fputc(',', csv_);
-            writeNumber(csv_, row[i]);
+            std::fwrite(buf, 1, n, csv_);
         }
         if (sto_) {
             if (i) std::fputc('\t', sto_);
-            writeNumber(sto_, row[i]);
+            std::fwrite(buf, 1, n, sto_);
         }
     }
     if (csv_) std::fputc('\n', csv_);

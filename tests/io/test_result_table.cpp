@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using fsim::io::ResultColumn;
 using fsim::io::ResultTable;
 
 namespace {
@@ -69,6 +71,40 @@ TEST(ResultTable, CsvAndStoAgreeAndCarryUnits) {
     EXPECT_NEAR(sto.rows[3][1], std::sin(0.3), 1e-9);
     EXPECT_TRUE(std::isnan(sto.rows[5][1]));
     EXPECT_THROW(ResultTable((dir / "b.csv").string(), "", "x", {{"time", "s"}}).append({1, 2}), std::invalid_argument);
+}
+
+// Numbers are written as printf's %.10g writes them (the tables' documented precision), whatever
+// the formatter inside: compared with snprintf over signs, magnitudes from subnormal to 1e300,
+// integers, values that round up at the 10th digit, and the non-finite values.
+TEST(ResultTable, NumbersAreWrittenAsPrintfWritesTenSignificantDigits) {
+    const fs::path dir = fs::temp_directory_path() / "fsim_result_table";
+    fs::create_directories(dir);
+    const std::vector<double> values = {
+        0.0,           -0.0,           1.0,          -1.0,     0.1,      1.0 / 3.0, -2.0 / 3.0, 9.9999999995,
+        9.99999999949, 123456789012.0, 1e-5,         1.5e-300, 4.9e-324, 1e300,     -7.25e22,   0.000123456789012,
+        6.02214076e23, 44.074,         std::nan(""), HUGE_VAL, -HUGE_VAL};
+    std::vector<ResultColumn> cols;
+    for (std::size_t i = 0; i < values.size(); ++i) cols.push_back({"c" + std::to_string(i), "-"});
+    {
+        ResultTable t((dir / "n.csv").string(), (dir / "n.sto").string(), "numbers", cols);
+        t.append(values);
+    }
+    std::string expected;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        char buf[64];
+        if (std::isnan(values[i])) std::snprintf(buf, sizeof buf, "nan");
+        else if (std::isinf(values[i])) std::snprintf(buf, sizeof buf, values[i] > 0 ? "inf" : "-inf");
+        else std::snprintf(buf, sizeof buf, "%.10g", values[i]);
+        expected += (i ? "," : "") + std::string(buf);
+    }
+    const auto csv = lines(dir / "n.csv");
+    ASSERT_EQ(csv.size(), 2u);
+    EXPECT_EQ(csv[1], expected);
+    const auto sto = lines(dir / "n.sto");
+    std::string stoExpected = expected;
+    for (char& c : stoExpected)
+        if (c == ',') c = '\t';
+    EXPECT_EQ(sto.back(), stoExpected);
 }
 
 TEST(ResultTable, ValidAfterEveryFlushEvenIfNeverClosed) {
