@@ -79,7 +79,12 @@ public:
         /// this is far below stationarityTolerance: where the cost is flat, a multiplier of the
         /// wrong sign of only ~1e-9 already moves activations by ~1e-4 (arm6, a driver bound).
         double multiplierTolerance = 1e-12;
-        int maxNewtonIterations = 30;
+        /// Newton steps per active set. Where an activation slides to 0 under sum sigma^3 the
+        /// steps only halve: frames of the full-body model needed 49-65 steps over 1-3 active
+        /// sets. At a limit of 30 four of its 501 frames fell back to Ipopt (~80M instructions
+        /// each; with the cold frame 0, 43 % of the optimizer's instructions in the Simbody run).
+        /// The KKT test, not this limit, decides what is accepted.
+        int maxNewtonIterations = 100;
         int maxActiveSetChanges = 8;
     };
     struct Outcome {
