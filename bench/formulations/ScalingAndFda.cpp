@@ -100,18 +100,29 @@ std::map<std::string, double> readInstructions(const std::string& path) {
     std::fclose(fp);
     return perFrame;
 }
+
+/// The N-link chain (chainYaml) as a model description.
+model::ModelDescription chainModel(int N) {
+    return model::parseModel(chainYaml(N), "chain" + std::to_string(N) + ".yaml");
+}
+
+/// Its IDA over [0, duration] s (not to failure), the same for the timed and the callgrind runs.
+IdaOptions chainIdaOptions(const model::ModelDescription& desc, double duration) {
+    IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
+    opt.startTime = 0;
+    opt.endTime = duration;
+    opt.untilFailure = false;
+    return opt;
+}
 }  // namespace
 
 void scalingCallgrind(int minN, int maxN, const std::vector<std::string>& formulations, double duration, int skip) {
 #if FSIM_BENCH_HAVE_CALLGRIND
     for (const std::string& name : formulations)
         for (int N = minN; N <= maxN; N *= 2) {
-            const model::ModelDescription desc = model::parseModel(chainYaml(N), "chain" + std::to_string(N) + ".yaml");
+            const model::ModelDescription desc = chainModel(N);
             std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
-            IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
-            opt.startTime = 0;
-            opt.endTime = duration;
-            opt.untilFailure = false;
+            const IdaOptions opt = chainIdaOptions(desc, duration);
             progress("scaling instructions " + name + ": N = " + std::to_string(N) + " ...");
             int frames = 0;
             f->runStaticOptimization(opt, [&](const IdaFrame&) {
@@ -149,12 +160,9 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
         double prev = kNaN, prevInstr = kNaN;
         double worst = 0, worstInstr = 0;
         for (int N = minN; N <= maxN; N *= 2) {
-            const model::ModelDescription desc = model::parseModel(chainYaml(N), "chain" + std::to_string(N) + ".yaml");
+            const model::ModelDescription desc = chainModel(N);
             std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
-            IdaOptions opt = IdaOptions::fromAnalysis(desc.analysis);
-            opt.startTime = 0;
-            opt.endTime = duration;
-            opt.untilFailure = false;
+            const IdaOptions opt = chainIdaOptions(desc, duration);
             progress("scaling " + name + ": N = " + std::to_string(N) + " ...");
             const IdaRun r = runIda(*f, opt, false, 5, budget);
             const double us = r.steadyUsPerFrame;
