@@ -127,13 +127,15 @@ void drawFigures(const model::ModelDescription& desc, const std::string& dir, co
 }
 
 int runElbowCommand(const ElbowOptions& o) {
+    // First, before the model is read: a signal during a slow set-up (a large model, a sanitizer
+    // build) then stops the run after its first frame with valid files, instead of killing it.
+    installInterruptHandlers();
     const model::ModelDescription desc = loadModelForCommand(o.model);
     if (desc.muscles.empty()) throw io::UsageError(o.model + ": the elbow case needs at least one muscle");
     const std::string dir = prepareOutputFolder(o.out);
     std::vector<std::string> names;
     if (o.formulation == "both") names = {"natural", "simbody"};
     else names = {o.formulation};
-    installInterruptHandlers();
 
     std::vector<ElbowRun> runs;
     for (const std::string& name : names) {

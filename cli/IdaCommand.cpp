@@ -108,6 +108,9 @@ nlohmann::json repeatJson(const motion::RepeatedMotion& r, const formulations::I
 }
 
 int runIdaCommand(const IdaCommandOptions& cmdOptions) {
+    // First, before the model is read: a signal during a slow set-up (a large model, a sanitizer
+    // build) then stops the run after its first frame with valid files, instead of killing it.
+    installInterruptHandlers();
     IdaCommandOptions o = cmdOptions;
     o.so = effectiveStaticOptimizationArgs(o.model, cmdOptions.so);
     model::ModelDescription desc = loadModelForCommand(o.model);
@@ -203,7 +206,6 @@ int runIdaCommand(const IdaCommandOptions& cmdOptions) {
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/ida/" + desc.name : o.out);
 
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, formulation);
-    installInterruptHandlers();
     if (!o.json)
         std::fprintf(stderr, "ida[%s]: %s, %s at %g Hz\n", formulation.c_str(), o.model.c_str(),
                      options.untilFailure ? "until the motion fails"

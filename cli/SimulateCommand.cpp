@@ -32,6 +32,9 @@ struct SimulateOptions {
 };
 
 int runSimulateCommand(const SimulateOptions& o) {
+    // First, before the model is read: a signal during a slow set-up (a large model, a sanitizer
+    // build) then stops the run after its first frame with valid files, instead of killing it.
+    installInterruptHandlers();
     model::ModelDescription desc = loadModelForCommand(o.model);
     const MotionArgs motionArgs = effectiveMotionArgs(o.model, o.motion);
     if (!motionArgs.file.empty() || motionArgs.lowpassHz) {
@@ -61,7 +64,6 @@ int runSimulateCommand(const SimulateOptions& o) {
                                  desc.analysis.startTime + options.duration, o.json);
     const std::string dir = prepareOutputFolder(o.out.empty() ? "results/simulate/" + desc.name : o.out);
     std::unique_ptr<formulations::Formulation> f = makeFormulationForCommand(desc, formulation);
-    installInterruptHandlers();
 
     const std::string stem = dir + "/simulate_" + formulation;
     io::ResultTable table(stem + ".csv", stem + ".sto", desc.name + " forward dynamics (" + formulation + ")",

@@ -65,7 +65,10 @@ private:
     std::vector<std::array<int, 2>> rowBody_;
     std::vector<Block, Eigen::aligned_allocator<Block>> linv_;  // per body: L(j, j)^{-1}
     std::vector<char> pointRow_;  // per constraint row: PointComponent (4 non-zeros per body)
-    Eigen::LLT<Block> llt_;       // workspace for the diagonal blocks
+    // Workspace for the diagonal blocks. Made from the identity so that its state is defined
+    // before the first factorisation: Eigen's default LLT leaves its info uninitialised, and
+    // copying a Data whose minimum-norm matrix was never factorised read it (UBSan).
+    Eigen::LLT<Block> llt_{Block::Identity()};
 };
 
 }  // namespace fsim::nc
