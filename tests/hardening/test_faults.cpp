@@ -51,8 +51,18 @@ std::string lightElbow() {
     return p.string();
 }
 
-/// Starts `fatiguesim ida LIGHT_ELBOW --until-failure --out OUT`, sends `sig` after 0.5 s, returns
-/// the status (SIGKILL and -1 if it has not stopped 30 s after the signal).
+/// Whether the run writing into `out` has started: its output folder holds a file.
+bool startedWriting(const fs::path& out) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out, ec))
+        if (e.is_regular_file(ec)) return true;
+    return false;
+}
+
+/// Starts `fatiguesim ida LIGHT_ELBOW --until-failure --out OUT`, sends `sig` 0.3 s after the run
+/// has started writing (at most 30 s of waiting for that), returns the status (SIGKILL and -1 if it
+/// has not stopped 30 s after the signal). A fixed delay from the start was not enough: a
+/// sanitizer build of the tool takes ~0.6 s to reach main.
 int interruptedRun(int sig, const fs::path& out, std::vector<std::string> args = {}) {
     const std::string model = lightElbow();
     const std::string bin = tool();
@@ -67,7 +77,8 @@ int interruptedRun(int sig, const fs::path& out, std::vector<std::string> args =
         execv(bin.c_str(), argv.data());
         _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    for (int i = 0; i < 3000 && !startedWriting(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     kill(pid, sig);
     int st = 0;
     for (int i = 0; i < 3000; ++i) {
@@ -118,7 +129,7 @@ void checkInterruptedOutputs(int sig, const char* name) {
     EXPECT_EQ(s.at("interrupted"), true) << s.dump();
     EXPECT_EQ(s.at("signal"), sig) << s.dump();
     const int frames = s.at("frames").get<int>();
-    EXPECT_GT(frames, 0) << "0.5 s is enough for some frames";
+    EXPECT_GT(frames, 0) << "0.3 s of running is enough for some frames";
 
     // CSV: a header and `frames` complete rows (as many fields as the header), times every 1/50 s.
     const std::string csvText = readFile(out / "ida_natural.csv");
