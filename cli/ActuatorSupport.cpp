@@ -30,17 +30,9 @@ bool nameTaken(const model::ModelDescription& desc, const std::string& name) {
 
 StaticOptimizationArgs effectiveStaticOptimizationArgs(const std::string& modelPath,
                                                        const StaticOptimizationArgs& commandLine) {
-    std::ifstream in(modelPath);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!opensim::isOverlay(text.str())) return commandLine;
-    std::optional<opensim::OverlayStaticOptimization> so;
-    try {
-        so = opensim::parseOverlay(text.str(), modelPath).staticOptimization;
-    } catch (const std::exception& e) {
-        throw io::UsageError(e.what());
-    }
-    if (!so) return commandLine;
+    const std::optional<opensim::OverlayModel> overlay = readOverlayForCommand(modelPath);
+    if (!overlay || !overlay->staticOptimization) return commandLine;
+    const std::optional<opensim::OverlayStaticOptimization>& so = overlay->staticOptimization;
     StaticOptimizationArgs a = commandLine;
     a.opensimSo = commandLine.opensimSo || so->opensim;
     if (!a.activationExponent && a.opensimSo) a.activationExponent = so->activationExponent;

@@ -49,19 +49,23 @@ std::vector<motion::CoordinateName> osimNames(const std::string& modelPath, cons
 
 }  // namespace
 
-MotionArgs effectiveMotionArgs(const std::string& modelPath, const MotionArgs& commandLine) {
-    if (!commandLine.file.empty() || endsWith(modelPath, ".osim")) return commandLine;
+std::optional<opensim::OverlayModel> readOverlayForCommand(const std::string& modelPath) {
     std::ifstream in(modelPath);
     std::ostringstream text;
     text << in.rdbuf();
-    if (!opensim::isOverlay(text.str())) return commandLine;
-    std::optional<opensim::OverlayMotion> m;
+    if (!opensim::isOverlay(text.str())) return std::nullopt;
     try {
-        m = opensim::parseOverlay(text.str(), modelPath).motion;
+        return opensim::parseOverlay(text.str(), modelPath);
     } catch (const std::exception& e) {
         throw io::UsageError(e.what());
     }
-    if (!m) return commandLine;
+}
+
+MotionArgs effectiveMotionArgs(const std::string& modelPath, const MotionArgs& commandLine) {
+    if (!commandLine.file.empty() || endsWith(modelPath, ".osim")) return commandLine;
+    const std::optional<opensim::OverlayModel> overlay = readOverlayForCommand(modelPath);
+    if (!overlay || !overlay->motion) return commandLine;
+    const std::optional<opensim::OverlayMotion>& m = overlay->motion;
     MotionArgs a;
     a.file = m->file;
     a.lowpassHz = commandLine.lowpassHz ? commandLine.lowpassHz : m->lowpassHz;

@@ -6,6 +6,7 @@
 
 #include "model/ModelDescription.h"
 #include "motion/MotionDrivers.h"
+#include "opensim/OsimOverlay.h"
 
 #include <optional>
 #include <string>
@@ -27,6 +28,10 @@ struct MotionArgs {
     std::optional<double> blendSeconds;  ///< the blend window [s] (default 0.25 s)
     std::optional<int> maxRepetitions;   ///< the cap of a repeated run (default 1000)
 };
+
+/// The overlay (YAML next to an .osim) at modelPath, parsed; nullopt when the file is not an
+/// overlay. A bad overlay is an io::UsageError naming file, line and key.
+std::optional<opensim::OverlayModel> readOverlayForCommand(const std::string& modelPath);
 
 /// The motion a command runs: `--motion` and its flags when `--motion` is given; else the model
 /// file's own (an overlay's `motion:` section, opensim/OsimOverlay.h) with `--lowpass`, `--gcv`
