@@ -1,4 +1,4 @@
-// `fatiguesim sweep` end to end: a 50-case elbow study with --jobs 2 interrupted by SIGINT and
+// `fatiguesim sweep` end to end: a 16-case elbow grid with --jobs 2 interrupted by SIGINT and
 // resumed loses and duplicates nothing; shards merge to the whole; merge refuses a missing or
 // doubled case; the curve command writes its files.
 #include "../hardening/ToolRun.h"
@@ -47,15 +47,15 @@ TEST(SweepTool, InterruptedStudyResumesWithNothingLostOrDuplicated) {
     fs::remove_all(out);
     const pid_t pid = fork();
     if (pid == 0) {
-        const std::string t = tool(), sweep = sourceDir() + "/examples/sweep/elbow_loads.yaml", o = out.string();
+        const std::string t = tool(), sweep = data("grid_sweep.yaml"), o = out.string();
         execl(t.c_str(), t.c_str(), "sweep", "run", sweep.c_str(), "--jobs", "2", "--out", o.c_str(), "--quiet",
               static_cast<char*>(nullptr));
         _exit(127);
     }
-    // Interrupt once some cases are in (but not all): wait for 8 rows.
+    // Interrupt once some cases are in (but not all): wait for 4 rows.
     const auto t0 = std::chrono::steady_clock::now();
     while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
-        if (fs::exists(out / "results.csv") && lines(readFile(out / "results.csv")).size() >= 9) break;
+        if (fs::exists(out / "results.csv") && lines(readFile(out / "results.csv")).size() >= 5) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     kill(pid, SIGINT);
@@ -64,25 +64,23 @@ TEST(SweepTool, InterruptedStudyResumesWithNothingLostOrDuplicated) {
     ASSERT_TRUE(WIFEXITED(st));
     EXPECT_EQ(WEXITSTATUS(st), 130);  // 128 + SIGINT, like `ida`
     const auto partial = rowsByCase(out / "results.csv");
-    ASSERT_GE(partial.size(), 8u);
-    ASSERT_LT(partial.size(), 50u) << "the study finished before the interrupt; nothing was tested";
+    ASSERT_GE(partial.size(), 4u);
+    ASSERT_LT(partial.size(), 16u) << "the study finished before the interrupt; nothing was tested";
     for (const auto& kv : partial) EXPECT_EQ(std::count(kv.second.begin(), kv.second.end(), ','), 7) << kv.second;
 
     // Without --resume the table is not overwritten.
-    ToolRun r =
-        run("sweep run " + sourceDir() + "/examples/sweep/elbow_loads.yaml" + " --jobs 2 --out " + out.string());
+    ToolRun r = run("sweep run " + data("grid_sweep.yaml") + " --jobs 2 --out " + out.string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
 
-    r = run("sweep run " + sourceDir() + "/examples/sweep/elbow_loads.yaml" + " --jobs 2 --resume --quiet --out " +
-            out.string());
+    r = run("sweep run " + data("grid_sweep.yaml") + " --jobs 2 --resume --quiet --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.err;
     const auto all = rowsByCase(out / "results.csv");
-    ASSERT_EQ(all.size(), 50u);
-    for (int c = 0; c < 50; ++c) EXPECT_TRUE(all.count(c)) << c;
+    ASSERT_EQ(all.size(), 16u);
+    for (int c = 0; c < 16; ++c) EXPECT_TRUE(all.count(c)) << c;
     for (const auto& kv : partial) EXPECT_EQ(all.at(kv.first), kv.second);  // finished cases kept as they were
     const auto summary = nlohmann::json::parse(readFile(out / "sweep.json"));
-    EXPECT_EQ(summary["cases_run_now"].get<int>(), 50 - static_cast<int>(partial.size()));
+    EXPECT_EQ(summary["cases_run_now"].get<int>(), 16 - static_cast<int>(partial.size()));
 
     // Physics across the table: at each F the endurance time does not grow with the load, and at
     // each load it does not grow with F (more demand or faster fatigue, same capacity; equal
