@@ -27,8 +27,13 @@ option(FSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# UBSan's alignment and null checks are left out: they instrument every pointer dereference and
+# made the numerical code (Eigen fixed-size kernels, the wrapping geodesics) 3x slower under ASan
+# than ASan with the other UBSan checks (16.5 s against 5.5 s for the plugin's wrapping tests),
+# while ASan already reports a null dereference (SEGV) and Eigen's own assertions, active because
+# NDEBUG is never defined here, check the alignment of its fixed-size types.
 if(FSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # libFuzzer targets in fuzz/ (clang only; scripts/fuzz). Everything is instrumented for coverage.
