@@ -100,6 +100,12 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApp(const SolverOptions& o, bool qu
     bool ok = true;
     ok &= opt->SetIntegerValue("print_level", o.printLevel);
     ok &= opt->SetStringValue("sb", "yes");  // no banner
+    // MUMPS's workspace over its own estimate: Ipopt's default 1000 % makes every factorisation of
+    // these small KKT systems allocate and free ~2 MB (fresh pages each time: a quarter of a cold
+    // frame's system time, and most of it under AddressSanitizer). The answer does not depend on it
+    // (elbow run to failure byte-identical), and when MUMPS reports too little memory (INFO(1) = -8
+    // or -9) Ipopt doubles the percentage and refactorises.
+    ok &= opt->SetIntegerValue("mumps_mem_percent", 5);
     ok &= opt->SetNumericValue("tol", o.tolerance);
     ok &= opt->SetNumericValue("constr_viol_tol", o.constraintTolerance);
     ok &= opt->SetIntegerValue("max_iter", o.maxIterations);
