@@ -8,6 +8,7 @@ add_library(fsim_formulation_simbody STATIC
   SimbodyBuilder.cpp
   FunctionMobilizers.cpp
   SimbodyFormulation.cpp
+  RkfStepper.cpp
   SimbodyIda.cpp
   IdaMomentArms.cpp
   IdaReactions.cpp)

@@ -1,5 +1,7 @@
 #include "formulations/simbody/SimbodyFormulation.h"
 
+#include "formulations/simbody/RkfStepper.h"
+
 #include "simmath/RungeKuttaFeldbergIntegrator.h"
 
 #include <cmath>
@@ -384,39 +386,62 @@ double SimbodyFormulation::calcMomentArm(int muscle, int coordinate) const {
                                        SimTK::MobilizerUIndex(c.coordinate));
 }
 
+Sample SimbodyFormulation::fdaSample(const SimTK::State& st) const {
+    const SimbodyModel& m = *fda_;
+    Sample s;
+    s.time = st.getTime();
+    layoutQU(m, st, s.q, s.u);
+    for (int i = 0; i < m.muscles.getNumMuscles(); ++i) s.muscles.push_back(muscleSample(m, st, i, true));
+    s.energy = m.system.calcEnergy(st);
+    s.constraintError = m.closureError(st);
+    return s;
+}
+
 void SimbodyFormulation::simulate(const SimulationOptions& options,
                                   const std::function<bool(const Sample&)>& observer) {
     if (!(options.duration > 0) || !(options.outputInterval > 0))
         throw std::runtime_error("simulate: duration and outputInterval must be positive");
     SimbodyModel& m = *fda_;
     fdaState_ = m.state;  // the description's initial angles and rates, loop assembled
+    m.system.realize(fdaState_, SimTK::Stage::Instance);
+    const double t0 = fdaState_.getTime();
+    const int n = int(std::floor(options.duration / options.outputInterval + 1e-9));
+    cur_ = fda_.get();
     // Runge-Kutta-Fehlberg 5(4), like the natural formulation's Dormand-Prince 5(4): on the
     // elbow's 10 s swing it takes a third of Merson's 4(3) steps at the same accuracy setting
     // (4396 against 12382 at 1e-8), half the realizations. Merson's error estimate is the more
     // pessimistic: at equal setting its answer is ~10x closer to a 100x tighter run (first
     // second, 1e-8: 7.8e-7 against 9.4e-6 rad), i.e. RKF at 1e-8 answers like Merson at 1e-7.
+    // Every step ends at or before the next output time, as under a TimeStepper.
+    if (RkfStepper::canStep(fdaState_)) {
+        // No constraints, no events: Simbody's RKF steps without its integrator's overhead
+        // (RkfStepper.h); the observer sees the stepper's State.
+        RkfStepper stepper(m.system, options.accuracy);
+        stepper.initialize(fdaState_);
+        for (int k = 0; k <= n; ++k) {
+            const double tk = t0 + k * options.outputInterval;
+            while (k > 0 && fdaState_.getTime() < tk) stepper.step(fdaState_, tk);
+            curState_ = &fdaState_;
+            if (!observer(fdaSample(fdaState_))) break;
+        }
+        m.system.realize(fdaState_, SimTK::Stage::Dynamics);
+        curState_ = &fdaState_;
+        return;
+    }
+    // With constraints: Simbody's integrator (projection onto the constraints, constraint
+    // tolerance min(1e-6, accuracy)); the observer reads its own state (a State copy per sample
+    // costs ~10 % of the run), the formulation keeps a copy of the last one.
     SimTK::RungeKuttaFeldbergIntegrator integ(m.system);
     integ.setAccuracy(options.accuracy);
     integ.setConstraintTolerance(std::min(1e-6, options.accuracy));
     SimTK::TimeStepper ts(m.system, integ);
     ts.initialize(fdaState_);
-    const double t0 = fdaState_.getTime();
-    const int n = int(std::floor(options.duration / options.outputInterval + 1e-9));
-    // The observer sees the integrator's own state (a State copy per sample costs ~10 % of the
-    // run); the formulation keeps a copy of the last one when the run ends.
-    cur_ = fda_.get();
     for (int k = 0; k <= n; ++k) {
         if (k > 0) ts.stepTo(t0 + k * options.outputInterval);
         const SimTK::State& st = integ.getState();
         m.system.realize(st, SimTK::Stage::Dynamics);
         curState_ = &st;
-        Sample s;
-        s.time = st.getTime();
-        layoutQU(m, st, s.q, s.u);
-        for (int i = 0; i < m.muscles.getNumMuscles(); ++i) s.muscles.push_back(muscleSample(m, st, i, true));
-        s.energy = m.system.calcEnergy(st);
-        s.constraintError = m.closureError(st);
-        if (!observer(s)) break;
+        if (!observer(fdaSample(st))) break;
     }
     fdaState_ = integ.getState();
     m.system.realize(fdaState_, SimTK::Stage::Dynamics);

@@ -72,6 +72,8 @@ private:
     JointReaction treeJointReaction(const SimbodyModel& m, const SimTK::State& s, int joint,
                                     const SimTK::Vector_<SimTK::SpatialVec>& atM) const;
     MuscleSample muscleSample(const SimbodyModel& m, const SimTK::State& s, int muscle, bool dynamics) const;
+    // The sample of the FDA state s (realized to Dynamics) handed to a simulate() observer.
+    Sample fdaSample(const SimTK::State& s) const;
     void checkState(const std::vector<double>& v, const char* what) const;
 
     model::ModelDescription desc_;
