@@ -412,6 +412,16 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
             // at the bound that blocks most: release it.
             const int w = worstMultiplier(active, 0.0);
             if (w < 0 || ++out.activeSetChanges > st.maxActiveSetChanges) return out;
+            if (algebra_ == LinearAlgebra::Sparse) {
+                // Large models (KLU): release with it every bound whose wrong-sign multiplier is
+                // within a factor 10 of the worst, as for a verified point below. Where many
+                // muscles saturate at once (a = 1 on the 128-link chain) the bounds were released
+                // one per Newton run, each run ending in a factorisation that proves the set
+                // still infeasible (25 in a row in one frame).
+                const double worstViolation = wrongSign(w, active);
+                for (int i = 0; i < n_; ++i)
+                    if (i != w && wrongSign(i, active) >= 0.1 * worstViolation) active[i] = 0;
+            }
             active[w] = 0;
             // The blown-up step left x and lambda far off (activations of ~30 were seen, which
             // Newton then halved back over ~20 refactorisations under sum sigma^3): restart
