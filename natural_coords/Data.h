@@ -110,6 +110,13 @@ public:
     /// default where Phi_q^T Phi_q is singular (forward dynamics: eps sets the minimum norm).
     double minNormRegularization = 1e-8;
     double minNormUsedRegularization = 0;  ///< the value A was factorised with
+    /// Let a refined minimum-norm solve (minimumNormCorrection with more than one step) iterate
+    /// with the factorisation of an earlier (t, q), refreshed once a step shrinks the residual
+    /// less than tenfold. Only where Phi_q has full column rank (fully driven: q', q'' unique,
+    /// so the iteration's fixed point does not depend on the metric it was made with); the IDA's
+    /// velocities and accelerations then reuse the factorisation of the frame's position
+    /// correction, one factorisation per frame instead of two.
+    bool minNormReuse = false;
     VecX minNormQ;
     VecX wn1, wn2, wn3, wn4, wn5;         ///< n-sized scratch
     VecX wm1, wm2;                        ///< m-sized scratch

@@ -28,15 +28,29 @@ void prepareMinimumNorm(Data& D) {
 }
 
 int minimumNormCorrection(Data& D, const VecX& rhs, VecX& x, int maxSteps) {
-    prepareMinimumNorm(D);
+    // A factorisation made at another (t, q) serves a refined solve when the caller allows it
+    // (Data::minNormReuse): it is refreshed as soon as a step shrinks the residual less than
+    // tenfold. A single-step correction always takes a current one.
+    bool stale =
+        D.minNormReuse && maxSteps > 1 && D.minNormValid && D.minNormUsedRegularization == D.minNormRegularization;
+    if (stale) stale = !(D.minNormT == D.t && D.minNormQ == D.q);
+    else prepareMinimumNorm(D);
     // r = rhs - Phi_q x; x += (eps I + G)^{-1} Phi_q^T r, repeated until r stops shrinking.
+    const double scale = 1.0 + rhs.lpNorm<Eigen::Infinity>();
     double prev = INFINITY;
     int k = 0;
     for (; k < maxSteps; ++k) {
         applyJacobian(D, x, D.wm1);
         D.wm1 = rhs - D.wm1;
         const double res = D.wm1.lpNorm<Eigen::Infinity>();
-        if (res <= 1e-15 * (1.0 + rhs.lpNorm<Eigen::Infinity>()) || res > 0.5 * prev) break;
+        if (res <= 1e-15 * scale) break;
+        // Above 1e-13 of the right-hand side a slow step is the old metric's; below, round-off.
+        if (stale && res > 0.1 * prev && res > 1e-13 * scale) {
+            prepareMinimumNorm(D);
+            stale = false;
+        } else if (res > 0.5 * prev) {
+            break;
+        }
         prev = res;
         applyJacobianTranspose(D, D.wm1, D.wn1);
         D.minNormA.solve(D.wn1, D.wn2);

@@ -231,6 +231,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     // Tikhonov shift (Data.h); each refinement step then gains ~1e-5 instead of ~1e-2 on a
     // 64-link chain (velocities and accelerations 6 -> 3 steps), same converged q', q''.
     d.minNormRegularization = kDrivenRegularization;
+    d.minNormReuse = true;  // fully driven: see Data::minNormReuse
 
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         frameStates = loop.states();

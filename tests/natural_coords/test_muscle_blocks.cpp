@@ -7,6 +7,8 @@
 // a body left out of every path, so that slots, duplicates and ordering are all exercised.
 // 2. The smaller Tikhonov shift of the minimum-norm solves on a fully driven chain
 // (Data::minNormRegularization, as the IDA sets it): the same q, q', q'' in fewer steps.
+// 3. Velocities and accelerations iterated with the position correction's factorisation
+// (Data::minNormReuse, as the IDA sets it): the same q', q'' as with a fresh one.
 #include "TestModels.h"
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Data.h"
@@ -94,6 +96,38 @@ TEST(NcMuscleBlocks, SmallerShiftSameDrivenKinematicsFewerSteps) {
         EXPECT_LT(velocityViolation(model, b), 1e-12);
     }
     EXPECT_LT(stepsB, stepsA);
+}
+
+// Fully driven, q' and q'' are unique, so the refined minimum-norm iteration reaches them with
+// the factorisation of any nearby configuration (here the frame's predicted q, one position
+// correction away). The IDA's sequence (prediction, one-step position corrections, velocities,
+// accelerations) with and without reuse: differences seen <= 2e-15 in q, 1.5e-14 in q', 8e-12 in
+// q'' (|q'| ~ 9, |q''| ~ 75 at 48 links: round-off of the iterations); the bounds 1e-12, 1e-10
+// and 1e-9 leave two orders of margin. minNormQ != q afterwards shows that the velocities and
+// accelerations were iterated with the position correction's factorisation, not a fresh one.
+TEST(NcMuscleBlocks, ReusedFactorisationSameDrivenKinematics) {
+    const Model model = drivenChain(48);
+    Data a(model), b(model);
+    a.minNormRegularization = b.minNormRegularization = 1e-11;
+    b.minNormReuse = true;
+    KinematicsOptions opt;
+    opt.correctionSteps = 1;
+    for (int frame = 0; frame < 5; ++frame) {
+        const double t = 0.01 * frame;
+        for (Data* d : {&a, &b}) {
+            if (frame > 0) predictState(*d, t);
+            solveKinematics(model, *d, t, opt);
+        }
+        EXPECT_LT((a.q - b.q).lpNorm<Eigen::Infinity>(), 1e-12) << "frame " << frame;
+        EXPECT_LT((a.qd - b.qd).lpNorm<Eigen::Infinity>(), 1e-10) << "frame " << frame;
+        EXPECT_LT((a.qdd - b.qdd).lpNorm<Eigen::Infinity>(), 1e-9) << "frame " << frame;
+        EXPECT_GT(b.qdd.lpNorm<Eigen::Infinity>(), 0.01);
+        EXPECT_LT(velocityViolation(model, b), 1e-12);
+        if (frame > 0) {
+            EXPECT_EQ(a.minNormQ, a.q);
+            EXPECT_GT((b.minNormQ - b.q).lpNorm<Eigen::Infinity>(), 0.0);
+        }
+    }
 }
 
 TEST(NcMuscleBlocks, CompactRowsEqualDenseRows) {
