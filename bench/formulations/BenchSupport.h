@@ -102,6 +102,8 @@ struct IdaRun {
     double steadyUsPerFrame = kNaN;  // process CPU time, frames after the first `skip`
     std::vector<std::string> frameStatus;
     std::vector<std::vector<double>> activations;  // per frame (kept only when asked)
+    std::vector<double> objectives;                // per frame (kept only when asked)
+    std::vector<std::string> solverStatus;         // per frame: Ipopt's status or "Not_Called"
 
     double framesPerSecond() const { return wall > 0 ? frames / wall : kNaN; }
     double cpuFramesPerSecond() const { return cpu > 0 ? frames / cpu : kNaN; }

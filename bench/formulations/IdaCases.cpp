@@ -33,6 +33,8 @@ IdaRun runIda(Formulation& f, const IdaOptions& opt, bool keep, int skip, double
             a.reserve(fr.muscles.size());
             for (const auto& m : fr.muscles) a.push_back(m.activation);
             r.activations.push_back(std::move(a));
+            r.objectives.push_back(fr.objective);
+            r.solverStatus.push_back(fr.solverStatus);
         }
         const double now = cpuNow();
         if (r.frames == skip) {

@@ -85,6 +85,9 @@ std::string chainYaml(int N) {
 }
 
 namespace {
+/// Fastest vs cold reference on the chains: the bar for the fast path (1e-7).
+constexpr double kScalingActivationTolerance = 1e-7;
+
 /// "formulation N" -> instructions per steady frame, from the file scripts/bench writes after
 /// its callgrind pass (lines "formulation N instructions frames"); empty when there is none.
 std::map<std::string, double> readInstructions(const std::string& path) {
@@ -164,8 +167,52 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             std::unique_ptr<Formulation> f = fsim::formulations::makeFormulation(desc, name);
             const IdaOptions opt = chainIdaOptions(desc, duration);
             progress("scaling " + name + ": N = " + std::to_string(N) + " ...");
-            const IdaRun r = runIda(*f, opt, false, 5, budget);
+            const IdaRun r = runIda(*f, opt, true, 5, budget);
             const double us = r.steadyUsPerFrame;
+            // The timed frames again, untimed, with one cold Ipopt solve each: every frame the fast
+            // path answered must give the reference's activations to 1e-7. The reference runs
+            // Ipopt to tol 1e-11: at the model's 1e-9 a cold natural-coordinate solve leaves a
+            // muscle that sum sigma^3 does not need at a ~ 4e-6 (N = 1, frame 0) or 1e-3 (N = 4),
+            // with an objective 3x the optimum's, where 1e-11 gives the optimum to round-off.
+            // Frames Ipopt answered in the timed run are reported, not checked (they are Ipopt's).
+            IdaOptions refOpt = opt;
+            refOpt.referenceSolver = true;
+            refOpt.solver.tolerance = 1e-11;
+            refOpt.endTime = opt.startTime + (r.frames - 0.5) / opt.frameRate;  // frames 0 .. r.frames - 1
+            progress("scaling " + name + ": N = " + std::to_string(N) + ", cold reference over " +
+                     std::to_string(r.frames) + " frames ...");
+            const IdaRun ref = runIda(*f, refOpt, true, 0);
+            double maxDa = 0, maxDaIpopt = 0;
+            int compared = 0, worstFrame = -1, worstMuscle = -1;
+            for (int i = 0; i < std::min(ref.frames, r.frames); ++i) {
+                if (ref.frameStatus[i] != "solved" || r.frameStatus[i] != "solved") continue;
+                if (r.solverStatus[i] != "Not_Called") {
+                    for (std::size_t m = 0; m < std::min(ref.activations[i].size(), r.activations[i].size()); ++m)
+                        maxDaIpopt = std::max(maxDaIpopt, std::fabs(ref.activations[i][m] - r.activations[i][m]));
+                    continue;
+                }
+                for (std::size_t m = 0; m < std::min(ref.activations[i].size(), r.activations[i].size()); ++m)
+                    if (std::fabs(ref.activations[i][m] - r.activations[i][m]) > maxDa) {
+                        maxDa = std::fabs(ref.activations[i][m] - r.activations[i][m]);
+                        worstFrame = i;
+                        worstMuscle = int(m);
+                    }
+                ++compared;
+            }
+            std::string worstAt;
+            if (worstFrame >= 0) {
+                const int i = worstFrame;
+                worstAt = fmtDouble(" at frame %.0f", i) + ", " + desc.muscles[worstMuscle].parameters.name +
+                          fmtDouble(": reference %.9g", ref.activations[i][worstMuscle]) +
+                          fmtDouble(" (objective %.12g, ", ref.objectives[i]) + ref.solverStatus[i] +
+                          fmtDouble("), fastest %.9g", r.activations[i][worstMuscle]) +
+                          fmtDouble(" (objective %.12g, ", r.objectives[i]) + r.solverStatus[i] + ")";
+            }
+            check("scaling " + name + " N=" + std::to_string(N) + ": fastest vs cold reference",
+                  compared == r.fastPath && ref.frames == r.frames && maxDa <= kScalingActivationTolerance,
+                  fmtDouble("max |da| %.2g", maxDa) + " over the " + std::to_string(compared) +
+                      " fast-path frames of " + std::to_string(r.frames) + worstAt +
+                      fmtDouble("; Ipopt's frames %.2g", maxDaIpopt));
             const double dbl = us / prev;
             if (std::isfinite(dbl)) worst = std::max(worst, dbl);
             const int M = int(desc.muscles.size());
@@ -190,6 +237,8 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             e["instructions_doubling_ratio"] = number(dblInstr);
             e["frames"] = r.frames;
             e["fast_path_frames"] = r.fastPath;
+            e["max_diff_reference_activation"] = number(maxDa);
+            e["max_diff_reference_activation_ipopt_frames"] = number(maxDaIpopt);
             list.push_back(e);
             prev = us;
             prevInstr = instr;
