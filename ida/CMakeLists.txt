@@ -11,6 +11,7 @@ find_library(KLU_LIBRARY klu REQUIRED)
 
 add_library(fsim_ida STATIC
   StaticOptimizer.cpp
+  LeastResidual.cpp
   ProblemStructure.cpp
   FrameTnlp.cpp
   KktPolisher.cpp

@@ -2,6 +2,7 @@
 
 #include "ida/FrameTnlp.h"
 #include "ida/KktPolisher.h"
+#include "ida/LeastResidual.h"
 
 #include <IpIpoptApplication.hpp>
 
@@ -94,7 +95,9 @@ bool converged(Ipopt::ApplicationReturnStatus s) {
     return s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level;
 }
 
-Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApp(const SolverOptions& o, bool quadratic) {
+}  // namespace
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> makeIpoptApplication(const SolverOptions& o, bool quadratic) {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/o.printLevel > 0);
     auto opt = app->Options();
     bool ok = true;
@@ -137,15 +140,22 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApp(const SolverOptions& o, bool qu
     return app;
 }
 
-// The feasibility problem of a structure: variables [x; r], A x - r = b, cost 1/2 sum r^2.
-ProblemStructure makeFeasibilityStructure(const ProblemStructure& s) {
-    const int n = s.numVariables(), m = s.numEqualities();
-    std::vector<int> rows = s.jacobianRows(), cols = s.jacobianCols();
-    for (int j = 0; j < m; ++j) {
-        rows.push_back(j);
-        cols.push_back(n + j);
-    }
-    return ProblemStructure(n + m, m, std::move(rows), std::move(cols), std::vector<double>(n + m, 2.0));
+namespace {
+
+/// How far (in units of sqrt(tol), units of b) Ipopt's least residual may lie above the true one
+/// when the polish does not verify it: measured 1.03-1.06 sqrt(tol) for r* from 0 to 1.5e-6, less
+/// above (tests/ida/test_least_residual.cpp); 10 leaves a margin.
+constexpr double kIpoptResidualAccuracy = 10.0;
+
+/// The KKT test of the active-set solves (fast path, polish, least residual).
+KktPolisher::Settings polishSettings(const SolverOptions& o, int n) {
+    KktPolisher::Settings ps;
+    ps.constraintTolerance = o.constraintTolerance;
+    ps.stationarityTolerance = o.tolerance;
+    // Large models change more bounds per frame (muscles switching on and off along a chain);
+    // each change costs one factorisation, far less than the Ipopt solve a failure falls back to.
+    ps.maxActiveSetChanges = 8 + n / 8;
+    return ps;
 }
 
 }  // namespace
@@ -153,11 +163,8 @@ ProblemStructure makeFeasibilityStructure(const ProblemStructure& s) {
 struct StaticOptimizer::Impl {
     Impl(const ProblemStructure& s, const SolverOptions& o)
         : tnlp(new FrameTNLP(s)),
-          app(makeApp(o, s.isQuadratic())),
-          feasStructure(makeFeasibilityStructure(s)),
-          feasFrame(makeFrame(feasStructure)),
-          feasTnlp(new FrameTNLP(feasStructure)),
-          feasApp(makeApp(o, true)),
+          app(makeIpoptApplication(o, s.isQuadratic())),
+          leastResidual(s, o),
           x0(s.numVariables(), 0.0),
           polisher(s, *tnlp),
           wx(s.numVariables()),
@@ -167,13 +174,7 @@ struct StaticOptimizer::Impl {
           px(s.numVariables()),
           pLambda(s.numEqualities()),
           wActive(s.numVariables(), 0),
-          pActive(s.numVariables(), 0) {
-        const int n = s.numVariables(), m = s.numEqualities();
-        for (int j = 0; j < m; ++j) {
-            feasFrame.jacobianValues[s.numJacobianNonzeros() + j] = -1.0;
-            feasFrame.weights[n + j] = 0.5;
-        }
-    }
+          pActive(s.numVariables(), 0) {}
 
     /// Set the options that differ between cold and warm starts, only when the mode changes.
     void setMode(bool warm, const SolverOptions& o) {
@@ -201,10 +202,7 @@ struct StaticOptimizer::Impl {
 
     Ipopt::SmartPtr<FrameTNLP> tnlp;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-    ProblemStructure feasStructure;
-    FrameProblem feasFrame;
-    Ipopt::SmartPtr<FrameTNLP> feasTnlp;
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> feasApp;
+    LeastResidual leastResidual;  ///< the feasibility decision of frames Ipopt did not solve
     std::vector<double> x0;
     bool haveX0 = false;
 
@@ -242,10 +240,15 @@ struct StaticOptimizer::Impl {
     /// Step 3 (Ipopt converged): polish Ipopt's answer on its active set when o.polish; an
     /// unverified answer to a square system (n <= m) is Failed, not Solved.
     void polish(const SolverOptions& o, const KktPolisher::Settings& ps, int n, int m, FrameResult& R);
-    /// Step 4 (Ipopt did not converge): Infeasible or Failed, confirmed by the feasibility
-    /// problem (min |r|^2 s.t. A x - r = b, bounds on x) when o.confirmInfeasibility.
+    /// Step 4 (Ipopt did not converge, or step 3b refused its answer): Infeasible or Failed,
+    /// decided by the least-residual problem (LeastResidual.h) when o.confirmInfeasibility.
     void classifyUnsolved(const FrameProblem& frame, const SolverOptions& o, Ipopt::ApplicationReturnStatus st,
-                          bool crossed, int n, FrameResult& R);
+                          bool crossed, FrameResult& R);
+    /// Step 3b (Ipopt's answer, not verified by the polish): it stays Solved only if it meets
+    /// A x = b to the constraint tolerance within the bounds; otherwise the frame is decided by
+    /// the least-residual problem as one Ipopt did not solve.
+    void checkUnpolished(const FrameProblem& frame, const SolverOptions& o, Ipopt::ApplicationReturnStatus st,
+                         FrameResult& R);
 };
 
 StaticOptimizer::StaticOptimizer(const ProblemStructure& structure, const SolverOptions& options)
@@ -407,7 +410,7 @@ void StaticOptimizer::Impl::polish(const SolverOptions& o, const KktPolisher::Se
 }
 
 void StaticOptimizer::Impl::classifyUnsolved(const FrameProblem& frame, const SolverOptions& o,
-                                             Ipopt::ApplicationReturnStatus st, bool crossed, int n, FrameResult& R) {
+                                             Ipopt::ApplicationReturnStatus st, bool crossed, FrameResult& R) {
     FrameTNLP& T = *tnlp;
     T.clearWarmIterate();  // the next frame starts cold
     haveActive = false;
@@ -421,26 +424,51 @@ void StaticOptimizer::Impl::classifyUnsolved(const FrameProblem& frame, const So
         if (ipoptSaysInfeasible) R.status = FrameStatus::Infeasible;
         return;
     }
-    // Feasibility problem: same A, b and bounds on x; r free.
-    FrameProblem& F = feasFrame;
-    std::copy(frame.jacobianValues.begin(), frame.jacobianValues.end(), F.jacobianValues.begin());
-    std::copy(frame.rhs.begin(), frame.rhs.end(), F.rhs.begin());
-    std::copy(frame.lower.begin(), frame.lower.end(), F.lower.begin());
-    std::copy(frame.upper.begin(), frame.upper.end(), F.upper.begin());
-    FrameTNLP& FT = *feasTnlp;
-    FT.setFrame(&F);
-    FT.setColdStart(nullptr);
-    FT.resetSolveRecord();
-    const auto fst = runIpopt(*feasApp, feasTnlp);
-    R.feasibilityIterations = FT.lastIteration();
-    if (converged(fst)) {
-        const double* xf = FT.solutionX().data();
-        const double resid = T.evalConstraintViolation(xf);  // the x part of [x; r]
-        if (resid > o.infeasibilityThreshold) {
-            R.status = FrameStatus::Infeasible;
-            std::copy(xf, xf + n, R.x.begin());
-        }
+    // The least-residual problem (LeastResidual.h): Ipopt, then the active-set polish that
+    // makes its residual exact. Only a verified residual above the threshold, or Ipopt's own
+    // (an upper bound, accurate to ~sqrt(tol)) above it by more than that accuracy, is
+    // Infeasible; a verified residual at or below the threshold leaves the frame Failed with
+    // leastResidual set (the demand is met to within the threshold, the optimum was not found).
+    const LeastResidual::Result& L = leastResidual.solve(frame);
+    R.feasibilityIterations = L.ipoptIterations;
+    R.newtonIterations += L.newtonIterations;
+    if (L.verified) R.leastResidual = L.residual;
+    const bool infeasible = L.verified
+                                ? L.residual > o.infeasibilityThreshold
+                                : L.converged && L.ipoptResidual > o.infeasibilityThreshold +
+                                                                       kIpoptResidualAccuracy * std::sqrt(o.tolerance);
+    if (infeasible) {
+        R.status = FrameStatus::Infeasible;
+        std::copy(leastResidual.x().begin(), leastResidual.x().end(), R.x.begin());
     }
+}
+
+void StaticOptimizer::Impl::checkUnpolished(const FrameProblem& frame, const SolverOptions& o,
+                                            Ipopt::ApplicationReturnStatus st, FrameResult& R) {
+    FrameTNLP& T = *tnlp;
+    const int n = static_cast<int>(wx.size());
+    // Ipopt's Solve_Succeeded meets A x = b only to ~1e-8 |b| per row, not to 1e-8, and with
+    // its bounds relaxed by bound_relax_factor (1e-8 relative); Solved_To_Acceptable_Level stops
+    // at acceptable_constr_viol_tol (1e-2). Within ~1e-5 of the failure boundary both gave
+    // "solved" frames that no point within the bounds solves (seen: acceptable answers missing
+    // A x = b by 1e-5 on arm6; a frame 5e-7 beyond capacity "solved" with a residual of 5e-7).
+    // So an unverified answer must meet A x = b to the constraint tolerance with its x projected
+    // into the bounds. Without the polish (o.polish false: Ipopt's answers as they are) this
+    // applies to acceptable answers only.
+    const bool succeeded = st == Ipopt::Solve_Succeeded;
+    if (succeeded && !o.polish) return;
+    for (int i = 0; i < n; ++i) wx[i] = std::min(std::max(R.x[i], frame.lower[i]), frame.upper[i]);
+    if (T.evalConstraintViolation(wx.data()) <= o.constraintTolerance) return;
+    if (!o.confirmInfeasibility) {
+        R.status = FrameStatus::Failed;  // nothing to decide with: not a solution
+        return;
+    }
+    classifyUnsolved(frame, o, st, /*crossed=*/false, R);
+    // A Solve_Succeeded answer on a verifiably feasible frame (least residual within the
+    // constraint tolerance) stays as Ipopt gave it, just outside the bounds by their relaxation;
+    // the next frame starts cold.
+    if (succeeded && R.status == FrameStatus::Failed && R.leastResidual <= o.constraintTolerance)
+        R.status = FrameStatus::Solved;
 }
 
 // One frame: screen the data, then fast path -> Ipopt -> polish, or classify what Ipopt could
@@ -467,6 +495,7 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
 
     T.setFrame(&frame);
     R.feasibilityIterations = 0;
+    R.leastResidual = std::numeric_limits<double>::quiet_NaN();
     R.newtonIterations = 0;
     R.iterations = 0;
 
@@ -479,12 +508,7 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
         R.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return R;
     };
-    KktPolisher::Settings ps;
-    ps.constraintTolerance = options_.constraintTolerance;
-    ps.stationarityTolerance = options_.tolerance;
-    // Large models change more bounds per frame (muscles switching on and off along a chain);
-    // each change costs one factorisation, far less than the Ipopt solve a failure falls back to.
-    ps.maxActiveSetChanges = 8 + n / 8;
+    const KktPolisher::Settings ps = polishSettings(options_, n);
 
     // Fault injection (SolverOptions::injectIterationLimitAtSolve): this solve is Ipopt, cold,
     // with no iteration allowed. Every call counts, a frame with non-finite data too.
@@ -497,8 +521,13 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     if (!inject && !crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive && I.fastPath(ps, R))
         return finish();
     const Ipopt::ApplicationReturnStatus st = I.ipopt(frame, options_, inject, crossed, R);
-    if (converged(st) && !crossed) I.polish(options_, ps, n, m, R);
-    else I.classifyUnsolved(frame, options_, st, crossed, n, R);
+    if (converged(st) && !crossed) {
+        I.polish(options_, ps, n, m, R);
+        if (R.status == FrameStatus::Solved && R.method == SolveMethod::Ipopt)
+            I.checkUnpolished(frame, options_, st, R);
+    } else {
+        I.classifyUnsolved(frame, options_, st, crossed, R);
+    }
     return finish();
 }
 

@@ -120,9 +120,15 @@ struct FrameResult {
     /// "Not_Called" when the active-set fast path verified the frame without Ipopt.
     const char* ipoptStatus = "Not_Solved";
     SolveMethod method = SolveMethod::Ipopt;
-    int newtonIterations = 0;        ///< active-set Newton steps (fast path and polish)
-    int iterations = 0;              ///< Ipopt iterations of the main solve
-    int feasibilityIterations = 0;   ///< iterations of the infeasibility check (0 when not run)
+    int newtonIterations = 0;       ///< active-set Newton steps (fast path and polish)
+    int iterations = 0;             ///< Ipopt iterations of the main solve
+    int feasibilityIterations = 0;  ///< Ipopt iterations of the least-residual problem (0 when not run)
+    /// The verified least residual min max_j |(A x - b)_j| over the bounds (units of b): set when
+    /// Ipopt did not solve the frame and the least-residual problem's answer passed the KKT test
+    /// (LeastResidual.h); NaN otherwise. Infeasible frames have it above
+    /// SolverOptions::infeasibilityThreshold; a Failed frame with it at or below the threshold is
+    /// one whose demand can be met to within the threshold but whose optimum was not found.
+    double leastResidual = std::numeric_limits<double>::quiet_NaN();
     bool warmStarted = false;        ///< whether the solve started from the previous frame
     double objective = 0;            ///< f(x), unscaled
     double constraintViolation = 0;  ///< max_j |(A x - b)_j|, unscaled
@@ -130,6 +136,8 @@ struct FrameResult {
     double solveSeconds = 0;         ///< wall time of solve()
     /// The solution when Solved. When Infeasible: the point within the bounds that minimises
     /// ||A x - b||_2 (constraintViolation is then its residual). Otherwise Ipopt's last iterate.
+    /// Solved means a KKT-verified answer, or Ipopt's Solve_Succeeded, or its
+    /// Solved_To_Acceptable_Level when that meets A x = b to constraintTolerance.
     std::vector<double> x;
     /// Multipliers of A x = b for the unscaled cost (grad f + A^T y = bound multipliers), size m.
     std::vector<double> equalityMultipliers;
@@ -157,8 +165,10 @@ struct SolverOptions {
     /// std::invalid_argument from the constructor, naming it.
     std::vector<std::pair<std::string, std::string>> ipoptOptions;
     /// When the main solve does not converge, decide whether the frame is infeasible by solving
-    /// the feasibility problem min ||A x - b||^2 s.t. l <= x <= u (a convex QP, always feasible).
-    /// The frame is Infeasible when its optimum residual exceeds infeasibilityThreshold.
+    /// the least-residual problem min ||A x - b||^2 s.t. l <= x <= u (a convex QP, always
+    /// feasible) by Ipopt and an active-set polish (LeastResidual.h). The frame is Infeasible when
+    /// its verified least residual exceeds infeasibilityThreshold (when the polish does not
+    /// verify: when Ipopt's residual exceeds it by more than 10 sqrt(tolerance), Ipopt's accuracy).
     /// When false, Ipopt's own Infeasible_Problem_Detected is trusted as it is.
     bool confirmInfeasibility = true;
     /// After Ipopt converges, identify the active bounds and solve the resulting equality-
