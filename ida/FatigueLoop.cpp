@@ -114,6 +114,7 @@ double FatigueLoop::locateFailure(int frame, double tSolved, double tInfeasible,
     keptStates_ = states_;
     const double tol = kFailureTimeTolerance * (tInfeasible - tSolved);
     double lo = tSolved, hi = tInfeasible;
+    const double threshold = opt_.options().infeasibilityThreshold;
     // Each probe halves the bracket: log2(1 / kFailureTimeTolerance) = 20 probes; the bound
     // only guards against a NaN time.
     for (int probe = 0; probe < 64 && hi - lo > tol; ++probe) {
@@ -123,11 +124,20 @@ double FatigueLoop::locateFailure(int frame, double tSolved, double tInfeasible,
             rc_[m] = states_[m].residualCapacity();
         }
         builder(frame, t, rc_, problem_);
-        const FrameStatus status = opt_.solve(problem_).status;
+        const FrameResult& r = opt_.solve(problem_);
         ++S.failureProbes;
-        if (status == FrameStatus::Solved) lo = t;
-        else if (status == FrameStatus::Infeasible) hi = t;
-        else break;  // undecided this close to the boundary: keep the earliest time known infeasible
+        // A probe whose verified least residual is within the threshold is not infeasible (the
+        // demand is met to it), though its optimum was not found: the bisection seeks the
+        // instant the least residual exceeds the threshold, so it counts with the solved side.
+        const bool withinThreshold = r.status == FrameStatus::Failed && r.leastResidual <= threshold;
+        if (r.status == FrameStatus::Solved || withinThreshold) {
+            lo = t;
+            if (withinThreshold) ++S.probesWithinThreshold;
+        } else if (r.status == FrameStatus::Infeasible) {
+            hi = t;
+        } else {
+            break;  // undecided: keep the earliest time known infeasible
+        }
     }
     states_ = keptStates_;
     for (std::size_t m = 0; m < states_.size(); ++m) rc_[m] = states_[m].residualCapacity();

@@ -21,11 +21,18 @@
 /// at a time t in that interval the muscles' fatigue state is the exact solution of Eq. 26 from
 /// frame k-1's state with frame k-1's target loads held (FatigueModel::advance over t - t_{k-1}),
 /// and the demanded load is the builder's frame problem at t (the motion, loads and residual
-/// capacities at t). t_f is the boundary between "solved" and "infeasible" found by bisection
-/// (infeasible at t_k, solved at t_{k-1}) to kFailureTimeTolerance * dt; a probe the solver fails
-/// on ends the bisection (t_f is then the earliest time known infeasible). So the endurance time
-/// follows the continuous fatigue state instead of stepping by dt: it converges as the frame rate
-/// grows. After the bisection the builder is called once more at (t_k, frame k's residual
+/// capacities at t). t_f is the boundary between "not infeasible" and "infeasible" found by
+/// bisection (infeasible at t_k, solved at t_{k-1}) to kFailureTimeTolerance * dt. Infeasible
+/// means a verified least residual above SolverOptions::infeasibilityThreshold (LeastResidual.h),
+/// so t_f is where the demand first exceeds what the muscles can do by more than that threshold.
+/// A probe that is Failed with FrameResult::leastResidual at or below the threshold (its demand
+/// is met to within the threshold, but not to the constraint tolerance, or its optimum was not
+/// found: such probes lie mostly between the exact capacity boundary, least residual 0, and t_f)
+/// counts as not infeasible; any other probe the solver fails on ends the bisection (t_f is then
+/// the earliest time known infeasible). Each probe's side is thus a property of the frame at t,
+/// not of the solver's path to it, so warm and cold solvers locate the same t_f. So the endurance
+/// time follows the continuous fatigue state instead of stepping by dt: it converges as the frame
+/// rate grows. After the bisection the builder is called once more at (t_k, frame k's residual
 /// capacities), so the caller's state is that of frame k again. An infeasible first frame has
 /// t_f = t_0 (nothing before it).
 
@@ -63,8 +70,11 @@ public:
         /// Time of the first infeasible frame, t_k [s]; NaN if every frame was feasible.
         double firstInfeasibleTime = std::numeric_limits<double>::quiet_NaN();
         double lastSolvedTime = std::numeric_limits<double>::quiet_NaN();
-        int failedFrames = 0;            ///< frames with FrameStatus::Failed
-        int failureProbes = 0;           ///< solves spent locating t_f
+        int failedFrames = 0;   ///< frames with FrameStatus::Failed
+        int failureProbes = 0;  ///< solves spent locating t_f
+        /// Probes that were Failed with a verified least residual within the threshold (counted
+        /// as not infeasible; see "Endurance time").
+        int probesWithinThreshold = 0;
         bool stoppedByObserver = false;  ///< the observer returned false
     };
 
