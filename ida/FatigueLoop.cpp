@@ -110,11 +110,31 @@ FatigueLoop::Summary FatigueLoop::runFrames(int numFrames, const TimeAt& timeAt,
     return S;
 }
 
+int FatigueLoop::probeSide(const FrameResult& r, Summary& S) {
+    // The side is that of the least residual r* = min max_j |(A x - b)_j| over the bounds: beyond
+    // the boundary when r* > the constraint tolerance. A verified solution x within the bounds
+    // proves r* <= ||A x - b||_2 <= sqrt(m) max_j |(A x - b)_j|, so where that bound is already
+    // within the tolerance no least-residual solve is needed; else r* is computed (exact,
+    // verified), unless the frame's own solve did (Infeasible or Failed frames).
+    const double tol = opt_.options().constraintTolerance;
+    const double sqrtM = std::sqrt(static_cast<double>(opt_.structure().numEqualities()));
+    if (r.status == FrameStatus::Solved && r.method != SolveMethod::Ipopt && sqrtM * r.constraintViolation <= tol)
+        return -1;
+    const FrameStatus status = r.status;
+    const double leastResidual = std::isnan(r.leastResidual) ? opt_.calcLeastResidual(problem_) : r.leastResidual;
+    if (!std::isnan(leastResidual)) {
+        if (status != FrameStatus::Solved && leastResidual <= tol) ++S.unsolvedFeasibleProbes;
+        return leastResidual > tol ? +1 : -1;
+    }
+    // Not verified: the frame's status decides, a Failed frame nothing.
+    if (status == FrameStatus::Solved) return -1;
+    return status == FrameStatus::Infeasible ? +1 : 0;
+}
+
 double FatigueLoop::locateFailure(int frame, double tSolved, double tInfeasible, const Builder& builder, Summary& S) {
     keptStates_ = states_;
     const double tol = kFailureTimeTolerance * (tInfeasible - tSolved);
     double lo = tSolved, hi = tInfeasible;
-    const double threshold = opt_.options().infeasibilityThreshold;
     // Each probe halves the bracket: log2(1 / kFailureTimeTolerance) = 20 probes; the bound
     // only guards against a NaN time.
     for (int probe = 0; probe < 64 && hi - lo > tol; ++probe) {
@@ -126,18 +146,9 @@ double FatigueLoop::locateFailure(int frame, double tSolved, double tInfeasible,
         builder(frame, t, rc_, problem_);
         const FrameResult& r = opt_.solve(problem_);
         ++S.failureProbes;
-        // A probe whose verified least residual is within the threshold is not infeasible (the
-        // demand is met to it), though its optimum was not found: the bisection seeks the
-        // instant the least residual exceeds the threshold, so it counts with the solved side.
-        const bool withinThreshold = r.status == FrameStatus::Failed && r.leastResidual <= threshold;
-        if (r.status == FrameStatus::Solved || withinThreshold) {
-            lo = t;
-            if (withinThreshold) ++S.probesWithinThreshold;
-        } else if (r.status == FrameStatus::Infeasible) {
-            hi = t;
-        } else {
-            break;  // undecided: keep the earliest time known infeasible
-        }
+        const int side = probeSide(r, S);
+        if (side == 0) break;  // undecided: keep the earliest time known beyond the boundary
+        (side < 0 ? lo : hi) = t;
     }
     states_ = keptStates_;
     for (std::size_t m = 0; m < states_.size(); ++m) rc_[m] = states_[m].residualCapacity();

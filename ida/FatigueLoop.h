@@ -21,16 +21,20 @@
 /// at a time t in that interval the muscles' fatigue state is the exact solution of Eq. 26 from
 /// frame k-1's state with frame k-1's target loads held (FatigueModel::advance over t - t_{k-1}),
 /// and the demanded load is the builder's frame problem at t (the motion, loads and residual
-/// capacities at t). t_f is the boundary between "not infeasible" and "infeasible" found by
-/// bisection (infeasible at t_k, solved at t_{k-1}) to kFailureTimeTolerance * dt. Infeasible
-/// means a verified least residual above SolverOptions::infeasibilityThreshold (LeastResidual.h),
-/// so t_f is where the demand first exceeds what the muscles can do by more than that threshold.
-/// A probe that is Failed with FrameResult::leastResidual at or below the threshold (its demand
-/// is met to within the threshold, but not to the constraint tolerance, or its optimum was not
-/// found: such probes lie mostly between the exact capacity boundary, least residual 0, and t_f)
-/// counts as not infeasible; any other probe the solver fails on ends the bisection (t_f is then
-/// the earliest time known infeasible). Each probe's side is thus a property of the frame at t,
-/// not of the solver's path to it, so warm and cold solvers locate the same t_f. So the endurance
+/// capacities at t). t_f is the exact capacity boundary, found by bisection (beyond it at t_k,
+/// before it at t_{k-1}) to kFailureTimeTolerance * dt: a probe lies beyond it when its least
+/// residual r* = min max_j |(A x - b)_j| over the bounds (LeastResidual.h, exact: verified by an
+/// active-set solve) exceeds SolverOptions::constraintTolerance (1e-8), i.e. when even the
+/// least-squares point misses A x = b by more than the optimizer's own tolerance. That is decided for the frame at t
+/// alone, whatever the optimizer made of it: a verified solution x within the bounds with
+/// sqrt(m) max_j |(A x - b)_j| <= the tolerance proves r* within it (no further solve); any other
+/// probe, solved by Ipopt's answer alone, Failed, or Infeasible, is decided by its verified r*
+/// (the least-residual problem is solved for it when the frame's own solve did not). So warm
+/// and cold optimizers locate the same t_f: frames between t_f and the Infeasible threshold
+/// (r* up to SolverOptions::infeasibilityThreshold) are neither solvable nor called
+/// Infeasible, and which of them a solver happened to solve no longer matters. When r* does not
+/// verify, the probe's status decides (Solved before, Infeasible beyond); a Failed one ends the
+/// bisection (t_f is then the earliest time known beyond). So the endurance
 /// time follows the continuous fatigue state instead of stepping by dt: it converges as the frame
 /// rate grows. After the bisection the builder is called once more at (t_k, frame k's residual
 /// capacities), so the caller's state is that of frame k again. An infeasible first frame has
@@ -72,9 +76,9 @@ public:
         double lastSolvedTime = std::numeric_limits<double>::quiet_NaN();
         int failedFrames = 0;   ///< frames with FrameStatus::Failed
         int failureProbes = 0;  ///< solves spent locating t_f
-        /// Probes that were Failed with a verified least residual within the threshold (counted
-        /// as not infeasible; see "Endurance time").
-        int probesWithinThreshold = 0;
+        /// Probes the optimizer did not solve whose verified least residual is within the
+        /// constraint tolerance (counted before the boundary; see "Endurance time").
+        int unsolvedFeasibleProbes = 0;
         bool stoppedByObserver = false;  ///< the observer returned false
     };
 
@@ -113,6 +117,9 @@ private:
     Summary runFrames(int numFrames, const TimeAt& timeAt, const StepAfter& stepAfter, const Builder& builder,
                       const Observer& observer, bool stopOnInfeasible);
     double locateFailure(int frame, double tSolved, double tInfeasible, const Builder& builder, Summary& S);
+    /// Which side of the boundary a probe with result r (for problem_) lies on: -1 before, +1
+    /// beyond, 0 undecided (see "Endurance time").
+    int probeSide(const FrameResult& r, Summary& S);
 
     StaticOptimizer& opt_;
     std::vector<int> act_;

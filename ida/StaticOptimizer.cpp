@@ -317,6 +317,12 @@ Ipopt::ApplicationReturnStatus runIpopt(Ipopt::IpoptApplication& app, const Ipop
 
 }  // namespace
 
+double StaticOptimizer::calcLeastResidual(const FrameProblem& frame) {
+    checkSizes(structure_, frame);
+    const LeastResidual::Result& L = impl_->leastResidual.solve(frame);
+    return L.verified ? L.residual : std::numeric_limits<double>::quiet_NaN();
+}
+
 void StaticOptimizer::Impl::failNonFinite(FrameResult& R) {
     tnlp->clearWarmIterate();
     haveActive = false;

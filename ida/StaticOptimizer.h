@@ -203,6 +203,11 @@ public:
     /// reference stays valid until the next solve().
     const FrameResult& solve(const FrameProblem& frame);
 
+    /// The least residual min max_j |(A x - b)_j| over the bounds of `frame` (units of b), from
+    /// the least-residual problem verified by the active-set polish (LeastResidual.h); NaN when it
+    /// does not verify. Leaves the warm start and lastResult() as they are.
+    double calcLeastResidual(const FrameProblem& frame);
+
     /// Forget the previous frame: the next solve() starts cold.
     void resetWarmStart();
     /// Start the next cold solve from x0 (size n; projected into the bounds) instead of 0.

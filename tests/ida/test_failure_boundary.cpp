@@ -5,13 +5,12 @@
 // row tau + r RC F^ a = T. With T = TL r F^ the target load is TL every solved frame, so the
 // fatigue state between the last solved frame and the failure is the exact advance from rest
 // with TL held, and the least residual at time t is max(0, T - r F^ RC(t)). The bisection seeks
-// the instant that least residual exceeds the infeasibility threshold (FatigueLoop.h):
-//   RC(t_f) = TL - threshold / (r F^),
-// later than the exact capacity boundary RC(t_0) = TL by threshold / (r F^ |dRC/dt|) = 3.9e-6 s
-// here, 39 times the bisection's tolerance (1e-6 dt = 1e-7 s). Probes between t_0 and t_f are
-// neither solvable (A x = b to 1e-8) nor infeasible; where Ipopt alone decided them (its least
-// residual ~3e-5 for any of them), the located instant depended on which probes Ipopt happened
-// to solve, and differed between the two solvers.
+// the instant it exceeds the constraint tolerance (FatigueLoop.h), RC(t_f) = TL - tol / (r F^),
+// 3.9e-8 s after the exact capacity boundary RC(t_0) = TL here (RC falls by 8.6e-3 per s), so
+// the located instant (the bracket's upper end) lies in [t_0, t_0 + 1e-6 dt + 3.9e-8 s].
+// Probes between t_0 and the Infeasible threshold's instant RC = TL - 1e-6 / (r F^), 3.9e-6 s
+// later, are neither solvable nor Infeasible; the cold reference's Ipopt decided some of them
+// one way and the warm optimizer another before the least residual was exact.
 #include "ida/FatigueLoop.h"
 #include "ida/StaticOptimizer.h"
 
@@ -41,7 +40,7 @@ FatigueLoop::Summary runToFailure(const SolverOptions& o, double rF, double T, d
     });
 }
 
-TEST(FailureBoundary, WarmAndColdSolversLocateTheThresholdInstant) {
+TEST(FailureBoundary, WarmAndColdSolversLocateTheExactCapacityBoundary) {
     const double rF = 30.0, TL = 0.6, T = TL * rF, dt = 0.1;  // r F^ = 30 N m
     SolverOptions cold;
     cold.warmStart = false;
@@ -61,13 +60,14 @@ TEST(FailureBoundary, WarmAndColdSolversLocateTheThresholdInstant) {
         }
         return hi;
     };
-    const double t0 = instant(TL), tf = instant(TL - threshold / rF);
+    const double tol = SolverOptions().constraintTolerance;
+    const double t0 = instant(TL), tf = instant(TL - tol / rF), tThreshold = instant(TL - threshold / rF);
     std::printf(
-        "[ info ] exact boundary %.9f s, threshold instant %.9f s; warm %.9f s (%d probes, %d within),"
-        " cold %.9f s (%d probes, %d within)\n",
-        t0, tf, warm.enduranceTime, warm.failureProbes, warm.probesWithinThreshold, ref.enduranceTime,
-        ref.failureProbes, ref.probesWithinThreshold);
-    ASSERT_GT(tf - t0, 30 * FatigueLoop::kFailureTimeTolerance * dt);  // the two are told apart
+        "[ info ] exact boundary %.9f s, located %.9f s, threshold instant %.9f s; warm %.9f s (%d "
+        "probes, %d unsolved before), cold %.9f s (%d probes, %d unsolved before)\n",
+        t0, tf, tThreshold, warm.enduranceTime, warm.failureProbes, warm.unsolvedFeasibleProbes, ref.enduranceTime,
+        ref.failureProbes, ref.unsolvedFeasibleProbes);
+    ASSERT_GT(tThreshold - t0, 30 * FatigueLoop::kFailureTimeTolerance * dt);  // a band worth probing
 
     for (const FatigueLoop::Summary* S : {&warm, &ref}) {
         EXPECT_EQ(S->lastStatus, FrameStatus::Infeasible);
@@ -76,7 +76,6 @@ TEST(FailureBoundary, WarmAndColdSolversLocateTheThresholdInstant) {
         // TL are exact to round-off: a = T / (r F^ RC) is a verified KKT point every frame).
         EXPECT_GE(S->enduranceTime, tf - 1e-9);
         EXPECT_LE(S->enduranceTime, tf + FatigueLoop::kFailureTimeTolerance * dt + 1e-9);
-        EXPECT_GT(S->probesWithinThreshold, 0);  // the band between t_0 and t_f was probed
     }
     EXPECT_EQ(warm.enduranceTime, ref.enduranceTime);
     EXPECT_EQ(warm.firstInfeasibleFrame, ref.firstInfeasibleFrame);

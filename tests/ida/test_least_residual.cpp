@@ -6,9 +6,9 @@
 //   |tau_i| <= eps, 0 <= a_m <= 1, cost sum (c_m a_m)^3 (sigma^3 with unit PCSA).
 // The most the frame can produce is 2 eps + c_1 + c_2 (every variable at its upper bound), so for
 // b = 2 eps + c_1 + c_2 + delta with delta >= 0 the least residual is exactly delta, at
-// x = (eps, eps, 1, 1). tau_1 - tau_2 has no cost in the least-residual problem: the polish's
+// x = (eps, eps, 1, 1). Where the drivers are free (delta = 0: any feasible point is a least-
+// residual point) tau_1 - tau_2 has no cost in the least-residual problem, and the polish's
 // regularisation is what makes its Newton system regular.
-#include "ida/FatigueLoop.h"
 #include "ida/LeastResidual.h"
 #include "ida/StaticOptimizer.h"
 
@@ -51,12 +51,14 @@ TEST(LeastResidual, PolishedResidualIsTheClosedFormWhereIpoptsIsNot) {
         EXPECT_NEAR(r.residual, delta, kExact) << delta;
         if (delta > 0) {
             EXPECT_DOUBLE_EQ(lr.x()[0], kEps);
+            EXPECT_DOUBLE_EQ(lr.x()[1], kEps);
             EXPECT_DOUBLE_EQ(lr.x()[2], 1.0);
             EXPECT_DOUBLE_EQ(lr.x()[3], 1.0);
         }
         // Ipopt's residual is an upper bound (its x is within the bounds) ...
         EXPECT_GE(r.ipoptResidual, delta - kExact) << delta;
-        std::printf("delta %.1e: Ipopt %.3e, polished %.3e\n", delta, r.ipoptResidual, r.residual);
+        std::printf("[ info ] delta %.1e: least residual by Ipopt %.3e, polished %.3e\n", delta, r.ipoptResidual,
+                    r.residual);
         // ... that near the threshold is too coarse to decide: ~sqrt(tol) above delta.
         if (delta < 1e-5) {
             EXPECT_GT(r.ipoptResidual - delta, 1e-6) << delta;
@@ -79,8 +81,9 @@ TEST(LeastResidual, FramesJustAboveAndJustBelowTheThresholdAreClassified) {
     EXPECT_DOUBLE_EQ(above.x[2], 1.0);
     EXPECT_DOUBLE_EQ(above.x[3], 1.0);
 
-    // 0.5 threshold above capacity: not Infeasible (Ipopt's own least residual, ~2e-5, said it
-    // was), and not Solved either (A x = b cannot be met to 1e-8): Failed, residual reported.
+    // 0.5 threshold above capacity: not Infeasible (Ipopt's own least residual, 3.3e-5, says it
+    // is), and not Solved either (A x = b cannot be met to 1e-8 within the bounds, though Ipopt's
+    // Solve_Succeeded answer claims it with a residual of 5e-7): Failed, residual reported.
     fillJoint(kCapacity + 0.5 * threshold, f);
     const FrameResult& below = opt.solve(f);
     EXPECT_EQ(below.status, FrameStatus::Failed)
