@@ -6,7 +6,7 @@
 namespace fsim::ida {
 
 enum class FrameStatus {
-    Solved,      ///< Ipopt converged (Solve_Succeeded or Solved_To_Acceptable_Level)
+    Solved,      ///< a KKT-verified answer, or an Ipopt answer that meets A x = b (FrameResult::x says which)
     Infeasible,  ///< no x satisfies A x = b within the bounds (confirmed, see SolverOptions)
     Failed,      ///< anything else: see FrameResult::ipoptStatus
 };
