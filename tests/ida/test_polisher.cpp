@@ -212,7 +212,14 @@ TEST(KktPolisher, BorderedActiveSetChangesAgreeWithTheDenseSolve) {
         for (int k = 0; k < S.jp.muscles; ++k) {
             const auto i = static_cast<std::size_t>(S.jp.activation(k));
             EXPECT_NEAR(D.x[i], S.x[i], 1e-9) << "frame " << frame << ", muscle " << k;
-            EXPECT_EQ(D.active[i], S.active[i]) << "frame " << frame << ", muscle " << k;
+            // The same active status, except for a muscle at its bound to round-off (1e-12): free
+            // at a = 4e-15 in one solve and held at 0 in the other is the same point, and which
+            // of the two a solve reports depends on the last bit of a multiplier near 0.
+            const bool atBound = std::fabs(D.x[i]) <= 1e-12 && std::fabs(S.x[i]) <= 1e-12;
+            if (!atBound) {
+                EXPECT_EQ(D.active[i], S.active[i])
+                    << "frame " << frame << ", muscle " << k << ": x dense " << D.x[i] << ", sparse " << S.x[i];
+            }
         }
     }
 }
