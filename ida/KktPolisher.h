@@ -80,7 +80,7 @@ public:
         /// wrong sign of only ~1e-9 already moves activations by ~1e-4 (arm6, a driver bound),
         /// and under w a^3 a muscle held at a = 0 by a wrong-sign z would sit at
         /// a = sqrt(z / 3w): with 1e-12 the chains' fast path left small activations 5e-6 to
-        /// 1.5e-4 from a cold Ipopt solve at tol 1e-11 (N = 32 to 128), with 1e-15 within 1e-6.
+        /// 1.5e-4 from a cold Ipopt solve at tol 1e-11 (N = 32 to 128), with 1e-14 within 1e-6 (N <= 64).
         double multiplierTolerance = 1e-14;
         /// Newton steps per active set. Where an activation slides to 0 under sum sigma^3 the
         /// steps only halve: frames of the full-body model needed 49-65 steps over 1-3 active
