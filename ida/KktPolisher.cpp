@@ -229,6 +229,16 @@ int KktPolisher::worstMultiplier(const ActiveSet& active, double tol) const {
     return worst;
 }
 
+void KktPolisher::releaseBounds(int worst, double tol, ActiveSet& active) const {
+    const double worstViolation = wrongSign(worst, active);
+    active[worst] = 0;
+    if (algebra_ != LinearAlgebra::Sparse) return;
+    for (int i = 0; i < n_; ++i) {
+        const double violation = wrongSign(i, active);
+        if (violation > tol && violation >= 0.1 * worstViolation) active[i] = 0;
+    }
+}
+
 KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const ActiveSet& active,
                                               std::vector<double>& lambda, const Settings& st, int& iterations) {
     const FrameProblem& f = *t_.frame();
@@ -412,17 +422,10 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
             // at the bound that blocks most: release it.
             const int w = worstMultiplier(active, 0.0);
             if (w < 0 || ++out.activeSetChanges > st.maxActiveSetChanges) return out;
-            if (algebra_ == LinearAlgebra::Sparse) {
-                // Large models (KLU): release with it every bound whose wrong-sign multiplier is
-                // within a factor 10 of the worst, as for a verified point below. Where many
-                // muscles saturate at once (a = 1 on the 128-link chain) the bounds were released
-                // one per Newton run, each run ending in a factorisation that proves the set
-                // still infeasible (25 in a row in one frame).
-                const double worstViolation = wrongSign(w, active);
-                for (int i = 0; i < n_; ++i)
-                    if (i != w && wrongSign(i, active) >= 0.1 * worstViolation) active[i] = 0;
-            }
-            active[w] = 0;
+            // With the others near it on the KLU path: where many muscles saturate at once
+            // (a = 1 on the 128-link chain) bounds released one per Newton run each ended in a
+            // factorisation proving the set still infeasible (25 in a row in one frame).
+            releaseBounds(w, 0.0, active);
             // The blown-up step left x and lambda far off (activations of ~30 were seen, which
             // Newton then halved back over ~20 refactorisations under sum sigma^3): restart
             // from where this active set started.
@@ -453,17 +456,7 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
         const double dualTol = st.multiplierTolerance * std::max(1.0, gmax);
         const int worst = worstMultiplier(active, dualTol);
         if (worst >= 0) {
-            active[worst] = 0;  // release the variable that most wants to leave its bound
-            if (algebra_ == LinearAlgebra::Sparse) {
-                // Large models (KLU): release with it every variable whose wrong-sign
-                // multiplier is within a factor 10 of the worst; each change costs a
-                // refactorisation there, and many muscles switch on in the same frame.
-                const double worstViolation = std::fabs(g_[worst] + atl_[worst]);
-                for (int i = 0; i < n_; ++i) {
-                    const double violation = wrongSign(i, active);
-                    if (violation > dualTol && violation >= 0.1 * worstViolation) active[i] = 0;
-                }
-            }
+            releaseBounds(worst, dualTol, active);  // the variable that most wants to leave its bound
             if (++out.activeSetChanges > st.maxActiveSetChanges) return out;
             continue;
         }

@@ -140,6 +140,11 @@ private:
     bool outsideBounds(int i, double xi) const;
     /// The active (non-fixed) variable whose multiplier has the most wrong sign, or -1.
     int worstMultiplier(const ActiveSet& active, double tol) const;
+    /// Free variable `worst` (from worstMultiplier) and, on the KLU path, with it every active
+    /// variable whose wrong sign exceeds tol and is within a factor 10 of worst's: there each
+    /// active-set change costs a factorisation, and many bounds change in the same frame
+    /// (muscles switching on along a chain). g_ and atl_ must be current.
+    void releaseBounds(int worst, double tol, ActiveSet& active) const;
     void gradient(const std::vector<double>& x);  // g_ = scaled grad f
     void hessian(const std::vector<double>& x);   // hv_ = scaled Hessian values (pattern)
 

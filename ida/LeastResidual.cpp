@@ -20,10 +20,6 @@ ProblemStructure makeQpStructure(const ProblemStructure& s) {
     return ProblemStructure(n + m, m, std::move(rows), std::move(cols), std::vector<double>(n + m, 2.0));
 }
 
-bool converged(Ipopt::ApplicationReturnStatus s) {
-    return s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level;
-}
-
 }  // namespace
 
 LeastResidual::LeastResidual(const ProblemStructure& s, const SolverOptions& o)
@@ -47,10 +43,7 @@ LeastResidual::LeastResidual(const ProblemStructure& s, const SolverOptions& o)
         qp_.jacobianValues[nnz + j] = -1.0;
         qp_.weights[n_ + j] = 0.5;
     }
-    settings_.constraintTolerance = o.constraintTolerance;
-    settings_.stationarityTolerance = o.tolerance;
-    // As many active-set corrections as the optimizer's polish allows for n + m variables.
-    settings_.maxActiveSetChanges = 8 + (n_ + m_) / 8;
+    settings_ = makePolishSettings(o, n_ + m_);
 }
 
 const LeastResidual::Result& LeastResidual::solve(const FrameProblem& frame) {
@@ -71,7 +64,7 @@ const LeastResidual::Result& LeastResidual::solve(const FrameProblem& frame) {
         st = Ipopt::NonIpopt_Exception_Thrown;
     }
     R.ipoptIterations = T.lastIteration();
-    if (!converged(st)) return R;
+    if (!ipoptConverged(st)) return R;
     R.converged = true;
     const std::vector<double>& xi = T.solutionX();
     std::copy(xi.begin(), xi.end(), wx_.begin());

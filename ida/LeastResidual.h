@@ -41,6 +41,13 @@ namespace fsim::ida {
 /// linear solver, the user's Ipopt options); `quadratic` sets hessian_constant. Throws as the
 /// StaticOptimizer constructor does (defined in StaticOptimizer.cpp).
 Ipopt::SmartPtr<Ipopt::IpoptApplication> makeIpoptApplication(const SolverOptions& o, bool quadratic);
+/// Solve_Succeeded or Solved_To_Acceptable_Level (defined in StaticOptimizer.cpp).
+bool ipoptConverged(Ipopt::ApplicationReturnStatus s);
+/// The KKT test of the active-set solves (fast path, polish, least residual) for n variables:
+/// the optimizer's constraint and stationarity tolerances, and 8 + n / 8 active-set changes
+/// (large models change more bounds per frame; each change costs one factorisation, far less
+/// than the Ipopt solve a failure falls back to). Defined in StaticOptimizer.cpp.
+KktPolisher::Settings makePolishSettings(const SolverOptions& o, int n);
 
 class LeastResidual {
 public:

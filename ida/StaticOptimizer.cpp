@@ -91,11 +91,11 @@ const char* statusName(Ipopt::ApplicationReturnStatus s) {
     return "Unknown_Ipopt_Status";
 }
 
-bool converged(Ipopt::ApplicationReturnStatus s) {
+}  // namespace
+
+bool ipoptConverged(Ipopt::ApplicationReturnStatus s) {
     return s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level;
 }
-
-}  // namespace
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> makeIpoptApplication(const SolverOptions& o, bool quadratic) {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/o.printLevel > 0);
@@ -153,8 +153,9 @@ namespace {
 /// above (tests/ida/test_least_residual.cpp); 10 leaves a margin.
 constexpr double kIpoptResidualAccuracy = 10.0;
 
-/// The KKT test of the active-set solves (fast path, polish, least residual).
-KktPolisher::Settings polishSettings(const SolverOptions& o, int n) {
+}  // namespace
+
+KktPolisher::Settings makePolishSettings(const SolverOptions& o, int n) {
     KktPolisher::Settings ps;
     ps.constraintTolerance = o.constraintTolerance;
     ps.stationarityTolerance = o.tolerance;
@@ -163,8 +164,6 @@ KktPolisher::Settings polishSettings(const SolverOptions& o, int n) {
     ps.maxActiveSetChanges = 8 + n / 8;
     return ps;
 }
-
-}  // namespace
 
 struct StaticOptimizer::Impl {
     Impl(const ProblemStructure& s, const SolverOptions& o)
@@ -520,7 +519,7 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
         R.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return R;
     };
-    const KktPolisher::Settings ps = polishSettings(options_, n);
+    const KktPolisher::Settings ps = makePolishSettings(options_, n);
 
     // Fault injection (SolverOptions::injectIterationLimitAtSolve): this solve is Ipopt, cold,
     // with no iteration allowed. Every call counts, a frame with non-finite data too.
@@ -533,7 +532,7 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     if (!inject && !crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive && I.fastPath(ps, R))
         return finish();
     const Ipopt::ApplicationReturnStatus st = I.ipopt(frame, options_, inject, crossed, R);
-    if (converged(st) && !crossed) {
+    if (ipoptConverged(st) && !crossed) {
         I.polish(options_, ps, n, m, R);
         if (R.status == FrameStatus::Solved && R.method == SolveMethod::Ipopt)
             I.checkUnpolished(frame, options_, st, R);

@@ -136,8 +136,9 @@ struct FrameResult {
     double solveSeconds = 0;         ///< wall time of solve()
     /// The solution when Solved. When Infeasible: the point within the bounds that minimises
     /// ||A x - b||_2 (constraintViolation is then its residual). Otherwise Ipopt's last iterate.
-    /// Solved means a KKT-verified answer, or Ipopt's Solve_Succeeded, or its
-    /// Solved_To_Acceptable_Level when that meets A x = b to constraintTolerance.
+    /// Solved means a KKT-verified answer, or an Ipopt answer that meets A x = b to
+    /// constraintTolerance with x projected into the bounds (with polish off, Solve_Succeeded as
+    /// it is), or Solve_Succeeded on a frame whose verified least residual is within that tolerance.
     std::vector<double> x;
     /// Multipliers of A x = b for the unscaled cost (grad f + A^T y = bound multipliers), size m.
     std::vector<double> equalityMultipliers;
