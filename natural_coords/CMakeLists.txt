@@ -11,6 +11,7 @@ add_library(fsim_natural_coords STATIC
   PathWrapping.cpp
   Kinematics.cpp
   InverseDynamics.cpp
+  JointSpace.cpp
   ForwardDynamics.cpp)
 target_include_directories(fsim_natural_coords PUBLIC ${FSIM_LAYER_INCLUDES})
 target_link_libraries(fsim_natural_coords PUBLIC fsim_core fsim_muscle fsim_wrap Eigen3::Eigen)

@@ -42,13 +42,18 @@ void computeReactions(const Model& model, Data& D) {
     const auto& drivers = model.drivers();
     for (std::size_t di = 0; di < drivers.size(); ++di) {
         const Driver& d = drivers[di];
-        const Joint& j = joints[d.joint];
         DriverEffort& e = D.driverEfforts[di];
         e.torque = -D.lambda[d.row];
-        if (j.type == JointType::Revolute) e.axis = direction(D, j.parent, col(j.axesInParent, 2));
-        else if (d.coordinate == 0) e.axis = direction(D, j.parent, col(j.axesInParent, 0));
-        else e.axis = direction(D, j.child, col(j.axesInChild, 1));
+        e.axis = driverAxis(model, D, static_cast<int>(di));
     }
+}
+
+Vec3d driverAxis(const Model& model, const Data& D, int driver) {
+    const Driver& d = model.drivers()[static_cast<std::size_t>(driver)];
+    const Joint& j = model.joints()[static_cast<std::size_t>(d.joint)];
+    if (j.type == JointType::Revolute) return direction(D, j.parent, col(j.axesInParent, 2));
+    if (d.coordinate == 0) return direction(D, j.parent, col(j.axesInParent, 0));
+    return direction(D, j.child, col(j.axesInChild, 1));
 }
 
 void inverseDynamics(const Model& model, Data& D) {

@@ -30,6 +30,10 @@ void inverseDynamics(const Model& model, Data& data);
 /// forward dynamics).
 void computeReactions(const Model& model, Data& data);
 
+/// The unit axis [ground axes] a driver's angle turns about, right-handed: revolute z_P,
+/// universal angle 0 x_P, angle 1 y_C (Model.h); its effort is a torque about it.
+Vec3d driverAxis(const Model& model, const Data& data, int driver);
+
 /// Wrench (force, moment about `point`) equivalent to a generalised force Q on one body.
 void wrenchFromGeneralisedForce(const Data& data, int body, const double* Q, const Vec3d& point, Vec3d& force,
                                 Vec3d& moment);

@@ -21,3 +21,5 @@ fsim_add_test(NAME test_nc_wrapping LABEL natural_coords
   SOURCES test_wrapping.cpp LIBS fsim_natural_coords)
 fsim_add_test(NAME test_nc_adaptive_integrator LABEL natural_coords
   SOURCES test_adaptive_integrator.cpp LIBS fsim_natural_coords)
+fsim_add_test(NAME test_nc_joint_space LABEL natural_coords
+  SOURCES test_joint_space.cpp LIBS fsim_natural_coords)
