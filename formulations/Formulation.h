@@ -162,6 +162,13 @@ struct IdaOptions {
     /// weight * |F|^2 per entry, F the joint reaction force [N] (JointReaction::force; the
     /// moment is not penalised). Natural formulation only; the Simbody one refuses a non-empty list.
     std::vector<model::ReactionPenalty> reactionPenalties;
+    /// Natural formulation: pose each frame in joint space (formulations/natural/IdaProblem.h:
+    /// every constraint multiplier but the drivers' eliminated, the reactions recovered from each
+    /// subtree's wrench balance) when the model is a fully driven tree and no reaction is
+    /// penalised; false keeps the paper's form with every multiplier an unknown. The two have the
+    /// same solutions; the joint-space one is smaller (the system Simbody's formulation solves).
+    /// The Simbody formulation is always in joint space and ignores this.
+    bool eliminateReactions = true;
 };
 
 /// One frame of the static-optimization inverse dynamics (paper Sec. 2.4-2.5).

@@ -3,27 +3,33 @@
 //   |lambda_d| <= eps on bounded drivers (Eq. 17), 0 <= a <= 1 (Eq. 18), other lambda free (Eq. 19)
 //   cost: sigma3 sum (a RC F^_CE / PCSA)^3 (Eq. 20), a2, a3, force_p sum (a RC F^_CE / F0)^p;
 //   multipliers weight 0 (exponent 2).
+// On a fully driven tree without reaction penalties the rows are multiplied by R^T (the velocity
+// transformation), which leaves only the drivers' multipliers (IdaProblem.h, joint-space form);
+// the reactions are then recovered per frame. Bounds and costs are the same in both forms.
 // A driver row is Phi = sin(angle - theta(t)) (natural_coords/Model.h): at the solution
 // dPhi/d(angle) = 1, so its multiplier is in N m and the driver effort is -lambda exactly; eps
 // bounds lambda directly, no scale conversion.
 // Coordinate actuators (IdaActuators.h): x gains u after a; actuator k's column is its
 // coordinate's driver-row gradient times -F_opt (the effort F_opt u acts as -lambda of that row).
 // Joint-load penalties (IdaOptions::reactionPenalties, the paper's conclusion): one quadratic
-// group W |F|^2 per penalised joint, see penaltyGroups().
+// group W |F|^2 per penalised joint, see penaltyGroups(); they keep the full form.
 #include "formulations/CostWeight.h"
 #include "formulations/IdaActuators.h"
 #include "formulations/IdaSolverOptions.h"
 #include "formulations/IdaSummary.h"
+#include "formulations/natural/IdaProblem.h"
 #include "formulations/natural/NaturalFormulation.h"
 
 #include "ida/FatigueLoop.h"
 #include "natural_coords/Constraints.h"
 #include "natural_coords/Forces.h"
 #include "natural_coords/InverseDynamics.h"
+#include "natural_coords/JointSpace.h"
 #include "natural_coords/Kinematics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace fsim::formulations::natural {
@@ -96,98 +102,45 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     const BuildResult driven = buildDriven({});
     const nc::Model& M = driven.model;
     nc::Data d(M);
-    const int n = d.n, m = d.m, nm = d.nm;
+    const int nm = d.nm;
 
-    // Sparsity: constraint row r touches the 12 coordinates of each body in d.rowBody[r];
-    // muscle k those of each body on its path.
-    std::vector<int> jr, jc;
-    struct Block {
-        int row, body;
-    };
-    std::vector<Block> rowBlocks;
-    for (int r = 0; r < m; ++r)
-        for (int b : d.rowBody[static_cast<std::size_t>(r)])
-            if (b >= 0) {
-                rowBlocks.push_back({r, b});
-                for (int i = 0; i < 12; ++i) {
-                    jr.push_back(12 * b + i);
-                    jc.push_back(r);
-                }
-            }
-    std::vector<std::vector<int>> muscleBodies(static_cast<std::size_t>(nm));
-    for (int k = 0; k < nm; ++k) {
-        auto& mb = muscleBodies[static_cast<std::size_t>(k)];
-        const model::Muscle& mu = desc_.muscles[static_cast<std::size_t>(k)];
-        for (const model::PathPoint& p : mu.path)
-            if (p.bodyIndex >= 0 && std::find(mb.begin(), mb.end(), p.bodyIndex) == mb.end()) mb.push_back(p.bodyIndex);
-        for (const model::PathPoint& p : mu.path)
-            if (p.isMoving()) {  // its force acts through the joint angle on both of the joint's bodies
-                const model::Joint& j = desc_.joints[static_cast<std::size_t>(p.movingJoint)];
-                for (int b : {j.parentIndex, j.childIndex})
-                    if (b >= 0 && std::find(mb.begin(), mb.end(), b) == mb.end()) mb.push_back(b);
-            }
-        for (const model::MuscleWrap& w : mu.wraps) {
-            const int b = desc_.wrapObjects[static_cast<std::size_t>(w.objectIndex)].bodyIndex;
-            if (b >= 0 && std::find(mb.begin(), mb.end(), b) == mb.end()) mb.push_back(b);
-        }
-        for (int b : mb)
-            for (int i = 0; i < 12; ++i) {
-                jr.push_back(12 * b + i);
-                jc.push_back(m + k);
-            }
-    }
-    // Where the builder reads chi: muscle k's block of body b is slot muscleSlot(d, k, b) of
-    // d.chiBlocks (only the path's bodies are stored: O(path) per muscle and frame, not O(n)).
-    std::vector<int> muscleSlots;
-    for (int k = 0; k < nm; ++k)
-        for (int b : muscleBodies[static_cast<std::size_t>(k)]) {
-            const int sl = nc::muscleSlot(d, k, b);
-            if (sl < 0)
-                throw std::logic_error("natural formulation: a path body of muscle " + std::to_string(k) +
-                                       " has no chi block");
-            muscleSlots.push_back(sl);
-        }
-    // Coordinate actuators: the driver row of each one's coordinate, and its blocks.
+    // Coordinate actuators: the nc driver of each one's coordinate.
     const IdaActuators actuators(desc_, opt);
-    const int na = actuators.size(), firstActuator = m + nm;
-    std::vector<Block> actuatorBlocks;  // row = the actuator's index, body = the row body
-    std::vector<int> actuatorRow(static_cast<std::size_t>(na), -1);
+    const int na = actuators.size();
+    std::vector<ActuatorColumn> actuatorColumns(static_cast<std::size_t>(na));
     for (int a = 0; a < na; ++a) {
         const IdaActuators::Column& c = actuators.columns()[static_cast<std::size_t>(a)];
         for (std::size_t k = 0; k < desc_.drivers.size(); ++k)
             if (desc_.drivers[k].jointIndex == c.joint && desc_.drivers[k].coordinate == c.coordinate)
-                actuatorRow[static_cast<std::size_t>(a)] =
-                    M.drivers()[static_cast<std::size_t>(driven.driverIndex[k])].row;
-        const int row = actuatorRow[static_cast<std::size_t>(a)];
-        if (row < 0)
+                actuatorColumns[static_cast<std::size_t>(a)].driver = driven.driverIndex[k];
+        if (actuatorColumns[static_cast<std::size_t>(a)].driver < 0)
             throw std::runtime_error("natural formulation: actuator '" + c.name + "' acts on an undriven coordinate");
-        for (int b : d.rowBody[static_cast<std::size_t>(row)])
-            if (b >= 0) {
-                actuatorBlocks.push_back({a, b});
-                for (int i = 0; i < 12; ++i) {
-                    jr.push_back(12 * b + i);
-                    jc.push_back(firstActuator + a);
-                }
-            }
+        actuatorColumns[static_cast<std::size_t>(a)].optimalForce = c.optimalForce;
     }
-    std::vector<double> exponents(static_cast<std::size_t>(m + nm + na), 2.0);
+    // The joint-space form where it exists and no reaction multiplier carries a cost (IdaProblem.h).
+    const bool jointSpace =
+        opt.eliminateReactions && opt.reactionPenalties.empty() && nc::JointSpace::unsupportedReason(M).empty();
+    const std::unique_ptr<IdaProblem> problem =
+        jointSpace ? makeJointSpaceProblem(M, d, actuatorColumns) : makeFullProblem(M, d, actuatorColumns);
+    const int nx = problem->numVariables(), firstActuator = problem->firstActuator();
+    std::vector<double> exponents(static_cast<std::size_t>(nx), 2.0);
     const double pExp = activationCostExponent(opt);
     if (!(pExp >= 2))
         throw std::runtime_error("natural formulation: the activation exponent must be >= 2, got " +
                                  std::to_string(pExp));
     // OpenSim's conventions leave the passive fibre force (gPE) out of the equations of motion.
     const bool noPassive = opt.opensimStaticOptimization;
-    for (int k = 0; k < nm; ++k) exponents[static_cast<std::size_t>(m + k)] = pExp;
+    for (int k = 0; k < nm; ++k) exponents[static_cast<std::size_t>(problem->activationVariable(k))] = pExp;
     actuators.setExponents(exponents, firstActuator);
-    ida::ProblemStructure structure(m + nm + na, n, jr, jc, exponents,
-                                    penaltyGroups(desc_, driven, opt.reactionPenalties));
+    ida::ProblemStructure structure(nx, problem->numEqualities(), problem->jacobianRows(), problem->jacobianCols(),
+                                    exponents, penaltyGroups(desc_, driven, opt.reactionPenalties));
     const ida::SolverOptions so = makeSolverOptions(opt);
     ida::StaticOptimizer optimizer(structure, so);
 
     std::vector<int> actVars;
     std::vector<FatigueModel> models;
     for (int k = 0; k < nm; ++k) {
-        actVars.push_back(m + k);
+        actVars.push_back(problem->activationVariable(k));
         models.emplace_back(desc_.muscles[static_cast<std::size_t>(k)].fatigue,
                             desc_.muscles[static_cast<std::size_t>(k)].parameters.name);
     }
@@ -200,7 +153,7 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     ida::FrameProblem& P = loop.problem();
     std::vector<int> boundedRow(desc_.drivers.size(), -1);
     for (std::size_t k = 0; k < desc_.drivers.size(); ++k) {
-        const int row = M.drivers()[static_cast<std::size_t>(driven.driverIndex[k])].row;
+        const int row = problem->driverVariable(driven.driverIndex[k]);
         if (actuators.boundedDriver(desc_.drivers[k])) {
             P.lower[static_cast<std::size_t>(row)] = -desc_.drivers[k].eps;
             P.upper[static_cast<std::size_t>(row)] = desc_.drivers[k].eps;
@@ -208,8 +161,9 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         }
     }
     for (int k = 0; k < nm; ++k) {
-        P.lower[static_cast<std::size_t>(m + k)] = activationLower(opt, desc_.muscles[static_cast<std::size_t>(k)]);
-        P.upper[static_cast<std::size_t>(m + k)] = activationUpper(opt, desc_.muscles[static_cast<std::size_t>(k)]);
+        const auto v = static_cast<std::size_t>(problem->activationVariable(k));
+        P.lower[v] = activationLower(opt, desc_.muscles[static_cast<std::size_t>(k)]);
+        P.upper[v] = activationUpper(opt, desc_.muscles[static_cast<std::size_t>(k)]);
     }
     actuators.setBounds(P.lower.data(), P.upper.data(), P.weights.data(), firstActuator);
     for (std::size_t g = 0; g < opt.reactionPenalties.size(); ++g) P.groupWeights[g] = opt.reactionPenalties[g].weight;
@@ -233,8 +187,10 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
     d.minNormRegularization = kDrivenRegularization;
     d.minNormReuse = true;  // fully driven: see Data::minNormReuse
 
+    std::vector<double> frameRC(static_cast<std::size_t>(nm), 1.0);  // RC of the frame last built
     auto builder = [&](int, double t, const std::vector<double>& RC, ida::FrameProblem& f) {
         frameStates = loop.states();
+        frameRC = RC;
         if (first) {
             solveDriven(driven, d, t);
             nc::evaluateConstraints(M, d);
@@ -246,29 +202,12 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         }
         nc::computeForces(M, d);
         nc::multiplyMass(M, d.qdd, d.Mqdd);
-        std::size_t e = 0;
-        for (const Block& b : rowBlocks) {
-            const double* g = nc::rowGradient(d, b.row, b.body);
-            for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = g ? g[i] : 0.0;
-        }
-        std::size_t sl = 0;
-        for (int k = 0; k < nm; ++k)
-            for (std::size_t j = 0; j < muscleBodies[static_cast<std::size_t>(k)].size(); ++j) {
-                const double* c = d.chiBlocks.data() + 12 * muscleSlots[sl++];
-                for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -c[i] * RC[static_cast<std::size_t>(k)];
-            }
-        for (const Block& b : actuatorBlocks) {
-            const double* g = nc::rowGradient(d, actuatorRow[static_cast<std::size_t>(b.row)], b.body);
-            const double F = actuators.columns()[static_cast<std::size_t>(b.row)].optimalForce;
-            for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = g ? -F * g[i] : 0.0;
-        }
-        for (int i = 0; i < n; ++i)
-            f.rhs[static_cast<std::size_t>(i)] = d.gExt[i] + (noPassive ? 0.0 : d.gPE[i]) - d.Mqdd[i];
+        problem->fill(d, RC, noPassive, f);
         for (int k = 0; k < nm; ++k) {
             const HillMuscle& hm = M.muscles()[static_cast<std::size_t>(k)].physics;
             const double F = d.muscleState[static_cast<std::size_t>(k)].maxContractileForce;
             fhat[static_cast<std::size_t>(k)] = F;
-            f.weights[static_cast<std::size_t>(m + k)] = activationCostWeight(
+            f.weights[static_cast<std::size_t>(problem->activationVariable(k))] = activationCostWeight(
                 opt, RC[static_cast<std::size_t>(k)] * F, hm.getPCSA(), hm.getParameters().maxIsometricForce);
         }
     };
@@ -279,17 +218,16 @@ IdaSummary NaturalFormulation::runStaticOptimization(const IdaOptions& opt,
         fr.time = t;
         readDriven(d, fr.q, fr.u, fr.udot);
         qRef_ = fr.q;
-        for (int i = 0; i < m; ++i) d.lambda[i] = res.x[static_cast<std::size_t>(i)];
-        nc::computeReactions(M, d);
+        problem->calcReactions(d, res.x, frameRC, noPassive);
         for (int j = 0; j < nm; ++j) {
-            const double a = std::clamp(res.x[static_cast<std::size_t>(m + j)], 0.0, 1.0);
+            const double a = std::clamp(res.x[static_cast<std::size_t>(problem->activationVariable(j))], 0.0, 1.0);
             fr.muscles.push_back(muscleSample(d, j, a, frameStates[static_cast<std::size_t>(j)]));
             fr.muscles.back().force =
                 fr.muscles.back().contractileForce + (noPassive ? 0.0 : fr.muscles.back().passiveForce);
         }
         for (std::size_t q = 0; q < desc_.drivers.size(); ++q)
             fr.driverEfforts.push_back(
-                -res.x[static_cast<std::size_t>(M.drivers()[static_cast<std::size_t>(driven.driverIndex[q])].row)]);
+                -res.x[static_cast<std::size_t>(problem->driverVariable(driven.driverIndex[q]))]);
         actuators.appendSamples(res.x.data(), firstActuator, fr);
         reactions(driven, d, fr.reactions);
         fr.status = res.status;
