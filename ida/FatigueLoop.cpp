@@ -131,6 +131,21 @@ int FatigueLoop::probeSide(const FrameResult& r, Summary& S) {
     return status == FrameStatus::Infeasible ? +1 : 0;
 }
 
+int FatigueLoop::probeSideCheaply(Summary& S) {
+    // A probe asks only which side of the boundary it lies on, so the full solve (whose Ipopt
+    // run on an infeasible frame is most of the cost: restoration, then the least-residual
+    // solve anyway) is not needed: a fast-path answer within the tolerance proves feasibility,
+    // otherwise the verified least residual decides, and the full solve only when that does not
+    // verify. The same decision as probeSide's, r* <= constraintTolerance.
+    const double tol = opt_.options().constraintTolerance;
+    const double sqrtM = std::sqrt(static_cast<double>(opt_.structure().numEqualities()));
+    const FrameResult& r = opt_.solveFastPathOnly(problem_);
+    if (r.status == FrameStatus::Solved && sqrtM * r.constraintViolation <= tol) return -1;
+    const double leastResidual = opt_.calcLeastResidual(problem_);
+    if (!std::isnan(leastResidual)) return leastResidual > tol ? +1 : -1;
+    return probeSide(opt_.solve(problem_), S);
+}
+
 double FatigueLoop::locateFailure(int frame, double tSolved, double tInfeasible, const Builder& builder, Summary& S) {
     keptStates_ = states_;
     const double tol = kFailureTimeTolerance * (tInfeasible - tSolved);
@@ -144,9 +159,8 @@ double FatigueLoop::locateFailure(int frame, double tSolved, double tInfeasible,
             rc_[m] = states_[m].residualCapacity();
         }
         builder(frame, t, rc_, problem_);
-        const FrameResult& r = opt_.solve(problem_);
         ++S.failureProbes;
-        const int side = probeSide(r, S);
+        const int side = probeSideCheaply(S);
         if (side == 0) break;  // undecided: keep the earliest time known beyond the boundary
         (side < 0 ? lo : hi) = t;
     }

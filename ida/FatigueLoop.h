@@ -27,9 +27,10 @@
 /// active-set solve) exceeds SolverOptions::constraintTolerance (1e-8), i.e. when even the
 /// least-squares point misses A x = b by more than the optimizer's own tolerance. That is decided for the frame at t
 /// alone, whatever the optimizer made of it: a verified solution x within the bounds with
-/// sqrt(m) max_j |(A x - b)_j| <= the tolerance proves r* within it (no further solve); any other
-/// probe, solved by Ipopt's answer alone, Failed, or Infeasible, is decided by its verified r*
-/// (the least-residual problem is solved for it when the frame's own solve did not). So warm
+/// sqrt(m) max_j |(A x - b)_j| <= the tolerance proves r* within it (no further solve); so a
+/// probe first tries the active-set fast path alone, then (no verified answer) its verified r*
+/// decides without the full solve, and only when r* does not verify is the frame solved in full
+/// and decided by its status as below. So warm
 /// and cold optimizers locate the same t_f: frames between t_f and the Infeasible threshold
 /// (r* up to SolverOptions::infeasibilityThreshold) are neither solvable nor called
 /// Infeasible, and which of them a solver happened to solve no longer matters. When r* does not
@@ -76,8 +77,9 @@ public:
         double lastSolvedTime = std::numeric_limits<double>::quiet_NaN();
         int failedFrames = 0;   ///< frames with FrameStatus::Failed
         int failureProbes = 0;  ///< solves spent locating t_f
-        /// Probes the optimizer did not solve whose verified least residual is within the
-        /// constraint tolerance (counted before the boundary; see "Endurance time").
+        /// Probes solved in full (their least residual did not verify at first) that the
+        /// optimizer did not solve but whose verified least residual is within the constraint
+        /// tolerance (counted before the boundary; see "Endurance time").
         int unsolvedFeasibleProbes = 0;
         bool stoppedByObserver = false;  ///< the observer returned false
     };
@@ -120,6 +122,10 @@ private:
     /// Which side of the boundary a probe with result r (for problem_) lies on: -1 before, +1
     /// beyond, 0 undecided (see "Endurance time").
     int probeSide(const FrameResult& r, Summary& S);
+    /// The same decision for problem_ without the full solve where possible: a fast-path answer
+    /// (StaticOptimizer::solveFastPathOnly), else the verified least residual, else
+    /// probeSide(solve()).
+    int probeSideCheaply(Summary& S);
 
     StaticOptimizer& opt_;
     std::vector<int> act_;

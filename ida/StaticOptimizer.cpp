@@ -484,7 +484,11 @@ void StaticOptimizer::Impl::checkUnpolished(const FrameProblem& frame, const Sol
 
 // One frame: screen the data, then fast path -> Ipopt -> polish, or classify what Ipopt could
 // not solve; finish() reports the cost, residuals and time of whatever x the steps left.
-const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
+const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) { return solveFrame(frame, true); }
+
+const FrameResult& StaticOptimizer::solveFastPathOnly(const FrameProblem& frame) { return solveFrame(frame, false); }
+
+const FrameResult& StaticOptimizer::solveFrame(const FrameProblem& frame, bool ipoptAllowed) {
     const auto t0 = std::chrono::steady_clock::now();
     checkSizes(structure_, frame);
     Impl& I = *impl_;
@@ -522,8 +526,8 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     const KktPolisher::Settings ps = makePolishSettings(options_, n);
 
     // Fault injection (SolverOptions::injectIterationLimitAtSolve): this solve is Ipopt, cold,
-    // with no iteration allowed. Every call counts, a frame with non-finite data too.
-    const bool inject = solveCount_++ == options_.injectIterationLimitAtSolve;
+    // with no iteration allowed. Every solve() call counts, a frame with non-finite data too.
+    const bool inject = ipoptAllowed && solveCount_++ == options_.injectIterationLimitAtSolve;
 
     if (!finite) {
         I.failNonFinite(R);
@@ -531,6 +535,13 @@ const FrameResult& StaticOptimizer::solve(const FrameProblem& frame) {
     }
     if (!inject && !crossed && options_.warmStart && options_.activeSetFastPath && I.haveActive && I.fastPath(ps, R))
         return finish();
+    if (!ipoptAllowed) {  // solveFastPathOnly: not decided here; the warm start stays as it was
+        R.status = FrameStatus::Failed;
+        R.method = SolveMethod::ActiveSet;
+        R.ipoptStatus = "Not_Called";
+        R.warmStarted = false;
+        return finish();
+    }
     const Ipopt::ApplicationReturnStatus st = I.ipopt(frame, options_, inject, crossed, R);
     if (ipoptConverged(st) && !crossed) {
         I.polish(options_, ps, n, m, R);

@@ -204,6 +204,13 @@ public:
     /// reference stays valid until the next solve().
     const FrameResult& solve(const FrameProblem& frame);
 
+    /// The frame by the active-set fast path alone, without Ipopt: Solved as solve() would
+    /// report it when the previous verified frame's active set yields a KKT-verified answer;
+    /// otherwise Failed with ipoptStatus "Not_Called" and the warm start left as it was (also
+    /// when the options turn the fast path off). For questions a verified answer settles
+    /// cheaply, such as the feasibility probes of the failure boundary (FatigueLoop).
+    const FrameResult& solveFastPathOnly(const FrameProblem& frame);
+
     /// The least residual min max_j |(A x - b)_j| over the bounds of `frame` (units of b), from
     /// the least-residual problem verified by the active-set polish (LeastResidual.h); NaN when it
     /// does not verify. Leaves the warm start and lastResult() as they are.
@@ -219,6 +226,7 @@ public:
     const FrameResult& lastResult() const { return result_; }
 
 private:
+    const FrameResult& solveFrame(const FrameProblem& frame, bool ipoptAllowed);
     struct Impl;
     ProblemStructure structure_;
     SolverOptions options_;

@@ -192,6 +192,46 @@ TEST(StaticOptimizer, DemandAboveCapacityIsReportedInfeasible) {
     EXPECT_NEAR(r3.x[jp.activation(0)], 1.0, 1e-6);
 }
 
+// solveFastPathOnly answers from the previous verified frame's active set without Ipopt (the
+// closed form of BoundedDriverEpsIsActiveAndRespected), refuses without one or beyond capacity
+// (Failed, "Not_Called"), and leaves the warm start so that the next solve() is still answered
+// by the fast path.
+TEST(StaticOptimizer, FastPathOnlyAnswersWithoutIpoptOrLeavesTheFrameUndecided) {
+    OneMuscle M;
+    const double eps = 0.5, T = 12.0;
+    const double capacity = M.r * (M.fs.passiveForce + M.fs.maxContractileForce) + eps;
+    JointProblem jp = M.problem(T, eps);
+    ProblemStructure s = jp.structure();
+    StaticOptimizer opt(s);
+    FrameProblem f = makeFrame(s);
+    jp.fill(f);
+    EXPECT_EQ(opt.solveFastPathOnly(f).status, FrameStatus::Failed);  // no previous frame
+    EXPECT_STREQ(opt.lastResult().ipoptStatus, "Not_Called");
+    ASSERT_EQ(opt.solve(f).status, FrameStatus::Solved);
+    EXPECT_STRNE(opt.lastResult().ipoptStatus, "Not_Called");  // the first frame is Ipopt's
+
+    for (double torque : {1.1 * T, 1.2 * capacity, 0.9 * T}) {
+        jp.torque = {torque};
+        jp.fill(f);
+        const FrameResult& r = opt.solveFastPathOnly(f);
+        EXPECT_STREQ(r.ipoptStatus, "Not_Called");
+        EXPECT_EQ(r.iterations, 0);
+        if (torque > capacity) {
+            EXPECT_EQ(r.status, FrameStatus::Failed) << "beyond capacity";
+            continue;
+        }
+        ASSERT_EQ(r.status, FrameStatus::Solved) << "torque " << torque;
+        const double expected = (torque - M.r * M.fs.passiveForce - eps) / (M.r * M.fs.maxContractileForce);
+        EXPECT_NEAR(r.x[jp.activation(0)], expected, 1e-9) << "torque " << torque;
+        EXPECT_NEAR(r.x[jp.driver(0)], eps, 1e-12);
+    }
+    jp.torque = {T};
+    jp.fill(f);
+    const FrameResult& r = opt.solve(f);
+    EXPECT_EQ(r.status, FrameStatus::Solved);
+    EXPECT_EQ(r.method, SolveMethod::ActiveSet) << "the warm start survived the refused frame";
+}
+
 TEST(StaticOptimizer, CrossedBoundsAreInfeasibleNotAnError) {
     OneMuscle M;
     JointProblem jp = M.problem(5.0, 0.0);
