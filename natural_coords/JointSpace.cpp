@@ -22,7 +22,8 @@ bool inSubtree(const std::vector<int>& parentBody, int b, int c) {
 /// Number of drivers on each (joint, coordinate).
 std::vector<std::array<int, 2>> driverCounts(const Model& model) {
     std::vector<std::array<int, 2>> n(model.joints().size(), {0, 0});
-    for (const Driver& d : model.drivers()) ++n[static_cast<std::size_t>(d.joint)][static_cast<std::size_t>(d.coordinate)];
+    for (const Driver& d : model.drivers())
+        ++n[static_cast<std::size_t>(d.joint)][static_cast<std::size_t>(d.coordinate)];
     return n;
 }
 
@@ -34,8 +35,9 @@ std::string JointSpace::unsupportedReason(const Model& model) {
     for (std::size_t j = 0; j < joints.size(); ++j) {
         int& pj = parentJoint[static_cast<std::size_t>(joints[j].child)];
         if (pj >= 0)
-            return "body '" + model.bodies()[static_cast<std::size_t>(joints[j].child)].name + "' is the child of joints '" +
-                   joints[static_cast<std::size_t>(pj)].name + "' and '" + joints[j].name + "' (a closed loop)";
+            return "body '" + model.bodies()[static_cast<std::size_t>(joints[j].child)].name +
+                   "' is the child of joints '" + joints[static_cast<std::size_t>(pj)].name + "' and '" +
+                   joints[j].name + "' (a closed loop)";
         pj = static_cast<int>(j);
     }
     for (int b = 0; b < model.numBodies(); ++b) {
@@ -43,7 +45,8 @@ std::string JointSpace::unsupportedReason(const Model& model) {
             return "body '" + model.bodies()[static_cast<std::size_t>(b)].name + "' has no joint to a parent";
         // A walk to ground longer than the number of bodies is a loop.
         int steps = 0;
-        for (int c = b; c != kGround; c = joints[static_cast<std::size_t>(parentJoint[static_cast<std::size_t>(c)])].parent)
+        for (int c = b; c != kGround;
+             c = joints[static_cast<std::size_t>(parentJoint[static_cast<std::size_t>(c)])].parent)
             if (++steps > model.numBodies())
                 return "body '" + model.bodies()[static_cast<std::size_t>(b)].name + "' does not reach ground (a loop)";
     }
@@ -73,7 +76,8 @@ JointSpace::JointSpace(const Model& model) {
     }
     // Outward order: breadth first from ground.
     std::vector<std::vector<int>> children(static_cast<std::size_t>(nb) + 1);  // index 0: ground
-    for (int b = 0; b < nb; ++b) children[static_cast<std::size_t>(parentBody_[static_cast<std::size_t>(b)] + 1)].push_back(b);
+    for (int b = 0; b < nb; ++b)
+        children[static_cast<std::size_t>(parentBody_[static_cast<std::size_t>(b)] + 1)].push_back(b);
     outwardOrder_ = children[0];
     for (std::size_t i = 0; i < outwardOrder_.size(); ++i)
         for (int c : children[static_cast<std::size_t>(outwardOrder_[i] + 1)]) outwardOrder_.push_back(c);
@@ -126,7 +130,8 @@ void JointSpace::bodyWrench(const Data& data, int body, const double* Q, Wrench&
     const double* q = data.q.data() + 12 * body;
     const Vec3d F(Q[0], Q[1], Q[2]);
     Vec3d M = Eigen::Map<const Vec3d>(q).cross(F);
-    for (int i = 0; i < 3; ++i) M += Eigen::Map<const Vec3d>(q + 3 + 3 * i).cross(Eigen::Map<const Vec3d>(Q + 3 + 3 * i));
+    for (int i = 0; i < 3; ++i)
+        M += Eigen::Map<const Vec3d>(q + 3 + 3 * i).cross(Eigen::Map<const Vec3d>(Q + 3 + 3 * i));
     w = {F[0], F[1], F[2], M[0], M[1], M[2]};
 }
 
@@ -142,7 +147,8 @@ inline void add(std::array<double, 6>& a, const std::array<double, 6>& b) {
 }  // namespace
 
 void JointSpace::project(const Data& data, const VecX& Q, double* out) {
-    for (std::size_t b = 0; b < subtree_.size(); ++b) bodyWrench(data, static_cast<int>(b), Q.data() + 12 * b, subtree_[b]);
+    for (std::size_t b = 0; b < subtree_.size(); ++b)
+        bodyWrench(data, static_cast<int>(b), Q.data() + 12 * b, subtree_[b]);
     for (auto it = outwardOrder_.rbegin(); it != outwardOrder_.rend(); ++it) {
         const int p = parentBody_[static_cast<std::size_t>(*it)];
         if (p != kGround) add(subtree_[static_cast<std::size_t>(p)], subtree_[static_cast<std::size_t>(*it)]);
@@ -162,13 +168,15 @@ void JointSpace::projectMuscle(const Data& data, int muscle, const double* block
     const std::vector<int>& slots = slots_[static_cast<std::size_t>(muscle)];
     for (std::size_t j = 0; j < drivers.size(); ++j) {
         Wrench w{};
-        for (int e = start[j]; e < start[j + 1]; ++e) add(w, slotWrench_[static_cast<std::size_t>(slots[static_cast<std::size_t>(e)])]);
+        for (int e = start[j]; e < start[j + 1]; ++e)
+            add(w, slotWrench_[static_cast<std::size_t>(slots[static_cast<std::size_t>(e)])]);
         out[j] = axisMoment(drivers[j], w);
     }
 }
 
 void JointSpace::calcReactions(const Model& model, Data& data, const VecX& Q, const double* lambdaDriver) {
-    for (std::size_t b = 0; b < subtree_.size(); ++b) bodyWrench(data, static_cast<int>(b), Q.data() + 12 * b, subtree_[b]);
+    for (std::size_t b = 0; b < subtree_.size(); ++b)
+        bodyWrench(data, static_cast<int>(b), Q.data() + 12 * b, subtree_[b]);
     for (auto it = outwardOrder_.rbegin(); it != outwardOrder_.rend(); ++it) {
         const int p = parentBody_[static_cast<std::size_t>(*it)];
         if (p != kGround) add(subtree_[static_cast<std::size_t>(p)], subtree_[static_cast<std::size_t>(*it)]);
@@ -208,7 +216,8 @@ Eigen::MatrixXd JointSpace::calcVelocityTransformation(const Data& data) const {
             if (!inSubtree(parentBody_, b, driverChild_[static_cast<std::size_t>(k)])) continue;
             const Vec3d r = data.q.segment<3>(12 * b);
             R.col(k).segment<3>(12 * b) = a.cross(r - centre_[static_cast<std::size_t>(k)]);
-            for (int i = 0; i < 3; ++i) R.col(k).segment<3>(12 * b + 3 + 3 * i) = a.cross(data.q.segment<3>(12 * b + 3 + 3 * i));
+            for (int i = 0; i < 3; ++i)
+                R.col(k).segment<3>(12 * b + 3 + 3 * i) = a.cross(data.q.segment<3>(12 * b + 3 + 3 * i));
         }
     }
     return R;

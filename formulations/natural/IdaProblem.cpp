@@ -34,8 +34,8 @@ public:
                     addBlock(b, r);
                 }
         for (int k = 0; k < nm; ++k)
-            for (int s = d.muscleBodyStart[static_cast<std::size_t>(k)]; s < d.muscleBodyStart[static_cast<std::size_t>(k) + 1];
-                 ++s)
+            for (int s = d.muscleBodyStart[static_cast<std::size_t>(k)];
+                 s < d.muscleBodyStart[static_cast<std::size_t>(k) + 1]; ++s)
                 addBlock(d.muscleBodies[static_cast<std::size_t>(s)], m + k);
         for (std::size_t a = 0; a < actuators.size(); ++a) {
             const int row = model.drivers()[static_cast<std::size_t>(actuators[a].driver)].row;
@@ -55,8 +55,8 @@ public:
             for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = g ? g[i] : 0.0;
         }
         for (int k = 0; k < d.nm; ++k)
-            for (int s = d.muscleBodyStart[static_cast<std::size_t>(k)]; s < d.muscleBodyStart[static_cast<std::size_t>(k) + 1];
-                 ++s) {
+            for (int s = d.muscleBodyStart[static_cast<std::size_t>(k)];
+                 s < d.muscleBodyStart[static_cast<std::size_t>(k) + 1]; ++s) {
                 const double* c = d.chiBlocks.data() + 12 * s;
                 for (int i = 0; i < 12; ++i) f.jacobianValues[e++] = -c[i] * RC[static_cast<std::size_t>(k)];
             }
@@ -151,8 +151,8 @@ public:
         if (!noPassive) Q_ += d.gPE;
         for (int k = 0; k < d.nm; ++k) {
             const double s = x[static_cast<std::size_t>(firstActivation_ + k)] * RC[static_cast<std::size_t>(k)];
-            for (int sl = d.muscleBodyStart[static_cast<std::size_t>(k)]; sl < d.muscleBodyStart[static_cast<std::size_t>(k) + 1];
-                 ++sl)
+            for (int sl = d.muscleBodyStart[static_cast<std::size_t>(k)];
+                 sl < d.muscleBodyStart[static_cast<std::size_t>(k) + 1]; ++sl)
                 Q_.segment<12>(12 * d.muscleBodies[static_cast<std::size_t>(sl)]) +=
                     s * Eigen::Map<const Eigen::Matrix<double, 12, 1>>(d.chiBlocks.data() + 12 * sl);
         }
@@ -161,7 +161,8 @@ public:
             const double s = actuators_[a].optimalForce * x[static_cast<std::size_t>(firstActuator_) + a];
             for (int b : d.rowBody[static_cast<std::size_t>(row)])
                 if (b >= 0)
-                    Q_.segment<12>(12 * b) += s * Eigen::Map<const Eigen::Matrix<double, 12, 1>>(nc::rowGradient(d, row, b));
+                    Q_.segment<12>(12 * b) +=
+                        s * Eigen::Map<const Eigen::Matrix<double, 12, 1>>(nc::rowGradient(d, row, b));
         }
         space_.calcReactions(model_, d, Q_, x.data());
     }
@@ -182,9 +183,10 @@ private:
         }
         // Phi_q R is exact to the kinematics' residual (~1e-12): 1e-8 leaves room for long chains.
         if (!(worst <= 1e-8))
-            throw std::logic_error("natural formulation: the joint-space form of the IDA does not satisfy "
-                                   "Phi_q R = [0; I] (worst entry off by " +
-                                   std::to_string(worst) + ")");
+            throw std::logic_error(
+                "natural formulation: the joint-space form of the IDA does not satisfy "
+                "Phi_q R = [0; I] (worst entry off by " +
+                std::to_string(worst) + ")");
     }
 
     const nc::Model& model_;

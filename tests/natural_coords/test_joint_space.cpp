@@ -67,8 +67,9 @@ Model tree(const Angles& th, bool moving = false) {
     model.addMuscle(mp, {{"c", {0.05, 0.03, 0}}, {"d", {0.06, 0.02, 0.01}}}, TimeFunction::constant(0.2));
     mp.name = "slide";
     mp.optimalFiberLength = 0.3;
-    const int slide = model.addMuscle(
-        mp, {{"ground", {-0.05, 1.1, 0}}, {"a", {0.2, -0.03, 0}}, {"b", {0.15, -0.02, 0}}}, TimeFunction::constant(0.4));
+    const int slide =
+        model.addMuscle(mp, {{"ground", {-0.05, 1.1, 0}}, {"a", {0.2, -0.03, 0}}, {"b", {0.15, -0.02, 0}}},
+                        TimeFunction::constant(0.4));
     model.setPathPointMoving(slide, 1, "r", 0,
                              {TimeFunction::sinusoid(0.2, 0.03, 0.2, 0.1), TimeFunction::constant(-0.03),
                               TimeFunction::sinusoid(0.0, 0.01, 0.15, 0.4)});
@@ -188,7 +189,8 @@ TEST(NcJointSpace, MuscleColumnsAreMomentArmsAndLeaveOutTheJointsTheyDoNotCross)
                 EXPECT_LT(std::abs(fd), 1e-9) << "muscle " << mu << ", driver " << k;
                 continue;
             }
-            EXPECT_NEAR(arm[static_cast<std::size_t>(it - drivers.begin())], -fd, 1e-8) << "muscle " << mu << ", driver " << k;
+            EXPECT_NEAR(arm[static_cast<std::size_t>(it - drivers.begin())], -fd, 1e-8)
+                << "muscle " << mu << ", driver " << k;
             EXPECT_GT(std::abs(fd), 1e-3) << "muscle " << mu << ", driver " << k;
         }
     }

@@ -72,7 +72,9 @@ Differences compare(const IdaRun& a, const IdaRun& b) {
     return d;
 }
 
-model::ModelDescription load(const std::string& path) { return model::loadModelFile(std::string(FSIM_SOURCE_DIR) + path); }
+model::ModelDescription load(const std::string& path) {
+    return model::loadModelFile(std::string(FSIM_SOURCE_DIR) + path);
+}
 
 }  // namespace
 
@@ -91,9 +93,10 @@ TEST(NaturalJointSpaceIda, ElbowUntilFailureIsTheFullForm) {
     ASSERT_TRUE(js.summary.enduranceTime && full.summary.enduranceTime);
     EXPECT_NEAR(*js.summary.enduranceTime, *full.summary.enduranceTime, 1e-6);
     const Differences d = compare(js, full);
-    std::printf("elbow, %zu frames: max |da| %.3g, efforts %.3g, reactions %.3g (largest %.4g N); endurance %.15g / %.15g s\n",
-                js.frames.size(), d.activation, d.effort, d.reaction, d.largestReaction, *js.summary.enduranceTime,
-                *full.summary.enduranceTime);
+    std::printf(
+        "elbow, %zu frames: max |da| %.3g, efforts %.3g, reactions %.3g (largest %.4g N); endurance %.15g / %.15g s\n",
+        js.frames.size(), d.activation, d.effort, d.reaction, d.largestReaction, *js.summary.enduranceTime,
+        *full.summary.enduranceTime);
     EXPECT_GT(js.frames.size(), 1000u);
     EXPECT_LT(d.activation, 1e-8);
     EXPECT_LT(d.effort, 1e-8);
