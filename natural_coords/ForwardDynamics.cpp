@@ -62,9 +62,15 @@ double maxMassDiagonal(const Model& model) {
 void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& opt) {
     evaluateConstraints(model, D);
     computeForces(model, D);
-    // gamma_B = gamma - 2 alpha (Phi_q q' + Phi_t) - beta^2 Phi   -> wm2
-    applyJacobian(D, D.qd, D.wm1);
-    D.wm2 = D.gamma - 2.0 * opt.alpha * (D.wm1 + D.phit) - opt.beta * opt.beta * D.phi;
+    // gamma_B = gamma - 2 alpha (Phi_q q' + Phi_t) - beta^2 Phi   -> wm2 (without the
+    // feedback terms, alpha = beta = 0 as in the error-controlled integrator, gamma_B = gamma:
+    // no Jacobian product for a term multiplied by zero).
+    if (opt.alpha == 0.0 && opt.beta == 0.0) {
+        D.wm2 = D.gamma;
+    } else {
+        applyJacobian(D, D.qd, D.wm1);
+        D.wm2 = D.gamma - 2.0 * opt.alpha * (D.wm1 + D.phit) - opt.beta * opt.beta * D.phi;
+    }
     const double a = opt.penalty > 0 ? opt.penalty : 1e6 * maxMassDiagonal(model);
     D.minNormValid = false;
     D.A.assemble(D.jac, a, true, 0.0);
@@ -73,10 +79,12 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
     // Residual form, warm-started from data.qdd and data.lambda:
     //   A dq'' = g - M q'' - Phi_q^T (lambda + a r_c),  r_c = Phi_q q'' - gamma_B,
     //   q'' += dq'',  lambda += a r_c(new).
+    // r_c(new) of one iteration is the r_c the next one starts from: one Jacobian product per
+    // iteration, kept in wm1.
+    applyJacobian(D, D.qdd, D.wm1);
+    D.wm1 -= D.wm2;
     int it = 0;
     for (; it < opt.maxIterations; ++it) {
-        applyJacobian(D, D.qdd, D.wm1);
-        D.wm1 -= D.wm2;
         D.wm1 = D.lambda + a * D.wm1;
         applyJacobianTranspose(D, D.wm1, D.wn1);
         multiplyMass(model, D.qdd, D.wn2);
