@@ -6,6 +6,7 @@ find_package(Simbody REQUIRED)
 
 add_library(fsim_formulation_simbody STATIC
   SimbodyBuilder.cpp
+  AppliedForces.cpp
   FunctionMobilizers.cpp
   SimbodyFormulation.cpp
   RkfStepper.cpp

@@ -128,61 +128,6 @@ SimTK::MassProperties massProperties(const model::Body& b) {
     return SimTK::MassProperties(b.mass, com, Ig.shiftFromMassCenter(-com, b.mass));
 }
 
-/// A point force F(t) = scale(t) * force at a body point, in ground or body axes.
-class PointLoadForce : public SimTK::Force::Custom::Implementation {
-public:
-    PointLoadForce(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex body,
-                   const model::PointLoad& load)
-        : matter_(matter), body_(body), load_(load) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector&) const override {
-        const SimTK::MobilizedBody& b = matter_.getMobilizedBody(body_);
-        const double scale = load_.scale.evaluate(s.getTime(), 0);
-        SimTK::Vec3 f = scale * toVec3(load_.force);
-        if (load_.frame == model::LoadFrame::Body) f = b.getBodyRotation(s) * f;
-        b.applyForceToBodyPoint(s, toVec3(load_.point), f, bodyForces);
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-private:
-    const SimTK::SimbodyMatterSubsystem& matter_;
-    SimTK::MobilizedBodyIndex body_;
-    model::PointLoad load_;
-};
-
-/// A measured external load (model::ExternalLoad): F(t) at the body's material point that
-/// coincides with P(t), and a couple T(t); F, T re-expressed from their frame's axes, P from its
-/// frame, at every evaluation.
-class ExternalLoadForce : public SimTK::Force::Custom::Implementation {
-public:
-    ExternalLoadForce(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex body,
-                      SimTK::MobilizedBodyIndex forceFrame, SimTK::MobilizedBodyIndex pointFrame,
-                      const model::ExternalLoad& load)
-        : matter_(matter), body_(body), forceFrame_(forceFrame), pointFrame_(pointFrame), load_(load) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector&) const override {
-        const double t = s.getTime();
-        const SimTK::MobilizedBody& b = matter_.getMobilizedBody(body_);
-        const SimTK::Rotation& R = matter_.getMobilizedBody(forceFrame_).getBodyRotation(s);
-        if (load_.hasForce) {
-            const SimTK::Vec3 f = R * sample(load_.force, t);
-            const SimTK::Vec3 p_G =
-                matter_.getMobilizedBody(pointFrame_).findStationLocationInGround(s, sample(load_.point, t));
-            b.applyForceToBodyPoint(s, b.findStationAtGroundPoint(s, p_G), f, bodyForces);
-        }
-        if (load_.hasTorque) b.applyBodyTorque(s, R * sample(load_.torque, t), bodyForces);
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-private:
-    static SimTK::Vec3 sample(const std::array<core::TimeFunction, 3>& f, double t) {
-        return {f[0].value(t), f[1].value(t), f[2].value(t)};
-    }
-    const SimTK::SimbodyMatterSubsystem& matter_;
-    SimTK::MobilizedBodyIndex body_, forceFrame_, pointFrame_;
-    model::ExternalLoad load_;
-};
-
 }  // namespace
 
 SimTK::Rotation SimbodyModel::jointFrameRotationInGround(const SimTK::State& s, int bodyIndex,
@@ -343,13 +288,12 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     }
 
     // ---------------------------------------------------------------- forces
-    SimTK::Force::UniformGravity(m.forces, m.matter, toVec3(desc.gravity));
-    for (const model::PointLoad& l : desc.loads)
-        SimTK::Force::Custom(m.forces, new PointLoadForce(m.matter, m.bodies.at(l.bodyIndex), l));
+    m.forces.setGravity(toVec3(desc.gravity));
+    for (const model::PointLoad& l : desc.loads) m.forces.addPointLoad(m.bodies.at(l.bodyIndex), l);
     for (const model::ExternalLoad& l : desc.externalLoads)
-        SimTK::Force::Custom(m.forces, new ExternalLoadForce(m.matter, m.body(l.bodyIndex).getMobilizedBodyIndex(),
-                                                             m.body(l.forceFrame).getMobilizedBodyIndex(),
-                                                             m.body(l.pointFrame).getMobilizedBodyIndex(), l));
+        m.forces.addExternalLoad(m.body(l.bodyIndex).getMobilizedBodyIndex(),
+                                 m.body(l.forceFrame).getMobilizedBodyIndex(),
+                                 m.body(l.pointFrame).getMobilizedBodyIndex(), l);
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
         for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));

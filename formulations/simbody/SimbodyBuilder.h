@@ -25,12 +25,13 @@
 /// - Drivers (only with Options::drivers) -> Constraint::PrescribedMotion on the coordinate's q,
 ///   its core::TimeFunction wrapped as a SimTK::Function (derivatives to order 2). A driver on a
 ///   closure joint's coordinate is not supported (throws).
-/// - Gravity (Force::UniformGravity), point loads (a Force::Custom per load, ground or body axes,
-///   times scale(t)), muscles (fsim::FatigueMuscleSubsystem, parameters, fatigue rates, initial
+/// - Gravity, point loads (ground or body axes, times scale(t)) and external loads in one
+///   AppliedForceSubsystem (AppliedForces.h), muscles (fsim::FatigueMuscleSubsystem, parameters, fatigue rates, initial
 ///   states; activation from the description's time function with Options::activationFunctions,
 ///   else a discrete variable set by the caller).
 
 #include "core/TimeFunction.h"
+#include "formulations/simbody/AppliedForces.h"
 #include "model/ModelDescription.h"
 #include "plugin/FatigueMuscleSubsystem.h"
 
@@ -82,7 +83,7 @@ struct SimbodyModel {
 
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
+    AppliedForceSubsystem forces{system};  ///< gravity and loads (AppliedForces.h)
     fsim::FatigueMuscleSubsystem muscles{system};
 
     const model::ModelDescription* desc = nullptr;
