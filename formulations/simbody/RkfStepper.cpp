@@ -53,8 +53,42 @@ RkfStepper::RkfStepper(const SimTK::System& system, double accuracy) : system_(s
     if (!(accuracy > 0)) throw std::invalid_argument("RkfStepper: the accuracy must be positive");
 }
 
+namespace {
+/// True when every mobilizer's q and u are integrated (Motion::Free) or absent: then
+/// System::prescribeQ and prescribeU have nothing to write (their calls still cost a walk of
+/// the subsystems per stage evaluation). State realized to Instance.
+bool nothingPrescribed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
+    for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
+        if (mb.getNumQ(s) == 0 && mb.getNumU(s) == 0) continue;  // a weld
+        if (mb.getQMotionMethod(s) != SimTK::Motion::Free || mb.getUMotionMethod(s) != SimTK::Motion::Free)
+            return false;
+    }
+    return true;
+}
+
+/// True when q' = u for every mobilizer (N = I): Pin, Slider, Universal, Planar, Weld (Simbody's
+/// joint-coordinate mobilizers, whose generalized speeds are the coordinates' rates, in either
+/// direction). Then the q error norm's N Wu N^+ is the diagonal Wu.
+bool identityN(const SimTK::SimbodyMatterSubsystem& matter) {
+    for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
+        using MB = SimTK::MobilizedBody;
+        if (!(MB::Pin::isInstanceOf(mb) || MB::Slider::isInstanceOf(mb) || MB::Universal::isInstanceOf(mb) ||
+              MB::Planar::isInstanceOf(mb) || MB::Weld::isInstanceOf(mb)))
+            return false;
+    }
+    return true;
+}
+}  // namespace
+
 void RkfStepper::initialize(SimTK::State& s) {
     if (!canStep(s)) throw std::logic_error("RkfStepper: the system has constraint equations or event triggers in use");
+    const bool mbs = SimTK::MultibodySystem::isInstanceOf(system_);
+    const SimTK::SimbodyMatterSubsystem* matter =
+        mbs ? &SimTK::MultibodySystem::downcast(system_).getMatterSubsystem() : nullptr;
+    prescribe_ = !(matter && nothingPrescribed(*matter, s));
+    identityN_ = matter && s.getNQ() == s.getNU() && identityN(*matter);
     nq_ = s.getNQ();
     nu_ = s.getNU();
     nz_ = s.getNZ();
@@ -71,19 +105,27 @@ void RkfStepper::initialize(SimTK::State& s) {
     h_ = system_.getDefaultTimeScale() / 10;  // AbstractIntegratorRep::methodInitialize
 }
 
-void RkfStepper::realizeKinematics(SimTK::State& s, double t, const SimTK::Vector& y) const {
+void RkfStepper::realizePosition(SimTK::State& s, double t, const SimTK::Vector& y) const {
     s.updTime() = t;
     s.updY() = y;
-    system_.realize(s, SimTK::Stage::Time);
-    system_.prescribeQ(s);
+    if (prescribe_) {
+        system_.realize(s, SimTK::Stage::Time);
+        system_.prescribeQ(s);
+    }
     system_.realize(s, SimTK::Stage::Position);
-    system_.prescribeU(s);
-    system_.realize(s, SimTK::Stage::Velocity);
+}
+
+void RkfStepper::realizeAcceleration(SimTK::State& s) const {
+    if (prescribe_) {
+        system_.prescribeU(s);
+        system_.realize(s, SimTK::Stage::Velocity);
+    }
+    system_.realize(s, SimTK::Stage::Acceleration);
 }
 
 void RkfStepper::evaluate(SimTK::State& s, double t, const SimTK::Vector& y, SimTK::Vector& ydot) {
-    realizeKinematics(s, t, y);
-    system_.realize(s, SimTK::Stage::Acceleration);
+    realizePosition(s, t, y);
+    realizeAcceleration(s);
     ++realizations_;
     ydot = s.getYDot();
 }
@@ -91,11 +133,15 @@ void RkfStepper::evaluate(SimTK::State& s, double t, const SimTK::Vector& y, Sim
 double RkfStepper::calcErrorNorm(const SimTK::State& s1) {
     double qNorm = 0;
     if (nq_ > 0) {
-        for (int i = 0; i < nq_; ++i) dq_[i] = err_[i];
-        system_.multiplyByNPInv(s1, dq_, du_);
         const SimTK::Vector& wu = s1.getUWeights();
-        for (int i = 0; i < nu_; ++i) du_[i] *= wu[i];
-        system_.multiplyByN(s1, du_, dqw_);
+        if (identityN_) {
+            for (int i = 0; i < nq_; ++i) dqw_[i] = err_[i] * wu[i];  // N Wu N^+ = Wu
+        } else {
+            for (int i = 0; i < nq_; ++i) dq_[i] = err_[i];
+            system_.multiplyByNPInv(s1, dq_, du_);
+            for (int i = 0; i < nu_; ++i) du_[i] *= wu[i];
+            system_.multiplyByN(s1, du_, dqw_);
+        }
         qNorm = rms(nullptr, dqw_, 0, nq_);
     }
     const double uNorm = rms(&uScale_, err_, nq_, nu_);
@@ -153,8 +199,9 @@ void RkfStepper::step(SimTK::State& s, double tMax) {
                 y1[i] = y0[i] + h * (kY[0] * f0[i] + kY[1] * k_[1][i] + kY[2] * k_[2][i] + kY[3] * k_[3][i]);
                 e[i] = h * (kE[0] * f0[i] + kE[1] * k_[1][i] + kE[2] * k_[2][i] + kE[3] * k_[3][i] + kE[4] * k_[4][i]);
             }
-            // The step end realized to Velocity, as Simbody's integrator leaves it for the norm.
-            realizeKinematics(s, t1, y1_);
+            // The step end realized to Position, which is all the norm reads (N at y1); Simbody's
+            // integrator realizes it to Velocity there, which a rejected step never uses.
+            realizePosition(s, t1, y1_);
             err = calcErrorNorm(s);
         } catch (const std::exception& ex) {
             lastError = ex.what();  // as in Simbody, a failed evaluation is a failed step
@@ -170,7 +217,7 @@ void RkfStepper::step(SimTK::State& s, double tMax) {
         hNew = std::min(std::max(hNew, 0.1 * hc), 5 * hc);
         h_ = hNew;
         if (hNew >= hc) {  // Simbody's success test, i.e. err <= accuracy
-            system_.realize(s, SimTK::Stage::Acceleration);
+            realizeAcceleration(s);
             ++realizations_;
             ++steps_;
             return;

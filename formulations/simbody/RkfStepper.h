@@ -18,7 +18,10 @@
 /// elbow FDA that is ~17 % of the run (callgrind). Here the stages work in buffers allocated once.
 ///
 /// Each stage is evaluated as Simbody's integrators do (time and y set, prescribeQ/prescribeU,
-/// realized to Acceleration). The State's auto-update discrete variables (the plugin's fatigue
+/// realized to Acceleration), the prescribe calls left out when no mobilizer has a prescribed
+/// motion (they would write nothing). The error norm reads the step end at Position stage (N);
+/// with q' = u for every mobilizer (pins, sliders, universals, planars, welds) its N Wu N^+ is
+/// Wu itself, applied without the two operator calls. The State's auto-update discrete variables (the plugin's fatigue
 /// commits) are swapped at the start of every step, as SimTK::Integrator does.
 
 #include <Simbody.h>
@@ -50,7 +53,10 @@ public:
 
 private:
     void evaluate(SimTK::State& s, double t, const SimTK::Vector& y, SimTK::Vector& ydot);
-    void realizeKinematics(SimTK::State& s, double t, const SimTK::Vector& y) const;
+    /// Time and y set (q prescribed if anything is), realized to Position.
+    void realizePosition(SimTK::State& s, double t, const SimTK::Vector& y) const;
+    /// From Position: u prescribed if anything is, realized to Acceleration.
+    void realizeAcceleration(SimTK::State& s) const;
     double calcErrorNorm(const SimTK::State& s1);
 
     const SimTK::System& system_;
@@ -58,6 +64,8 @@ private:
     double h_ = 0;
     int nq_ = 0, nu_ = 0, nz_ = 0;
     SimTK::Vector y0_, f0_, y1_, ytmp_, err_, k_[5], uScale_, zScale_, dq_, du_, dqw_;
+    bool prescribe_ = true;   ///< some mobilizer's q or u is prescribed (Motion)
+    bool identityN_ = false;  ///< q' = u for every mobilizer (N = I)
     int steps_ = 0, attempts_ = 0, realizations_ = 0;
 };
 
