@@ -65,6 +65,13 @@ private:
 
 FatigueMuscleSubsystem::Guts::Guts() : SimTK::ForceSubsystem::Guts("FatigueMuscleSubsystem", FSIM_VERSION) {}
 
+FatigueMuscleSubsystem::Guts* FatigueMuscleSubsystem::Guts::cloneImpl() const {
+    Guts* g = new Guts(*this);
+    g->system_ = nullptr;  // the clone belongs to another system: found again at its topology
+    g->matter_ = nullptr;
+    return g;
+}
+
 std::string FatigueMuscleSubsystem::Guts::muscleMessage(const std::string& name, const std::string& what) {
     return "FatigueMuscleSubsystem: muscle '" + name + "': " + what;
 }
@@ -73,6 +80,10 @@ std::string FatigueMuscleSubsystem::Guts::muscleMessage(const std::string& name,
 int FatigueMuscleSubsystem::Guts::realizeSubsystemTopologyImpl(SimTK::State& s) const {
     const int nm = int(muscles_.size());
     const int np = int(pointBody_.size());
+    system_ = &getMultibodySystem();
+    matter_ = &system_->getMatterSubsystem();
+    movingPoints_ = false;
+    for (const MusclePathPoint& p : pointDefs_) movingPoints_ = movingPoints_ || p.movingQ >= 0;
     ownerId_ = nextOwnerId++;
     ownerDV_ = allocateDiscreteVariable(s, SimTK::Stage::Instance, new SimTK::Value<long long>(ownerId_));
     inputDV_.assign(nm, SimTK::DiscreteVariableIndex());
@@ -113,7 +124,7 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemTopologyImpl(SimTK::State& s) 
     pc.effCount.assign(nm, 0);
     for (const MuscleDef& d : muscles_) pc.wrapWork.push_back(d.wrapWork);
     // The bodies whose pose and velocity the paths read (points and wrap surfaces).
-    const int nb = getMultibodySystem().getMatterSubsystem().getNumBodies();
+    const int nb = matter_->getNumBodies();
     std::vector<char> onPath(nb, 0);
     for (SimTK::MobilizedBodyIndex b : pointBody_) onPath[b] = 1;
     for (const MuscleDef& d : muscles_)
@@ -159,7 +170,7 @@ void FatigueMuscleSubsystem::Guts::checkFiberLength(const SimTK::State& s, int m
 }
 
 int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::State& s) const {
-    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    const SimTK::SimbodyMatterSubsystem& matter = this->matter();
     PositionCache& pc = updValue<PositionCache>(updCacheEntry(s, positionCX_));
     const int np = int(pointBody_.size());
     for (SimTK::MobilizedBodyIndex b : pathBodies_) pc.X_GB[b] = matter.getMobilizedBody(b).getBodyTransform(s);
@@ -212,7 +223,7 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemPositionImpl(const SimTK::Stat
 }
 
 int FatigueMuscleSubsystem::Guts::realizeSubsystemVelocityImpl(const SimTK::State& s) const {
-    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    const SimTK::SimbodyMatterSubsystem& matter = this->matter();
     const PositionCache& pc = getPositionCache(s);
     VelocityCache& vc = updValue<VelocityCache>(updCacheEntry(s, velocityCX_));
     for (SimTK::MobilizedBodyIndex b : pathBodies_) vc.V_GB[b] = matter.getMobilizedBody(b).getBodyVelocity(s);
@@ -236,12 +247,15 @@ int FatigueMuscleSubsystem::Guts::realizeSubsystemVelocityImpl(const SimTK::Stat
 }
 
 int FatigueMuscleSubsystem::Guts::realizeSubsystemDynamicsImpl(const SimTK::State& s) const {
-    const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    const SimTK::MultibodySystem& mbs = this->mbs();
     const PositionCache& pc = getPositionCache(s);
     const VelocityCache& vc = getVelocityCache(s);
     DynamicsCache& dc = updValue<DynamicsCache>(updCacheEntry(s, dynamicsCX_));
     SimTK::Vector_<SimTK::SpatialVec>& F_G = mbs.updRigidBodyForces(s, SimTK::Stage::Dynamics);
-    SimTK::Vector& mobilityForces = mbs.updMobilityForces(s, SimTK::Stage::Dynamics);
+    // Only a moving path point adds a mobility force (addInPathForces); without one the
+    // system's mobility forces are not touched.
+    SimTK::Vector& mobilityForces =
+        movingPoints_ ? mbs.updMobilityForces(s, SimTK::Stage::Dynamics) : noMobilityForces_;
     const double t = s.getTime();
     for (int m = 0; m < int(muscles_.size()); ++m) {
         const MuscleDef& d = muscles_[m];

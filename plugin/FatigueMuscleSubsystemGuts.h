@@ -100,7 +100,7 @@ public:
     using DynamicsCache = plugin_detail::DynamicsCache;
 
     Guts();
-    Guts* cloneImpl() const override { return new Guts(*this); }
+    Guts* cloneImpl() const override;
 
     // topology
     MuscleIndex addMuscle(const MuscleParameters& mp, const MusclePath& path, const FatigueParameters& fp,
@@ -177,6 +177,14 @@ private:
     std::vector<MusclePathPoint> pointDefs_;  // flattened like pointBody_: conditions, moving points
     int totalEff_ = 0;
     mutable std::vector<SimTK::MobilizedBodyIndex> pathBodies_;  // distinct bodies of points and wraps
+    // The system and its matter subsystem, looked up once per topology instead of by two
+    // dynamic_casts in every realize call (null in a clone until its topology is realized).
+    mutable const SimTK::MultibodySystem* system_ = nullptr;
+    mutable const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+    mutable bool movingPoints_ = false;       // a path point moves with a coordinate (mobility forces)
+    mutable SimTK::Vector noMobilityForces_;  // passed to addInPathForces when none can arise
+    const SimTK::MultibodySystem& mbs() const { return system_ ? *system_ : getMultibodySystem(); }
+    const SimTK::SimbodyMatterSubsystem& matter() const { return matter_ ? *matter_ : mbs().getMatterSubsystem(); }
 
     // Topology-stage indices (mutable: filled in by the const realizeTopology, Simbody style).
     mutable std::vector<SimTK::DiscreteVariableIndex> inputDV_, fatigueDV_;

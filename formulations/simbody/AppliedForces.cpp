@@ -25,7 +25,11 @@ SimTK::Vec3 toVec(const model::Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); 
 class AppliedForceSubsystem::Guts : public SimTK::ForceSubsystem::Guts {
 public:
     Guts() : SimTK::ForceSubsystem::Guts("AppliedForceSubsystem", "1.0") {}
-    Guts* cloneImpl() const override { return new Guts(*this); }
+    Guts* cloneImpl() const override {
+        Guts* g = new Guts(*this);
+        g->system_ = nullptr;  // another system's: found again at its topology
+        return g;
+    }
 
     SimTK::Vec3 g{0};
     std::vector<PointLoadDef> pointLoads;
@@ -34,7 +38,9 @@ public:
 
     int realizeSubsystemTopologyImpl(SimTK::State&) const override {
         // Per mobilized body (Ground left at zero): mass and mass centre in the body frame.
-        const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+        system_ = &getMultibodySystem();
+        matter_ = &system_->getMatterSubsystem();
+        const SimTK::SimbodyMatterSubsystem& matter = *matter_;
         const int nb = matter.getNumBodies();
         mass_.assign(nb, 0.0);
         com_.assign(nb, SimTK::Vec3(0));
@@ -47,8 +53,8 @@ public:
     }
 
     int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override {
-        const SimTK::MultibodySystem& mbs = getMultibodySystem();
-        const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
+        const SimTK::MultibodySystem& mbs = system_ ? *system_ : getMultibodySystem();
+        const SimTK::SimbodyMatterSubsystem& matter = system_ ? *matter_ : mbs.getMatterSubsystem();
         SimTK::Vector_<SimTK::SpatialVec>& F_G = mbs.updRigidBodyForces(s, SimTK::Stage::Dynamics);
         const int nb = int(mass_.size());
         for (SimTK::MobilizedBodyIndex i(1); i < nb; ++i) {
@@ -88,6 +94,9 @@ public:
     }
 
 private:
+    // Looked up once per topology rather than by dynamic_casts in every realization.
+    mutable const SimTK::MultibodySystem* system_ = nullptr;
+    mutable const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
     mutable std::vector<double> mass_;
     mutable std::vector<SimTK::Vec3> com_;
 };
