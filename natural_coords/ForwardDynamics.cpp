@@ -17,12 +17,13 @@ namespace {
 /// round-off of the solve is corrected too):
 ///   A dx = M (x* - x) - Phi_q^T (mu + ca (Phi_q x - sign rhs)),  x += dx,
 ///   mu += ca (Phi_q x - sign rhs).
-/// The first iteration is the classic single penalty projection.
+/// The first iteration is the classic single penalty projection. The constraint residual that
+/// ends one iteration starts the next (one Jacobian product per iteration, in wm1).
 void projectOnto(const Model& model, Data& D, const VecX& Mxstar, const VecX& rhs, double sign, double ca, VecX& x) {
     D.wm2.setZero();  // mu
+    applyJacobian(D, x, D.wm1);
+    D.wm1 -= sign * rhs;
     for (int k = 0; k < 8; ++k) {
-        applyJacobian(D, x, D.wm1);
-        D.wm1 -= sign * rhs;
         D.wm1 = D.wm2 + ca * D.wm1;
         applyJacobianTranspose(D, D.wm1, D.wn1);
         multiplyMass(model, x, D.wn2);
