@@ -82,8 +82,17 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
     //   q'' += dq'',  lambda += a r_c(new).
     // r_c(new) of one iteration is the r_c the next one starts from: one Jacobian product per
     // iteration, kept in wm1.
+    //
+    // Stopped when the constraint residual meets the tolerance and q'' is converged to
+    // 1e-12 (1 + |q''|_inf): either the update itself is that small, or its contraction
+    // theta = |dq''_k| / |dq''_{k-1}| < 1 bounds the error left, theta / (1 - theta) |dq''_k| (the
+    // simplified-Newton test of Hairer & Wanner, Solving ODEs II, IV.8). The iteration contracts
+    // by ~M / (a sigma_min(Phi_q)^2) ~ 1e-6 each time, so the second update already predicts the
+    // error left at ~1e-6 of itself: two iterations from the warm start where testing the update
+    // alone took a third (on the elbow arm 2.01 per evaluation instead of 2.99).
     applyJacobian(D, D.qdd, D.wm1);
     D.wm1 -= D.wm2;
+    double dqPrev = 0;
     int it = 0;
     for (; it < opt.maxIterations; ++it) {
         D.wm1 = D.lambda + a * D.wm1;
@@ -95,9 +104,11 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
         applyJacobian(D, D.qdd, D.wm1);
         D.wm1 -= D.wm2;  // constraint residual
         D.lambda += a * D.wm1;
-        if (D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale &&
-            D.wn2.lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + D.qdd.lpNorm<Eigen::Infinity>()))
-            break;
+        const double dq = D.wn2.lpNorm<Eigen::Infinity>();
+        const double tolQdd = 1e-12 * (1.0 + D.qdd.lpNorm<Eigen::Infinity>());
+        const bool qddConverged = dq <= tolQdd || (it > 0 && dq < dqPrev && dq * dq <= tolQdd * (dqPrev - dq));
+        if (qddConverged && D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale) break;
+        dqPrev = dq;
     }
     D.iterations = it + 1;
 }
