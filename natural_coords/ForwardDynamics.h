@@ -67,7 +67,10 @@ struct AugmentedLagrangianOptions {
 
 /// Accelerations and multipliers at the current state (index-1 iteration with the Baumgarte
 /// terms of opt; alpha = beta = 0 gives the exact index-1 accelerations). Evaluates
-/// constraints and forces.
+/// constraints and forces. Iterates until |Phi_q q'' - gamma_B|_inf <= tolerance (1 +
+/// |gamma_B|_inf) and q'' is converged to 1e-12 (1 + |q''|_inf): the last update is that small,
+/// or the contraction theta of the last two updates bounds the error left, theta / (1 - theta)
+/// |dq''| (warm-started from data.qdd and data.lambda, two iterations in forward dynamics).
 void computeAccelerations(const Model& model, Data& data, const BaumgarteOptions& opt = {});
 
 /// One RK4 step of the Baumgarte-stabilised index-1 EoM; data.t advances by h. Leaves qdd and

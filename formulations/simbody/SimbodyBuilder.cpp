@@ -132,8 +132,33 @@ SimTK::MassProperties massProperties(const model::Body& b) {
 
 SimTK::Rotation SimbodyModel::jointFrameRotationInGround(const SimTK::State& s, int bodyIndex,
                                                          const model::JointFrame& f) const {
+    if (bodyIndex != model::kGround && folded.at(bodyIndex)) return X_GB[bodyIndex].R() * toTransform(f).R();
     return body(bodyIndex).getBodyRotation(s) * toTransform(f).R();
 }
+
+namespace {
+/// Per description body: may it be folded into Ground when welded to it? Not when a closure
+/// joint, a moving path point or an external load refers to it (those read its own frame).
+std::vector<bool> foldable(const model::ModelDescription& desc) {
+    std::vector<bool> ok(desc.bodies.size(), true);
+    auto no = [&](int b) {
+        if (b != model::kGround) ok.at(b) = false;
+    };
+    for (int j : desc.graph.closureJoints) {
+        no(desc.joints[j].parentIndex);
+        no(desc.joints[j].childIndex);
+    }
+    for (const model::Muscle& mu : desc.muscles)
+        for (const model::PathPoint& p : mu.path)
+            if (p.isMoving()) no(p.bodyIndex);
+    for (const model::ExternalLoad& l : desc.externalLoads) {
+        no(l.bodyIndex);
+        no(l.forceFrame);
+        no(l.pointFrame);
+    }
+    return ok;
+}
+}  // namespace
 
 double SimbodyModel::closureError(const SimTK::State& s) const {
     double e = 0;
@@ -154,8 +179,12 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     const int nb = int(desc.bodies.size());
     const int nj = int(desc.joints.size());
     m.bodies.assign(nb, SimTK::MobilizedBodyIndex());
+    m.folded.assign(nb, false);
+    m.X_GB.assign(nb, SimTK::Transform());
     m.jointMobod.assign(nj, SimTK::MobilizedBodyIndex());
     m.reversed.assign(nj, false);
+    const std::vector<bool> canFold = options.foldGroundWelds ? foldable(desc) : std::vector<bool>(nb, false);
+    double foldedEnergy = 0;  // the folded bodies' gravitational potential energy, -m g . p_com
 
     // ---------------------------------------------------------------- tree
     for (int j : desc.graph.treeJoints) {
@@ -168,11 +197,26 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
             throw std::runtime_error(jointLabel(desc, j) + ": cannot mount ground as a child");
         if (inboard != model::kGround && !m.bodies[inboard].isValid())
             throw std::runtime_error(jointLabel(desc, j) + ": inboard body not yet built");
-        const SimTK::Transform X_PF = toTransform(rev ? J.inChild : J.inParent);
+        const bool inboardFolded = inboard != model::kGround && m.folded[inboard];
+        // The fixed frame in the inboard mobilized body (Ground for a folded inboard body).
+        const SimTK::Transform X_PF = inboardFolded ? m.X_GB[inboard] * toTransform(rev ? J.inChild : J.inParent)
+                                                    : toTransform(rev ? J.inChild : J.inParent);
         const SimTK::Transform X_BM = toTransform(rev ? J.inParent : J.inChild);
+        if (J.type == model::JointType::Weld && !rev && canFold[outboard] &&
+            (inboard == model::kGround || inboardFolded)) {
+            // Welded to Ground: X_GB = X_GF X_MB^-1 (F and M coincide), no mobilizer.
+            m.bodies[outboard] = SimTK::GroundIndex;
+            m.folded[outboard] = true;
+            m.X_GB[outboard] = X_PF * ~X_BM;
+            const model::Body& b = desc.bodies[outboard];
+            const SimTK::Vec3 com_G = m.X_GB[outboard] * toVec3(b.centerOfMass);
+            foldedEnergy -= b.mass * (~toVec3(desc.gravity) * com_G);
+            continue;
+        }
         const SimTK::MobilizedBody::Direction dir = rev ? SimTK::MobilizedBody::Reverse : SimTK::MobilizedBody::Forward;
-        SimTK::MobilizedBody& parent =
-            inboard == model::kGround ? m.matter.updGround() : m.matter.updMobilizedBody(m.bodies[inboard]);
+        SimTK::MobilizedBody& parent = inboard == model::kGround || inboardFolded
+                                           ? m.matter.updGround()
+                                           : m.matter.updMobilizedBody(m.bodies[inboard]);
         const SimTK::Body::Rigid info(massProperties(desc.bodies[outboard]));
         SimTK::MobilizedBodyIndex ix;
         switch (J.type) {
@@ -289,14 +333,17 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
 
     // ---------------------------------------------------------------- forces
     m.forces.setGravity(toVec3(desc.gravity));
-    for (const model::PointLoad& l : desc.loads) m.forces.addPointLoad(m.bodies.at(l.bodyIndex), l);
+    m.forces.addConstantPotentialEnergy(foldedEnergy);
+    for (const model::PointLoad& l : desc.loads)
+        if (!m.folded.at(l.bodyIndex)) m.forces.addPointLoad(m.bodies.at(l.bodyIndex), l);
     for (const model::ExternalLoad& l : desc.externalLoads)
         m.forces.addExternalLoad(m.body(l.bodyIndex).getMobilizedBodyIndex(),
                                  m.body(l.forceFrame).getMobilizedBodyIndex(),
                                  m.body(l.pointFrame).getMobilizedBodyIndex(), l);
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
-        for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
+        for (const model::PathPoint& p : mu.path)
+            path.addPoint(m.body(p.bodyIndex), m.station(p.bodyIndex, toVec3(p.location)));
         for (size_t i = 0; i < mu.path.size(); ++i) {
             const model::PathPoint& p = mu.path[i];
             if (p.isMoving()) {
@@ -310,9 +357,12 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
             path.setCondition(int(i), m.matter.getMobilizedBody(m.jointMobod[p.conditionJoint]), p.conditionCoordinate,
                               p.activeLo, p.activeHi);
         }
-        for (const model::MuscleWrap& w : mu.wraps)
-            path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
-                         toPathWrap(desc.wrapObjects[w.objectIndex], w));
+        for (const model::MuscleWrap& w : mu.wraps) {
+            const model::WrapObject& o = desc.wrapObjects[w.objectIndex];
+            fsim::MusclePathWrap pw = toPathWrap(o, w);
+            if (o.bodyIndex != model::kGround && m.folded[o.bodyIndex]) pw.X_BW = m.X_GB[o.bodyIndex] * pw.X_BW;
+            path.addWrap(m.body(o.bodyIndex), pw);
+        }
         const int ix = m.muscles.addMuscle(mu.parameters, path, mu.fatigue, mu.initialState);
         if (options.activationFunctions) {
             // A constant activation is the muscle's default (a discrete variable nobody changes in

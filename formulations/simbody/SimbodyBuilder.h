@@ -79,6 +79,12 @@ struct SimbodyModel {
     struct Options {
         bool drivers = false;              ///< drivers as PrescribedMotion constraints
         bool activationFunctions = false;  ///< muscles follow the description's a(t)
+        /// Fold bodies welded to Ground (directly or through other such welds) into Ground: no
+        /// mobilized body, their children mounted on Ground, their path points and wrap surfaces
+        /// re-expressed in Ground, their (constant) weight's potential energy kept as a constant,
+        /// loads on them left out (Ground does not move). A welded body still gets its mobilizer
+        /// when a closure joint, a moving path point or an external load refers to it.
+        bool foldGroundWelds = false;
     };
 
     SimTK::MultibodySystem system;
@@ -88,7 +94,9 @@ struct SimbodyModel {
 
     const model::ModelDescription* desc = nullptr;
     Options options;
-    std::vector<SimTK::MobilizedBodyIndex> bodies;      ///< per description body
+    std::vector<SimTK::MobilizedBodyIndex> bodies;      ///< per description body (Ground if folded)
+    std::vector<bool> folded;                           ///< per description body: folded into Ground
+    std::vector<SimTK::Transform> X_GB;                 ///< per description body: its pose if folded
     std::vector<SimTK::MobilizedBodyIndex> jointMobod;  ///< per joint: its mobilizer (tree), else invalid
     std::vector<bool> reversed;                         ///< per joint
     std::vector<CoordinateMap> coordinates;             ///< coordinateLayout() order
@@ -101,9 +109,15 @@ struct SimbodyModel {
     SimbodyModel(const SimbodyModel&) = delete;
     SimbodyModel& operator=(const SimbodyModel&) = delete;
 
-    /// The mobilized body of a description body index (kGround -> Ground).
+    /// The mobilized body of a description body index (kGround -> Ground; a folded body ->
+    /// Ground: give it stations through station()).
     const SimTK::MobilizedBody& body(int index) const {
         return index == model::kGround ? matter.getGround() : matter.getMobilizedBody(bodies.at(index));
+    }
+    /// A station p_B of description body `index` in the frame of body(index): p_B itself, or
+    /// X_GB p_B for a folded body.
+    SimTK::Vec3 station(int index, const SimTK::Vec3& p_B) const {
+        return index != model::kGround && folded.at(index) ? X_GB[index] * p_B : p_B;
     }
     /// Ground rotation of a joint frame on body `bodyIndex`.
     SimTK::Rotation jointFrameRotationInGround(const SimTK::State& s, int bodyIndex, const model::JointFrame& f) const;

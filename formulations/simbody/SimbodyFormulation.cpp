@@ -24,6 +24,7 @@ SimbodyFormulation::SimbodyFormulation(const model::ModelDescription& desc)
     : desc_(desc), layout_(coordinateLayout(desc_)) {
     SimbodyModel::Options fo;
     fo.activationFunctions = true;
+    fo.foldGroundWelds = true;  // a welded body's mobilizer is walked by every realization for nothing
     fda_ = buildSimbodyModel(desc_, fo);
     SimbodyModel::Options io;
     io.drivers = true;
@@ -359,11 +360,11 @@ Sample SimbodyFormulation::setDrivenState(double t) {
 }
 
 Vec3 SimbodyFormulation::calcPointLocation(int body, const Vec3& p_B) const {
-    return fromVec3(cur_->body(body).findStationLocationInGround(*curState_, toVec3(p_B)));
+    return fromVec3(cur_->body(body).findStationLocationInGround(*curState_, cur_->station(body, toVec3(p_B))));
 }
 
 Vec3 SimbodyFormulation::calcPointVelocity(int body, const Vec3& p_B) const {
-    return fromVec3(cur_->body(body).findStationVelocityInGround(*curState_, toVec3(p_B)));
+    return fromVec3(cur_->body(body).findStationVelocityInGround(*curState_, cur_->station(body, toVec3(p_B))));
 }
 
 double SimbodyFormulation::calcMuscleLength(int muscle) const {
