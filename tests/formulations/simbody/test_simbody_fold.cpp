@@ -18,9 +18,9 @@
 #include <string>
 
 using namespace fsim;
+using fsim::formulations::Vec3;
 using fsim::formulations::simbody::RkfStepper;
 using fsim::formulations::simbody::SimbodyModel;
-using fsim::formulations::Vec3;
 
 namespace {
 
@@ -123,9 +123,10 @@ TEST(SimbodyFold, WeldsFoldedIntoGroundKeepTheEquationsEnergyAndPaths) {
         lMax = std::max(lMax, la);
         swing = std::max(swing, std::abs(sa.getQ()[1] - q0));
     }
-    std::printf("[ measured ] folded vs mobilized welds, 101 states over 1 s: |d ydot| %.2e, |dE| %.2e J, |dL| %.2e m; "
-                "elbow swing %.2f rad, path %.4f..%.4f m (up to %.2e m over the straight line), final M_F %.3e\n",
-                dydot, de, dl, swing, lMin, lMax, overStraight, a->muscles.getFatigueState(sa, 0).MF);
+    std::printf(
+        "[ measured ] folded vs mobilized welds, 101 states over 1 s: |d ydot| %.2e, |dE| %.2e J, |dL| %.2e m; "
+        "elbow swing %.2f rad, path %.4f..%.4f m (up to %.2e m over the straight line), final M_F %.3e\n",
+        dydot, de, dl, swing, lMin, lMax, overStraight, a->muscles.getFatigueState(sa, 0).MF);
     EXPECT_GT(swing, 0.1);          // it moves
     EXPECT_GT(overStraight, 1e-3);  // and the path wraps the cylinder on the folded clavicle
     EXPECT_LT(dydot, 1e-12);
