@@ -28,6 +28,8 @@ public:
     Guts* cloneImpl() const override {
         Guts* g = new Guts(*this);
         g->system_ = nullptr;  // another system's: found again at its topology
+        g->matter_ = nullptr;
+        g->mobod_.clear();
         return g;
     }
 
@@ -44,7 +46,10 @@ public:
         const int nb = matter.getNumBodies();
         mass_.assign(nb, 0.0);
         com_.assign(nb, SimTK::Vec3(0));
+        R_GB_.assign(nb, nullptr);
+        mobod_.assign(nb, &matter.getGround());
         for (SimTK::MobilizedBodyIndex i(1); i < nb; ++i) {
+            mobod_[i] = &matter.getMobilizedBody(i);
             const SimTK::MassProperties& mp = matter.getMobilizedBody(i).getDefaultMassProperties();
             mass_[i] = mp.getMass();
             com_[i] = mp.getMassCenter();
@@ -58,13 +63,15 @@ public:
         SimTK::Vector_<SimTK::SpatialVec>& F_G = mbs.updRigidBodyForces(s, SimTK::Stage::Dynamics);
         const int nb = int(mass_.size());
         for (SimTK::MobilizedBodyIndex i(1); i < nb; ++i) {
-            const SimTK::Vec3 com_B_G = matter.getMobilizedBody(i).getBodyTransform(s).R() * com_[i];
+            // Each body's rotation read once (the loads reuse it).
+            R_GB_[i] = &(mobod_.empty() ? matter.getMobilizedBody(i) : *mobod_[i]).getBodyTransform(s).R();
+            const SimTK::Vec3 com_B_G = *R_GB_[i] * com_[i];
             const SimTK::Vec3 frc_G = mass_[i] * g;
             F_G[i] += SimTK::SpatialVec(com_B_G % frc_G, frc_G);
         }
         const double t = s.getTime();
         for (const PointLoadDef& d : pointLoads) {
-            const SimTK::Rotation& R_GB = matter.getMobilizedBody(d.body).getBodyTransform(s).R();
+            const SimTK::Rotation& R_GB = *R_GB_[d.body];
             SimTK::Vec3 f = d.load.scale.evaluate(t, 0) * toVec(d.load.force);
             if (d.load.frame == model::LoadFrame::Body) f = R_GB * f;
             F_G[d.body] += SimTK::SpatialVec((R_GB * toVec(d.load.point)) % f, f);
@@ -97,6 +104,8 @@ private:
     // Looked up once per topology rather than by dynamic_casts in every realization.
     mutable const SimTK::MultibodySystem* system_ = nullptr;
     mutable const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+    mutable std::vector<const SimTK::MobilizedBody*> mobod_;  // per MobilizedBodyIndex
+    mutable std::vector<const SimTK::Rotation*> R_GB_;        // scratch: this realization's (in the State)
     mutable std::vector<double> mass_;
     mutable std::vector<SimTK::Vec3> com_;
 };

@@ -32,6 +32,16 @@ void calcRelativeScaling(const SimTK::Vector& v, const SimTK::Vector& w, SimTK::
     }
 }
 
+/// to = from (same size, both contiguous: the State's y and y' and the stepper's buffers), by
+/// element rather than SimTK's generic Vector assignment.
+void copy(const SimTK::Vector& from, SimTK::Vector& to) {
+    const int n = from.size();
+    if (n == 0) return;
+    const double* f = &from[0];
+    double* t = &to[0];
+    for (int i = 0; i < n; ++i) t[i] = f[i];
+}
+
 /// sqrt(sum (w_i v_i)^2 / n) over v[from, from + n), w = 1 when null; 0 for n = 0 (SimTK's
 /// weightedNormRMS / normRMS).
 double rms(const SimTK::Vector* w, const SimTK::Vector& v, int from, int n) {
@@ -101,13 +111,15 @@ void RkfStepper::initialize(SimTK::State& s) {
     du_.resize(nu_);
     dqw_.resize(nq_);
     system_.realize(s, SimTK::Stage::Acceleration);
+    if (!s.getY().hasContiguousData() || !s.getYDot().hasContiguousData())
+        throw std::logic_error("RkfStepper: the state's y or y' is not contiguous");
     ++realizations_;
     h_ = system_.getDefaultTimeScale() / 10;  // AbstractIntegratorRep::methodInitialize
 }
 
 void RkfStepper::realizePosition(SimTK::State& s, double t, const SimTK::Vector& y) const {
     s.updTime() = t;
-    s.updY() = y;
+    copy(y, s.updY());
     if (prescribe_) {
         system_.realize(s, SimTK::Stage::Time);
         system_.prescribeQ(s);
@@ -127,7 +139,7 @@ void RkfStepper::evaluate(SimTK::State& s, double t, const SimTK::Vector& y, Sim
     realizePosition(s, t, y);
     realizeAcceleration(s);
     ++realizations_;
-    ydot = s.getYDot();
+    copy(s.getYDot(), ydot);
 }
 
 double RkfStepper::calcErrorNorm(const SimTK::State& s1) {
@@ -152,8 +164,8 @@ double RkfStepper::calcErrorNorm(const SimTK::State& s1) {
 void RkfStepper::step(SimTK::State& s, double tMax) {
     const int ny = y0_.size();
     const double t0 = s.getTime();
-    y0_ = s.getY();
-    f0_ = s.getYDot();
+    copy(s.getY(), y0_);
+    copy(s.getYDot(), f0_);
     calcRelativeScaling(s.getU(), s.getUWeights(), uScale_);
     calcRelativeScaling(s.getZ(), s.getZWeights(), zScale_);
     // The fatigue states reached at t0 become the committed ones, as SimTK::Integrator swaps
