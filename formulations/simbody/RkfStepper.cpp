@@ -211,10 +211,13 @@ void RkfStepper::step(SimTK::State& s, double tMax) {
                 y1[i] = y0[i] + h * (kY[0] * f0[i] + kY[1] * k_[1][i] + kY[2] * k_[2][i] + kY[3] * k_[3][i]);
                 e[i] = h * (kE[0] * f0[i] + kE[1] * k_[1][i] + kE[2] * k_[2][i] + kE[3] * k_[3][i] + kE[4] * k_[4][i]);
             }
-            // The step end realized to Position, which is all the norm reads (N at y1); Simbody's
-            // integrator realizes it to Velocity there, which a rejected step never uses.
-            realizePosition(s, t1, y1_);
+            // The step end realized to Position, which is all the norm reads (N at y1; Simbody's
+            // integrator realizes it to Velocity there, which a rejected step never uses). With
+            // N = I the norm reads only Wu (set at Model stage): the end is realized only if
+            // the step is accepted (err <= accuracy, the success test below).
+            if (!identityN_) realizePosition(s, t1, y1_);
             err = calcErrorNorm(s);
+            if (identityN_ && err <= accuracy_) realizePosition(s, t1, y1_);
         } catch (const std::exception& ex) {
             lastError = ex.what();  // as in Simbody, a failed evaluation is a failed step
         }

@@ -21,7 +21,7 @@
 /// realized to Acceleration), the prescribe calls left out when no mobilizer has a prescribed
 /// motion (they would write nothing). The error norm reads the step end at Position stage (N);
 /// with q' = u for every mobilizer (pins, sliders, universals, planars, welds) its N Wu N^+ is
-/// Wu itself, applied without the two operator calls. The State's auto-update discrete variables (the plugin's fatigue
+/// Wu itself, applied without the two operator calls, and a rejected step's end is not realized. The State's auto-update discrete variables (the plugin's fatigue
 /// commits) are swapped at the start of every step, as SimTK::Integrator does.
 
 #include <Simbody.h>
