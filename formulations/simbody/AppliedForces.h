@@ -13,7 +13,7 @@
 /// What it saves is the general subsystem's bookkeeping per realization: a realize call per
 /// stage that walks its force elements, a force cache per stage copied into the next, a task
 /// through Simbody's ParallelExecutor for the element calls, and the elements' handle lookups
-/// (on the elbow's forward dynamics ~7 % of a realization). Masses and mass centres are the
+/// (bench/formulations/README.md, "Forward dynamics", has its cost). Masses and mass centres are the
 /// builder's (read once at topology; the formulation never changes them in a State).
 
 #include "model/ModelDescription.h"
