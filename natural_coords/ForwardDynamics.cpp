@@ -17,12 +17,13 @@ namespace {
 /// round-off of the solve is corrected too):
 ///   A dx = M (x* - x) - Phi_q^T (mu + ca (Phi_q x - sign rhs)),  x += dx,
 ///   mu += ca (Phi_q x - sign rhs).
-/// The first iteration is the classic single penalty projection.
+/// The first iteration is the classic single penalty projection. The constraint residual that
+/// ends one iteration starts the next (one Jacobian product per iteration, in wm1).
 void projectOnto(const Model& model, Data& D, const VecX& Mxstar, const VecX& rhs, double sign, double ca, VecX& x) {
     D.wm2.setZero();  // mu
+    applyJacobian(D, x, D.wm1);
+    D.wm1 -= sign * rhs;
     for (int k = 0; k < 8; ++k) {
-        applyJacobian(D, x, D.wm1);
-        D.wm1 -= sign * rhs;
         D.wm1 = D.wm2 + ca * D.wm1;
         applyJacobianTranspose(D, D.wm1, D.wn1);
         multiplyMass(model, x, D.wn2);
@@ -62,9 +63,15 @@ double maxMassDiagonal(const Model& model) {
 void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& opt) {
     evaluateConstraints(model, D);
     computeForces(model, D);
-    // gamma_B = gamma - 2 alpha (Phi_q q' + Phi_t) - beta^2 Phi   -> wm2
-    applyJacobian(D, D.qd, D.wm1);
-    D.wm2 = D.gamma - 2.0 * opt.alpha * (D.wm1 + D.phit) - opt.beta * opt.beta * D.phi;
+    // gamma_B = gamma - 2 alpha (Phi_q q' + Phi_t) - beta^2 Phi   -> wm2 (without the
+    // feedback terms, alpha = beta = 0 as in the error-controlled integrator, gamma_B = gamma:
+    // no Jacobian product for a term multiplied by zero).
+    if (opt.alpha == 0.0 && opt.beta == 0.0) {
+        D.wm2 = D.gamma;
+    } else {
+        applyJacobian(D, D.qd, D.wm1);
+        D.wm2 = D.gamma - 2.0 * opt.alpha * (D.wm1 + D.phit) - opt.beta * opt.beta * D.phi;
+    }
     const double a = opt.penalty > 0 ? opt.penalty : 1e6 * maxMassDiagonal(model);
     D.minNormValid = false;
     D.A.assemble(D.jac, a, true, 0.0);
@@ -73,10 +80,21 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
     // Residual form, warm-started from data.qdd and data.lambda:
     //   A dq'' = g - M q'' - Phi_q^T (lambda + a r_c),  r_c = Phi_q q'' - gamma_B,
     //   q'' += dq'',  lambda += a r_c(new).
+    // r_c(new) of one iteration is the r_c the next one starts from: one Jacobian product per
+    // iteration, kept in wm1.
+    //
+    // Stopped when the constraint residual meets the tolerance and q'' is converged to
+    // 1e-12 (1 + |q''|_inf): either the update itself is that small, or its contraction
+    // theta = |dq''_k| / |dq''_{k-1}| < 1 bounds the error left, theta / (1 - theta) |dq''_k| (the
+    // simplified-Newton test of Hairer & Wanner, Solving ODEs II, IV.8). The iteration contracts
+    // by ~M / (a sigma_min(Phi_q)^2) ~ 1e-6 each time, so the second update already predicts the
+    // error left at ~1e-6 of itself: two iterations from the warm start where testing the update
+    // alone took a third (on the elbow arm 2.01 per evaluation instead of 2.99).
+    applyJacobian(D, D.qdd, D.wm1);
+    D.wm1 -= D.wm2;
+    double dqPrev = 0;
     int it = 0;
     for (; it < opt.maxIterations; ++it) {
-        applyJacobian(D, D.qdd, D.wm1);
-        D.wm1 -= D.wm2;
         D.wm1 = D.lambda + a * D.wm1;
         applyJacobianTranspose(D, D.wm1, D.wn1);
         multiplyMass(model, D.qdd, D.wn2);
@@ -86,9 +104,11 @@ void computeAccelerations(const Model& model, Data& D, const BaumgarteOptions& o
         applyJacobian(D, D.qdd, D.wm1);
         D.wm1 -= D.wm2;  // constraint residual
         D.lambda += a * D.wm1;
-        if (D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale &&
-            D.wn2.lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + D.qdd.lpNorm<Eigen::Infinity>()))
-            break;
+        const double dq = D.wn2.lpNorm<Eigen::Infinity>();
+        const double tolQdd = 1e-12 * (1.0 + D.qdd.lpNorm<Eigen::Infinity>());
+        const bool qddConverged = dq <= tolQdd || (it > 0 && dq < dqPrev && dq * dq <= tolQdd * (dqPrev - dq));
+        if (qddConverged && D.wm1.lpNorm<Eigen::Infinity>() <= opt.tolerance * scale) break;
+        dqPrev = dq;
     }
     D.iterations = it + 1;
 }

@@ -32,6 +32,16 @@ void calcRelativeScaling(const SimTK::Vector& v, const SimTK::Vector& w, SimTK::
     }
 }
 
+/// to = from (same size, both contiguous: the State's y and y' and the stepper's buffers), by
+/// element rather than SimTK's generic Vector assignment.
+void copy(const SimTK::Vector& from, SimTK::Vector& to) {
+    const int n = from.size();
+    if (n == 0) return;
+    const double* f = &from[0];
+    double* t = &to[0];
+    for (int i = 0; i < n; ++i) t[i] = f[i];
+}
+
 /// sqrt(sum (w_i v_i)^2 / n) over v[from, from + n), w = 1 when null; 0 for n = 0 (SimTK's
 /// weightedNormRMS / normRMS).
 double rms(const SimTK::Vector* w, const SimTK::Vector& v, int from, int n) {
@@ -53,8 +63,42 @@ RkfStepper::RkfStepper(const SimTK::System& system, double accuracy) : system_(s
     if (!(accuracy > 0)) throw std::invalid_argument("RkfStepper: the accuracy must be positive");
 }
 
+namespace {
+/// True when every mobilizer's q and u are integrated (Motion::Free) or absent: then
+/// System::prescribeQ and prescribeU have nothing to write (their calls still cost a walk of
+/// the subsystems per stage evaluation). State realized to Instance.
+bool nothingPrescribed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
+    for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
+        if (mb.getNumQ(s) == 0 && mb.getNumU(s) == 0) continue;  // a weld
+        if (mb.getQMotionMethod(s) != SimTK::Motion::Free || mb.getUMotionMethod(s) != SimTK::Motion::Free)
+            return false;
+    }
+    return true;
+}
+
+/// True when q' = u for every mobilizer (N = I): Pin, Slider, Universal, Planar, Weld (Simbody's
+/// joint-coordinate mobilizers, whose generalized speeds are the coordinates' rates, in either
+/// direction). Then the q error norm's N Wu N^+ is the diagonal Wu.
+bool identityN(const SimTK::SimbodyMatterSubsystem& matter) {
+    for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
+        using MB = SimTK::MobilizedBody;
+        if (!(MB::Pin::isInstanceOf(mb) || MB::Slider::isInstanceOf(mb) || MB::Universal::isInstanceOf(mb) ||
+              MB::Planar::isInstanceOf(mb) || MB::Weld::isInstanceOf(mb)))
+            return false;
+    }
+    return true;
+}
+}  // namespace
+
 void RkfStepper::initialize(SimTK::State& s) {
     if (!canStep(s)) throw std::logic_error("RkfStepper: the system has constraint equations or event triggers in use");
+    const bool mbs = SimTK::MultibodySystem::isInstanceOf(system_);
+    const SimTK::SimbodyMatterSubsystem* matter =
+        mbs ? &SimTK::MultibodySystem::downcast(system_).getMatterSubsystem() : nullptr;
+    prescribe_ = !(matter && nothingPrescribed(*matter, s));
+    identityN_ = matter && s.getNQ() == s.getNU() && identityN(*matter);
     nq_ = s.getNQ();
     nu_ = s.getNU();
     nz_ = s.getNZ();
@@ -67,35 +111,49 @@ void RkfStepper::initialize(SimTK::State& s) {
     du_.resize(nu_);
     dqw_.resize(nq_);
     system_.realize(s, SimTK::Stage::Acceleration);
+    if (!s.getY().hasContiguousData() || !s.getYDot().hasContiguousData())
+        throw std::logic_error("RkfStepper: the state's y or y' is not contiguous");
     ++realizations_;
     h_ = system_.getDefaultTimeScale() / 10;  // AbstractIntegratorRep::methodInitialize
 }
 
-void RkfStepper::realizeKinematics(SimTK::State& s, double t, const SimTK::Vector& y) const {
+void RkfStepper::realizePosition(SimTK::State& s, double t, const SimTK::Vector& y) const {
     s.updTime() = t;
-    s.updY() = y;
-    system_.realize(s, SimTK::Stage::Time);
-    system_.prescribeQ(s);
+    copy(y, s.updY());
+    if (prescribe_) {
+        system_.realize(s, SimTK::Stage::Time);
+        system_.prescribeQ(s);
+    }
     system_.realize(s, SimTK::Stage::Position);
-    system_.prescribeU(s);
-    system_.realize(s, SimTK::Stage::Velocity);
+}
+
+void RkfStepper::realizeAcceleration(SimTK::State& s) const {
+    if (prescribe_) {
+        system_.prescribeU(s);
+        system_.realize(s, SimTK::Stage::Velocity);
+    }
+    system_.realize(s, SimTK::Stage::Acceleration);
 }
 
 void RkfStepper::evaluate(SimTK::State& s, double t, const SimTK::Vector& y, SimTK::Vector& ydot) {
-    realizeKinematics(s, t, y);
-    system_.realize(s, SimTK::Stage::Acceleration);
+    realizePosition(s, t, y);
+    realizeAcceleration(s);
     ++realizations_;
-    ydot = s.getYDot();
+    copy(s.getYDot(), ydot);
 }
 
 double RkfStepper::calcErrorNorm(const SimTK::State& s1) {
     double qNorm = 0;
     if (nq_ > 0) {
-        for (int i = 0; i < nq_; ++i) dq_[i] = err_[i];
-        system_.multiplyByNPInv(s1, dq_, du_);
         const SimTK::Vector& wu = s1.getUWeights();
-        for (int i = 0; i < nu_; ++i) du_[i] *= wu[i];
-        system_.multiplyByN(s1, du_, dqw_);
+        if (identityN_) {
+            for (int i = 0; i < nq_; ++i) dqw_[i] = err_[i] * wu[i];  // N Wu N^+ = Wu
+        } else {
+            for (int i = 0; i < nq_; ++i) dq_[i] = err_[i];
+            system_.multiplyByNPInv(s1, dq_, du_);
+            for (int i = 0; i < nu_; ++i) du_[i] *= wu[i];
+            system_.multiplyByN(s1, du_, dqw_);
+        }
         qNorm = rms(nullptr, dqw_, 0, nq_);
     }
     const double uNorm = rms(&uScale_, err_, nq_, nu_);
@@ -106,8 +164,8 @@ double RkfStepper::calcErrorNorm(const SimTK::State& s1) {
 void RkfStepper::step(SimTK::State& s, double tMax) {
     const int ny = y0_.size();
     const double t0 = s.getTime();
-    y0_ = s.getY();
-    f0_ = s.getYDot();
+    copy(s.getY(), y0_);
+    copy(s.getYDot(), f0_);
     calcRelativeScaling(s.getU(), s.getUWeights(), uScale_);
     calcRelativeScaling(s.getZ(), s.getZWeights(), zScale_);
     // The fatigue states reached at t0 become the committed ones, as SimTK::Integrator swaps
@@ -153,9 +211,13 @@ void RkfStepper::step(SimTK::State& s, double tMax) {
                 y1[i] = y0[i] + h * (kY[0] * f0[i] + kY[1] * k_[1][i] + kY[2] * k_[2][i] + kY[3] * k_[3][i]);
                 e[i] = h * (kE[0] * f0[i] + kE[1] * k_[1][i] + kE[2] * k_[2][i] + kE[3] * k_[3][i] + kE[4] * k_[4][i]);
             }
-            // The step end realized to Velocity, as Simbody's integrator leaves it for the norm.
-            realizeKinematics(s, t1, y1_);
+            // The step end realized to Position, which is all the norm reads (N at y1; Simbody's
+            // integrator realizes it to Velocity there, which a rejected step never uses). With
+            // N = I the norm reads only Wu (set at Model stage): the end is realized only if
+            // the step is accepted (err <= accuracy, the success test below).
+            if (!identityN_) realizePosition(s, t1, y1_);
             err = calcErrorNorm(s);
+            if (identityN_ && err <= accuracy_) realizePosition(s, t1, y1_);
         } catch (const std::exception& ex) {
             lastError = ex.what();  // as in Simbody, a failed evaluation is a failed step
         }
@@ -170,7 +232,7 @@ void RkfStepper::step(SimTK::State& s, double tMax) {
         hNew = std::min(std::max(hNew, 0.1 * hc), 5 * hc);
         h_ = hNew;
         if (hNew >= hc) {  // Simbody's success test, i.e. err <= accuracy
-            system_.realize(s, SimTK::Stage::Acceleration);
+            realizeAcceleration(s);
             ++realizations_;
             ++steps_;
             return;

@@ -128,67 +128,37 @@ SimTK::MassProperties massProperties(const model::Body& b) {
     return SimTK::MassProperties(b.mass, com, Ig.shiftFromMassCenter(-com, b.mass));
 }
 
-/// A point force F(t) = scale(t) * force at a body point, in ground or body axes.
-class PointLoadForce : public SimTK::Force::Custom::Implementation {
-public:
-    PointLoadForce(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex body,
-                   const model::PointLoad& load)
-        : matter_(matter), body_(body), load_(load) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector&) const override {
-        const SimTK::MobilizedBody& b = matter_.getMobilizedBody(body_);
-        const double scale = load_.scale.evaluate(s.getTime(), 0);
-        SimTK::Vec3 f = scale * toVec3(load_.force);
-        if (load_.frame == model::LoadFrame::Body) f = b.getBodyRotation(s) * f;
-        b.applyForceToBodyPoint(s, toVec3(load_.point), f, bodyForces);
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-private:
-    const SimTK::SimbodyMatterSubsystem& matter_;
-    SimTK::MobilizedBodyIndex body_;
-    model::PointLoad load_;
-};
-
-/// A measured external load (model::ExternalLoad): F(t) at the body's material point that
-/// coincides with P(t), and a couple T(t); F, T re-expressed from their frame's axes, P from its
-/// frame, at every evaluation.
-class ExternalLoadForce : public SimTK::Force::Custom::Implementation {
-public:
-    ExternalLoadForce(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex body,
-                      SimTK::MobilizedBodyIndex forceFrame, SimTK::MobilizedBodyIndex pointFrame,
-                      const model::ExternalLoad& load)
-        : matter_(matter), body_(body), forceFrame_(forceFrame), pointFrame_(pointFrame), load_(load) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector&) const override {
-        const double t = s.getTime();
-        const SimTK::MobilizedBody& b = matter_.getMobilizedBody(body_);
-        const SimTK::Rotation& R = matter_.getMobilizedBody(forceFrame_).getBodyRotation(s);
-        if (load_.hasForce) {
-            const SimTK::Vec3 f = R * sample(load_.force, t);
-            const SimTK::Vec3 p_G =
-                matter_.getMobilizedBody(pointFrame_).findStationLocationInGround(s, sample(load_.point, t));
-            b.applyForceToBodyPoint(s, b.findStationAtGroundPoint(s, p_G), f, bodyForces);
-        }
-        if (load_.hasTorque) b.applyBodyTorque(s, R * sample(load_.torque, t), bodyForces);
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-private:
-    static SimTK::Vec3 sample(const std::array<core::TimeFunction, 3>& f, double t) {
-        return {f[0].value(t), f[1].value(t), f[2].value(t)};
-    }
-    const SimTK::SimbodyMatterSubsystem& matter_;
-    SimTK::MobilizedBodyIndex body_, forceFrame_, pointFrame_;
-    model::ExternalLoad load_;
-};
-
 }  // namespace
 
 SimTK::Rotation SimbodyModel::jointFrameRotationInGround(const SimTK::State& s, int bodyIndex,
                                                          const model::JointFrame& f) const {
+    if (bodyIndex != model::kGround && folded.at(bodyIndex)) return X_GB[bodyIndex].R() * toTransform(f).R();
     return body(bodyIndex).getBodyRotation(s) * toTransform(f).R();
 }
+
+namespace {
+/// Per description body: may it be folded into Ground when welded to it? Not when a closure
+/// joint, a moving path point or an external load refers to it (those read its own frame).
+std::vector<bool> foldable(const model::ModelDescription& desc) {
+    std::vector<bool> ok(desc.bodies.size(), true);
+    auto no = [&](int b) {
+        if (b != model::kGround) ok.at(b) = false;
+    };
+    for (int j : desc.graph.closureJoints) {
+        no(desc.joints[j].parentIndex);
+        no(desc.joints[j].childIndex);
+    }
+    for (const model::Muscle& mu : desc.muscles)
+        for (const model::PathPoint& p : mu.path)
+            if (p.isMoving()) no(p.bodyIndex);
+    for (const model::ExternalLoad& l : desc.externalLoads) {
+        no(l.bodyIndex);
+        no(l.forceFrame);
+        no(l.pointFrame);
+    }
+    return ok;
+}
+}  // namespace
 
 double SimbodyModel::closureError(const SimTK::State& s) const {
     double e = 0;
@@ -209,8 +179,12 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     const int nb = int(desc.bodies.size());
     const int nj = int(desc.joints.size());
     m.bodies.assign(nb, SimTK::MobilizedBodyIndex());
+    m.folded.assign(nb, false);
+    m.X_GB.assign(nb, SimTK::Transform());
     m.jointMobod.assign(nj, SimTK::MobilizedBodyIndex());
     m.reversed.assign(nj, false);
+    const std::vector<bool> canFold = options.foldGroundWelds ? foldable(desc) : std::vector<bool>(nb, false);
+    double foldedEnergy = 0;  // the folded bodies' gravitational potential energy, -m g . p_com
 
     // ---------------------------------------------------------------- tree
     for (int j : desc.graph.treeJoints) {
@@ -223,11 +197,26 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
             throw std::runtime_error(jointLabel(desc, j) + ": cannot mount ground as a child");
         if (inboard != model::kGround && !m.bodies[inboard].isValid())
             throw std::runtime_error(jointLabel(desc, j) + ": inboard body not yet built");
-        const SimTK::Transform X_PF = toTransform(rev ? J.inChild : J.inParent);
+        const bool inboardFolded = inboard != model::kGround && m.folded[inboard];
+        // The fixed frame in the inboard mobilized body (Ground for a folded inboard body).
+        const SimTK::Transform X_PF = inboardFolded ? m.X_GB[inboard] * toTransform(rev ? J.inChild : J.inParent)
+                                                    : toTransform(rev ? J.inChild : J.inParent);
         const SimTK::Transform X_BM = toTransform(rev ? J.inParent : J.inChild);
+        if (J.type == model::JointType::Weld && !rev && canFold[outboard] &&
+            (inboard == model::kGround || inboardFolded)) {
+            // Welded to Ground: X_GB = X_GF X_MB^-1 (F and M coincide), no mobilizer.
+            m.bodies[outboard] = SimTK::GroundIndex;
+            m.folded[outboard] = true;
+            m.X_GB[outboard] = X_PF * ~X_BM;
+            const model::Body& b = desc.bodies[outboard];
+            const SimTK::Vec3 com_G = m.X_GB[outboard] * toVec3(b.centerOfMass);
+            foldedEnergy -= b.mass * (~toVec3(desc.gravity) * com_G);
+            continue;
+        }
         const SimTK::MobilizedBody::Direction dir = rev ? SimTK::MobilizedBody::Reverse : SimTK::MobilizedBody::Forward;
-        SimTK::MobilizedBody& parent =
-            inboard == model::kGround ? m.matter.updGround() : m.matter.updMobilizedBody(m.bodies[inboard]);
+        SimTK::MobilizedBody& parent = inboard == model::kGround || inboardFolded
+                                           ? m.matter.updGround()
+                                           : m.matter.updMobilizedBody(m.bodies[inboard]);
         const SimTK::Body::Rigid info(massProperties(desc.bodies[outboard]));
         SimTK::MobilizedBodyIndex ix;
         switch (J.type) {
@@ -343,16 +332,18 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
     }
 
     // ---------------------------------------------------------------- forces
-    SimTK::Force::UniformGravity(m.forces, m.matter, toVec3(desc.gravity));
+    m.forces.setGravity(toVec3(desc.gravity));
+    m.forces.addConstantPotentialEnergy(foldedEnergy);
     for (const model::PointLoad& l : desc.loads)
-        SimTK::Force::Custom(m.forces, new PointLoadForce(m.matter, m.bodies.at(l.bodyIndex), l));
+        if (!m.folded.at(l.bodyIndex)) m.forces.addPointLoad(m.bodies.at(l.bodyIndex), l);
     for (const model::ExternalLoad& l : desc.externalLoads)
-        SimTK::Force::Custom(m.forces, new ExternalLoadForce(m.matter, m.body(l.bodyIndex).getMobilizedBodyIndex(),
-                                                             m.body(l.forceFrame).getMobilizedBodyIndex(),
-                                                             m.body(l.pointFrame).getMobilizedBodyIndex(), l));
+        m.forces.addExternalLoad(m.body(l.bodyIndex).getMobilizedBodyIndex(),
+                                 m.body(l.forceFrame).getMobilizedBodyIndex(),
+                                 m.body(l.pointFrame).getMobilizedBodyIndex(), l);
     for (const model::Muscle& mu : desc.muscles) {
         fsim::MusclePath path;
-        for (const model::PathPoint& p : mu.path) path.addPoint(m.body(p.bodyIndex), toVec3(p.location));
+        for (const model::PathPoint& p : mu.path)
+            path.addPoint(m.body(p.bodyIndex), m.station(p.bodyIndex, toVec3(p.location)));
         for (size_t i = 0; i < mu.path.size(); ++i) {
             const model::PathPoint& p = mu.path[i];
             if (p.isMoving()) {
@@ -366,9 +357,12 @@ std::unique_ptr<SimbodyModel> buildSimbodyModel(const model::ModelDescription& d
             path.setCondition(int(i), m.matter.getMobilizedBody(m.jointMobod[p.conditionJoint]), p.conditionCoordinate,
                               p.activeLo, p.activeHi);
         }
-        for (const model::MuscleWrap& w : mu.wraps)
-            path.addWrap(m.body(desc.wrapObjects[w.objectIndex].bodyIndex),
-                         toPathWrap(desc.wrapObjects[w.objectIndex], w));
+        for (const model::MuscleWrap& w : mu.wraps) {
+            const model::WrapObject& o = desc.wrapObjects[w.objectIndex];
+            fsim::MusclePathWrap pw = toPathWrap(o, w);
+            if (o.bodyIndex != model::kGround && m.folded[o.bodyIndex]) pw.X_BW = m.X_GB[o.bodyIndex] * pw.X_BW;
+            path.addWrap(m.body(o.bodyIndex), pw);
+        }
         const int ix = m.muscles.addMuscle(mu.parameters, path, mu.fatigue, mu.initialState);
         if (options.activationFunctions) {
             // A constant activation is the muscle's default (a discrete variable nobody changes in
