@@ -122,7 +122,7 @@ bool KktPolisher::factorSchur() {
             double d = 0;
             if (a == b && borderFreed_[a]) {
                 const int e = hessDiagEntry_[borderVar_[a]];
-                d = kKktRegularization + (e >= 0 ? hv_[e] : 0.0);
+                d = primalRegularization(borderVar_[a]) + (e >= 0 ? hv_[e] : 0.0);
             }
             schur_(a, b) = d - BtW_(a, b);
         }

@@ -35,6 +35,12 @@ KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgeb
       hv_(s.numHessianNonzeros()),
       r_(m_),
       atl_(n_),
+      atlAbs_(n_),
+      confirmed_(n_, 0),
+      released_(n_, 0),
+      xIn_(n_),
+      lambdaIn_(m_),
+      activeIn_(n_, 0),
       rAbs_(m_),
       sliding_(n_, 0),
       xStart_(n_),
@@ -123,6 +129,11 @@ KktPolisher::KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgeb
     if (!klu_->symbolic) throw std::runtime_error("fsim::ida::KktPolisher: KLU could not order the KKT pattern");
 }
 
+double KktPolisher::primalRegularization(int i) const {
+    const FrameProblem& f = *t_.frame();
+    return lightCostless_ && !costed_[i] && !(f.weights[i] > 0) ? kCostlessRegularization : kRegularization;
+}
+
 bool KktPolisher::solveSystem() {
     if (algebra_ == LinearAlgebra::Dense) {
         sol_.noalias() = lu_.solve(rhs_);
@@ -141,7 +152,7 @@ bool KktPolisher::assembleAndFactorize(const ActiveSet& active) {
     const auto& hc = s_.hessianCols();
     if (algebra_ == LinearAlgebra::Dense) {
         K_.setZero();
-        for (int i = 0; i < n_; ++i) K_(i, i) = active[i] != 0 ? 1.0 : kRegularization;
+        for (int i = 0; i < n_; ++i) K_(i, i) = active[i] != 0 ? 1.0 : primalRegularization(i);
         for (std::size_t e = 0; e < hr.size(); ++e) {
             const int a = hr[e], b = hc[e];
             if (active[a] != 0 || active[b] != 0) continue;
@@ -160,7 +171,7 @@ bool KktPolisher::assembleAndFactorize(const ActiveSet& active) {
     }
     double* v = Ks_.valuePtr();
     std::fill(v, v + Ks_.nonZeros(), 0.0);
-    for (int i = 0; i < n_; ++i) v[posDiag_[i]] = active[i] != 0 ? 1.0 : kRegularization;
+    for (int i = 0; i < n_; ++i) v[posDiag_[i]] = active[i] != 0 ? 1.0 : primalRegularization(i);
     for (std::size_t e = 0; e < hr.size(); ++e) {
         const int a = hr[e], b = hc[e];
         if (active[a] != 0 || active[b] != 0) continue;
@@ -216,12 +227,17 @@ bool KktPolisher::outsideBounds(int i, double xi) const {
            xi > f.upper[i] + 1e-12 * (1 + std::fabs(f.upper[i]));
 }
 
+double KktPolisher::signTolerance(int i, double tol) const {
+    if (tol <= 0 || confirmed_[i]) return tol;
+    return std::min(tol, kMultiplierRoundoff * (std::fabs(g_[i]) + atlAbs_[i]));
+}
+
 int KktPolisher::worstMultiplier(const ActiveSet& active, double tol) const {
     int worst = -1;
-    double worstViolation = tol;
+    double worstViolation = 0;
     for (int i = 0; i < n_; ++i) {
         const double violation = wrongSign(i, active);
-        if (violation > worstViolation) {
+        if (violation > signTolerance(i, tol) && violation > worstViolation) {
             worstViolation = violation;
             worst = i;
         }
@@ -229,13 +245,17 @@ int KktPolisher::worstMultiplier(const ActiveSet& active, double tol) const {
     return worst;
 }
 
-void KktPolisher::releaseBounds(int worst, double tol, ActiveSet& active) const {
+void KktPolisher::releaseBounds(int worst, double tol, ActiveSet& active) {
     const double worstViolation = wrongSign(worst, active);
     active[worst] = 0;
+    if (tol > 0) released_[worst] = 1;
     if (algebra_ != LinearAlgebra::Sparse) return;
     for (int i = 0; i < n_; ++i) {
         const double violation = wrongSign(i, active);
-        if (violation > tol && violation >= 0.1 * worstViolation) active[i] = 0;
+        if (violation > signTolerance(i, tol) && violation >= 0.1 * worstViolation) {
+            active[i] = 0;
+            if (tol > 0) released_[i] = 1;
+        }
     }
 }
 
@@ -263,12 +283,14 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         // Residuals at x: stationarity on free variables, A x - b.
         gradient(x);
         std::fill(atl_.begin(), atl_.end(), 0.0);
+        std::fill(atlAbs_.begin(), atlAbs_.end(), 0.0);
         for (int j = 0; j < m_; ++j) {
             r_[j] = -f.rhs[j];
             rAbs_[j] = std::fabs(f.rhs[j]);
         }
         for (std::size_t e = 0; e < jr.size(); ++e) {
             atl_[jc[e]] += f.jacobianValues[e] * lambda[jr[e]];
+            atlAbs_[jc[e]] += std::fabs(f.jacobianValues[e] * lambda[jr[e]]);
             const double t = f.jacobianValues[e] * x[jc[e]];
             r_[jr[e]] += t;
             rAbs_[jr[e]] += std::fabs(t);
@@ -393,9 +415,36 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
 
 KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& active, std::vector<double>& lambda,
                                         std::vector<double>& zL, std::vector<double>& zU, const Settings& st) {
+    lightCostless_ = !s_.isQuadratic();
+    if (!lightCostless_) return solveOnce(x, active, lambda, zL, zU, st);
+    std::copy(x.begin(), x.end(), xIn_.begin());
+    std::copy(active.begin(), active.end(), activeIn_.begin());
+    std::copy(lambda.begin(), lambda.end(), lambdaIn_.begin());
+    Outcome out = solveOnce(x, active, lambda, zL, zU, st);
+    if (out.verified) return out;
+    // Not verified with kCostlessRegularization (its matrices are far less well conditioned:
+    // a step can miss A x = b and read as a primal infeasible active set): from the same start
+    // with kKktRegularization on every free variable, and a factorisation of its own.
+    lightCostless_ = false;
+    haveFactor_ = false;
+    if (algebra_ == LinearAlgebra::Sparse) clearBorders();
+    std::copy(xIn_.begin(), xIn_.end(), x.begin());
+    std::copy(activeIn_.begin(), activeIn_.end(), active.begin());
+    std::copy(lambdaIn_.begin(), lambdaIn_.end(), lambda.begin());
+    const Outcome again = solveOnce(x, active, lambda, zL, zU, st);
+    out.verified = again.verified;
+    out.newtonIterations += again.newtonIterations;
+    out.activeSetChanges += again.activeSetChanges;
+    return out;
+}
+
+KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& active, std::vector<double>& lambda,
+                                            std::vector<double>& zL, std::vector<double>& zU, const Settings& st) {
     const FrameProblem& f = *t_.frame();
     Outcome out;
     ++solveCalls_;
+    std::fill(confirmed_.begin(), confirmed_.end(), 0);
+    std::fill(released_.begin(), released_.end(), 0);
     // Active sets must be consistent with this frame's bounds.
     for (int i = 0; i < n_; ++i) {
         if (f.lower[i] == f.upper[i]) active[i] = -1;
@@ -442,6 +491,9 @@ KktPolisher::Outcome KktPolisher::solve(std::vector<double>& x, ActiveSet& activ
             if (outsideBounds(i, x[i])) {
                 active[i] = x[i] < l ? -1 : +1;
                 changed = true;
+                // Released for a wrong-sign multiplier and back beyond the bound: the relaxed
+                // problem's optimum lies outside, so the sign was round-off after all.
+                if (released_[i]) confirmed_[i] = 1;
             } else {
                 x[i] = std::min(std::max(x[i], l), u);  // round-off only
             }

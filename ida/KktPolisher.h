@@ -22,8 +22,10 @@
 /// a frame usually verifies after 2-4 Newton steps, and Ipopt is not called at all.
 ///
 /// Linear algebra: the (n + m) KKT matrix [H_FF + dI, A_F^T; A_F, -dI], with d = 1e-12 so that
-/// redundant rows of A or free variables without cost do not make it singular; Newton is applied
-/// to the unregularised residual, so d changes the path, not the answer. Two factorisations of
+/// redundant rows of A or free variables without cost do not make it singular (1e-18 on the
+/// costless variables of a problem with exponents above 2, KluFactor.h); Newton is applied
+/// to the unregularised residual, so d changes the path, not the answer (but where the path is
+/// flat, as a muscle sliding to a = 0 is, d decides how fast Newton gets there). Two factorisations of
 /// the same matrix (LinearAlgebra): dense partial-pivot LU (Eigen::PartialPivLU, preallocated),
 /// cheapest for small systems; and sparse LU (SuiteSparse KLU) on a pattern fixed at
 /// construction — every Hessian and Jacobian entry of the structure, whichever variables are
@@ -81,6 +83,7 @@ public:
         /// and under w a^3 a muscle held at a = 0 by a wrong-sign z would sit at
         /// a = sqrt(z / 3w): with 1e-12 the chains' fast path left small activations 5e-6 to
         /// 1.5e-4 from a cold Ipopt solve at tol 1e-11 (N = 32 to 128), with 1e-14 within 1e-6 (N <= 64).
+        /// Below it, a wrong sign is accepted only at its own round-off (signTolerance).
         double multiplierTolerance = 1e-14;
         /// Newton steps per active set. Where an activation slides to 0 under sum sigma^3 the
         /// steps only halve: frames of the full-body model needed 49-65 steps over 1-3 active
@@ -118,7 +121,9 @@ public:
     /// 1 when the range is infinite). Fixed variables (l == u) are always active.
     void identify(const double* x, const double* zL, const double* zU, ActiveSet& active) const;
 
-    /// Solve from x with the given active set (both updated in place); on success `lambda`
+    /// Solve from x with the given active set (both updated in place): first with
+    /// kCostlessRegularization on the costless variables when an exponent exceeds 2, and if that
+    /// does not verify again from the same start with kKktRegularization (KluFactor.h); on success `lambda`
     /// holds the equality multipliers (Ipopt's sign: grad f + A^T lambda - zL + zU = 0, scaled
     /// by the TNLP's objective scale) and zL, zU the bound multipliers (scaled). On failure x,
     /// lambda and active hold the last attempt and must not be used.
@@ -126,6 +131,9 @@ public:
                   std::vector<double>& zU, const Settings& settings);
 
 private:
+    /// solve() with the regularisation lightCostless_ says.
+    Outcome solveOnce(std::vector<double>& x, ActiveSet& active, std::vector<double>& lambda, std::vector<double>& zL,
+                      std::vector<double>& zU, const Settings& settings);
     enum class NewtonResult { Converged, PrimalInfeasible, SlidingToBound, Failed };
     /// Newton on the free variables. PrimalInfeasible: after a step, A x = b still fails (the
     /// constraints are linear, so one step satisfies them when the active set allows it).
@@ -141,10 +149,24 @@ private:
     /// The active (non-fixed) variable whose multiplier has the most wrong sign, or -1.
     int worstMultiplier(const ActiveSet& active, double tol) const;
     /// Free variable `worst` (from worstMultiplier) and, on the KLU path, with it every active
-    /// variable whose wrong sign exceeds tol and is within a factor 10 of worst's: there each
+    /// variable whose wrong sign exceeds its signTolerance and is within a factor 10 of worst's: there each
     /// active-set change costs a factorisation, and many bounds change in the same frame
     /// (muscles switching on along a chain). g_ and atl_ must be current.
-    void releaseBounds(int worst, double tol, ActiveSet& active) const;
+    void releaseBounds(int worst, double tol, ActiveSet& active);
+    /// d of free variable i on the KKT diagonal: kKktRegularization, or kCostlessRegularization
+    /// for a variable without cost in a problem with an exponent above 2 (KluFactor.h says why).
+    double primalRegularization(int i) const;
+    /// The wrong sign accepted on active variable i, given the absolute test tol
+    /// (Settings::multiplierTolerance scaled; 0 stays 0): the smaller of tol and the round-off of
+    /// z_i itself, kMultiplierRoundoff (|g_i| + sum_j |A_ji lambda_j|). What a wrong sign z
+    /// moves depends on the curvature behind the bound, not on z alone: a driver held at its
+    /// bound by z = 6.4e-16 (scaled, below tol = 1e-14) had a muscle carrying its remainder at
+    /// 3e-7 where the optimum is 0 (16-link chains, both formulations), a wrong sign far above
+    /// its own round-off (8e-11 of the terms it is summed from in the natural formulation, all
+    /// of its one term in the Simbody one). A variable that was released for its sign and came back beyond
+    /// its bound (confirmed_) is judged by tol alone: the relaxed problem's optimum lies outside,
+    /// so its sign was round-off after all. g_, atl_ and atlAbs_ must be current.
+    double signTolerance(int i, double tol) const;
     void gradient(const std::vector<double>& x);  // g_ = scaled grad f
     void hessian(const std::vector<double>& x);   // hv_ = scaled Hessian values (pattern)
 
@@ -196,6 +218,13 @@ private:
     std::vector<int> posHessLo_, posHessUp_;  ///< Hessian entry e at (a, b) and (b, a); -1 on the diagonal
     std::vector<int> posJacRow_, posJacCol_;  ///< Jacobian entry e at (n + row, col) and (col, n + row)
     std::vector<double> g_, hv_, r_, atl_;
+    std::vector<double> atlAbs_;   ///< sum_j |A_ji lambda_j| (the round-off scale of atl_)
+    std::vector<char> confirmed_;  ///< active again after a release for its multiplier's sign (this solve)
+    std::vector<char> released_;   ///< released for its multiplier's sign in this solve
+    /// kCostlessRegularization on free costless variables (else kKktRegularization everywhere).
+    bool lightCostless_ = false;
+    std::vector<double> xIn_, lambdaIn_;  ///< solve()'s start, for the retry with kKktRegularization
+    ActiveSet activeIn_;
     std::vector<double> rAbs_;                  ///< per row: |b_j| + sum |A_e x| (the round-off scale of r_)
     ActiveSet sliding_;                         ///< SlidingToBound: the variables heading to a bound (-1, +1)
     std::vector<double> xStart_, lambdaStart_;  ///< x and lambda where the current active set's Newton began
