@@ -11,16 +11,16 @@
 // with every multiplier zero (lambda = 0: tau and R are free and costless), so a1 = a2 = 0 is
 // degenerate: zero gradient, zero curvature, zero bound multiplier.
 //
-// Two starts that reached the scaling bench's chains (tests compare with this closed form):
+// Two starts, each as the scaling bench's chains meet them (every test compares with the closed form):
 // - from above: both muscles co-contracting at 0.2, all free. The co-contraction direction moves
 //   R by 2F per unit of activation, so a regularisation d on R's diagonal adds d (2F)^2 of
 //   curvature along it; with d = 1e-12 and F = 1e4 that is 4e-4, which swamps 6 w a below
-//   a ~ 1e-5 and Newton crawls (a step of ~1 % per iteration) until its round-off-floor rule stops it
-//   ~1e-6 short of 0 (the natural chain N = 16 frame 52: 8.3e-7).
+//   a ~ 1e-5: with it Newton crawls (a step of ~1 % per iteration) until its round-off-floor rule
+//   stops it ~1e-6 short of 0 (as on the natural chain N = 16, frame 52: 8.3e-7).
 // - the driver held at its bound: tau = eps is active and the extensor carries T - eps. Its
 //   multiplier z_tau = 3 w a2^2 / (r F) has the wrong sign but is tiny (7e-16 for a2 = 3e-7):
-//   a test at 1e-14 accepted it, leaving a2 = 3e-7 instead of 0 (the chains' cold reference at
-//   N = 16 in both formulations).
+//   an absolute test at 1e-14 alone accepts it and leaves a2 = 3e-7 instead of 0 (as the chains'
+//   cold reference did at N = 16 in both formulations).
 //
 // Tolerance 1e-9 on activations, 100x below the bench's 1e-7: a muscle fixed at its bound is
 // exactly 0, one left free has stopped where Newton's step is below stepTolerance (1e-10).
