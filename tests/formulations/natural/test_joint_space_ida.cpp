@@ -72,6 +72,18 @@ Differences compare(const IdaRun& a, const IdaRun& b) {
     return d;
 }
 
+/// Prints the differences and checks each against `tolerance`, and that the reactions compared
+/// are not trivially small (largest force above `largestAtLeast` N).
+void expectAgreement(const char* name, std::size_t frames, const Differences& d, double tolerance,
+                     double largestAtLeast) {
+    std::printf("%s, %zu frames: max |da| %.3g, efforts %.3g, reactions %.3g (largest %.4g N)\n", name, frames,
+                d.activation, d.effort, d.reaction, d.largestReaction);
+    EXPECT_LT(d.activation, tolerance) << name;
+    EXPECT_LT(d.effort, tolerance) << name;
+    EXPECT_LT(d.reaction, tolerance) << name;
+    EXPECT_GT(d.largestReaction, largestAtLeast) << name;
+}
+
 model::ModelDescription load(const std::string& path) {
     return model::loadModelFile(std::string(FSIM_SOURCE_DIR) + path);
 }
@@ -92,16 +104,9 @@ TEST(NaturalJointSpaceIda, ElbowUntilFailureIsTheFullForm) {
     ASSERT_EQ(full.summary.status, RunStatus::Infeasible);
     ASSERT_TRUE(js.summary.enduranceTime && full.summary.enduranceTime);
     EXPECT_NEAR(*js.summary.enduranceTime, *full.summary.enduranceTime, 1e-6);
-    const Differences d = compare(js, full);
-    std::printf(
-        "elbow, %zu frames: max |da| %.3g, efforts %.3g, reactions %.3g (largest %.4g N); endurance %.15g / %.15g s\n",
-        js.frames.size(), d.activation, d.effort, d.reaction, d.largestReaction, *js.summary.enduranceTime,
-        *full.summary.enduranceTime);
+    std::printf("elbow endurance %.15g / %.15g s\n", *js.summary.enduranceTime, *full.summary.enduranceTime);
     EXPECT_GT(js.frames.size(), 1000u);
-    EXPECT_LT(d.activation, 1e-8);
-    EXPECT_LT(d.effort, 1e-8);
-    EXPECT_LT(d.reaction, 1e-8);
-    EXPECT_GT(d.largestReaction, 10.0);
+    expectAgreement("elbow", js.frames.size(), compare(js, full), 1e-8, 10.0);
 }
 
 TEST(NaturalJointSpaceIda, RedundantArmIsTheFullForm) {
@@ -112,13 +117,7 @@ TEST(NaturalJointSpaceIda, RedundantArmIsTheFullForm) {
     o.endTime = 6.0;
     const IdaRun js = run(desc, o, true), full = run(desc, o, false);
     ASSERT_EQ(js.frames.size(), 301u);
-    const Differences d = compare(js, full);
-    std::printf("arm6, 301 frames: max |da| %.3g, efforts %.3g, reactions %.3g (largest %.4g N)\n", d.activation,
-                d.effort, d.reaction, d.largestReaction);
-    EXPECT_LT(d.activation, 1e-6);
-    EXPECT_LT(d.effort, 1e-6);
-    EXPECT_LT(d.reaction, 1e-6);
-    EXPECT_GT(d.largestReaction, 10.0);
+    expectAgreement("arm6", js.frames.size(), compare(js, full), 1e-6, 10.0);
 }
 
 TEST(NaturalJointSpaceIda, FullBodyTreeIsTheFullForm) {
@@ -128,11 +127,5 @@ TEST(NaturalJointSpaceIda, FullBodyTreeIsTheFullForm) {
     o.endTime = o.startTime + 2.0;
     const IdaRun js = run(desc, o, true), full = run(desc, o, false);
     ASSERT_GE(js.frames.size(), 100u);
-    const Differences d = compare(js, full);
-    std::printf("full body, %zu frames: max |da| %.3g, efforts %.3g, reactions %.3g (largest %.4g N)\n",
-                js.frames.size(), d.activation, d.effort, d.reaction, d.largestReaction);
-    EXPECT_LT(d.activation, 1e-6);
-    EXPECT_LT(d.effort, 1e-6);
-    EXPECT_LT(d.reaction, 1e-6);
-    EXPECT_GT(d.largestReaction, 100.0);
+    expectAgreement("full body", js.frames.size(), compare(js, full), 1e-6, 100.0);
 }
