@@ -451,6 +451,8 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
         if (active[i] < 0 && !std::isfinite(f.lower[i])) active[i] = 0;
         if (active[i] > 0 && !std::isfinite(f.upper[i])) active[i] = 0;
     }
+    bool refined = false;    // this active set's face was solved to 1e-3 of the tolerance
+    bool tightFace = false;  // the faces after a release for a small sign are solved as tightly
     for (;;) {
         for (int i = 0; i < n_; ++i) {
             if (active[i] < 0) x[i] = f.lower[i];
@@ -458,9 +460,12 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
         }
         std::copy(x.begin(), x.end(), xStart_.begin());
         std::copy(lambda.begin(), lambda.end(), lambdaStart_.begin());
-        const NewtonResult nr = newton(x, active, lambda, st, out.newtonIterations);
+        Settings faceSt = st;
+        if (tightFace) faceSt.stationarityTolerance = 1e-3 * st.stationarityTolerance;
+        const NewtonResult nr = newton(x, active, lambda, faceSt, out.newtonIterations);
         if (nr == NewtonResult::Failed) return out;
         if (nr == NewtonResult::SlidingToBound) {
+            refined = false;
             for (int i = 0; i < n_; ++i)
                 if (sliding_[i] != 0) active[i] = sliding_[i];
             if (++out.activeSetChanges > st.maxActiveSetChanges) return out;
@@ -469,6 +474,7 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
         if (nr == NewtonResult::PrimalInfeasible) {
             // Too many bounds active to meet A x = b. The regularised step's multipliers point
             // at the bound that blocks most: release it.
+            refined = false;
             const int w = worstMultiplier(active, 0.0);
             if (w < 0 || ++out.activeSetChanges > st.maxActiveSetChanges) return out;
             // With the others near it on the KLU path: where many muscles saturate at once
@@ -499,6 +505,7 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
             }
         }
         if (changed) {
+            refined = false;
             if (++out.activeSetChanges > st.maxActiveSetChanges) return out;
             continue;
         }
@@ -507,7 +514,22 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
         for (int i = 0; i < n_; ++i) gmax = std::max(gmax, std::fabs(g_[i]));
         const double dualTol = st.multiplierTolerance * std::max(1.0, gmax);
         const int worst = worstMultiplier(active, dualTol);
+        if (worst >= 0 && !refined &&
+            wrongSign(worst, active) <= kRefineBelow * st.stationarityTolerance * std::max(1.0, gmax)) {
+            // A wrong sign within a few stationarity tolerances can be the face solve's own
+            // error: the free variables' stationarity slack times the distance to the face beyond
+            // is of the same size (an 8-link chain: 3.5e-9 and 8.6e-9, scaled, on two muscles at
+            // a = 0 whose release took Newton straight back below 0, cycling to the change limit).
+            // Solve this face 1000x tighter once before trusting the sign.
+            refined = true;
+            Settings tight = st;
+            tight.stationarityTolerance = 1e-3 * st.stationarityTolerance;
+            if (newton(x, active, lambda, tight, out.newtonIterations) == NewtonResult::Failed) return out;
+            continue;
+        }
         if (worst >= 0) {
+            tightFace = refined;  // the face beyond a small sign: the same accuracy
+            refined = false;
             releaseBounds(worst, dualTol, active);  // the variable that most wants to leave its bound
             if (++out.activeSetChanges > st.maxActiveSetChanges) return out;
             continue;

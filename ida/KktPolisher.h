@@ -167,6 +167,9 @@ private:
     /// its bound (confirmed_) is judged by tol alone: the relaxed problem's optimum lies outside,
     /// so its sign was round-off after all. g_, atl_ and atlAbs_ must be current.
     double signTolerance(int i, double tol) const;
+    /// A release for a wrong sign below this many stationarity tolerances (scaled) waits for
+    /// one solve of the face at 1e-3 of the tolerance (solveOnce).
+    static constexpr double kRefineBelow = 10.0;
     void gradient(const std::vector<double>& x);  // g_ = scaled grad f
     void hessian(const std::vector<double>& x);   // hv_ = scaled Hessian values (pattern)
 
