@@ -101,8 +101,9 @@ public:
 
     enum class LinearAlgebra { Auto, Dense, Sparse };
     /// Auto: Dense up to this many KKT unknowns (n + m), Sparse above (measured on the
-    /// benchmark chains: dense is faster at 54 unknowns, KLU at 94 and above).
-    static constexpr int kSparseAbove = 60;
+    /// benchmark chains in joint space: dense is faster at 22 unknowns, N = 4, by 3-4 %; KLU at
+    /// 46, N = 8, by 16 % natural and 24 % Simbody per frame).
+    static constexpr int kSparseAbove = 30;
 
     /// `tnlp` supplies the frame, the objective scale and the (tested) derivatives.
     KktPolisher(const ProblemStructure& s, FrameTNLP& tnlp, LinearAlgebra algebra = LinearAlgebra::Auto);
