@@ -110,16 +110,21 @@ FatigueLoop::Summary FatigueLoop::runFrames(int numFrames, const TimeAt& timeAt,
     return S;
 }
 
+bool FatigueLoop::provesFeasible(const FrameResult& r) const {
+    // A verified solution x within the bounds proves r* <= ||A x - b||_2 <= sqrt(m) max_j
+    // |(A x - b)_j|: where that bound is within the tolerance no least-residual solve is needed.
+    const double sqrtM = std::sqrt(static_cast<double>(opt_.structure().numEqualities()));
+    return r.status == FrameStatus::Solved && r.method != SolveMethod::Ipopt &&
+           sqrtM * r.constraintViolation <= opt_.options().constraintTolerance;
+}
+
 int FatigueLoop::probeSide(const FrameResult& r, Summary& S) {
     // The side is that of the least residual r* = min max_j |(A x - b)_j| over the bounds: beyond
-    // the boundary when r* > the constraint tolerance. A verified solution x within the bounds
-    // proves r* <= ||A x - b||_2 <= sqrt(m) max_j |(A x - b)_j|, so where that bound is already
-    // within the tolerance no least-residual solve is needed; else r* is computed (exact,
-    // verified), unless the frame's own solve did (Infeasible or Failed frames).
+    // the boundary when r* > the constraint tolerance. Unless a verified solution proves it
+    // within (provesFeasible), r* is computed (exact, verified), unless the frame's own solve did
+    // (Infeasible or Failed frames).
     const double tol = opt_.options().constraintTolerance;
-    const double sqrtM = std::sqrt(static_cast<double>(opt_.structure().numEqualities()));
-    if (r.status == FrameStatus::Solved && r.method != SolveMethod::Ipopt && sqrtM * r.constraintViolation <= tol)
-        return -1;
+    if (provesFeasible(r)) return -1;
     const FrameStatus status = r.status;
     const double leastResidual = std::isnan(r.leastResidual) ? opt_.calcLeastResidual(problem_) : r.leastResidual;
     if (!std::isnan(leastResidual)) {
@@ -137,12 +142,9 @@ int FatigueLoop::probeSideCheaply(Summary& S) {
     // solve anyway) is not needed: a fast-path answer within the tolerance proves feasibility,
     // otherwise the verified least residual decides, and the full solve only when that does not
     // verify. The same decision as probeSide's, r* <= constraintTolerance.
-    const double tol = opt_.options().constraintTolerance;
-    const double sqrtM = std::sqrt(static_cast<double>(opt_.structure().numEqualities()));
-    const FrameResult& r = opt_.solveFastPathOnly(problem_);
-    if (r.status == FrameStatus::Solved && sqrtM * r.constraintViolation <= tol) return -1;
+    if (provesFeasible(opt_.solveFastPathOnly(problem_))) return -1;
     const double leastResidual = opt_.calcLeastResidual(problem_);
-    if (!std::isnan(leastResidual)) return leastResidual > tol ? +1 : -1;
+    if (!std::isnan(leastResidual)) return leastResidual > opt_.options().constraintTolerance ? +1 : -1;
     return probeSide(opt_.solve(problem_), S);
 }
 

@@ -122,6 +122,8 @@ private:
     /// Which side of the boundary a probe with result r (for problem_) lies on: -1 before, +1
     /// beyond, 0 undecided (see "Endurance time").
     int probeSide(const FrameResult& r, Summary& S);
+    /// Whether r is a verified solution whose residual bounds r* within the constraint tolerance.
+    bool provesFeasible(const FrameResult& r) const;
     /// The same decision for problem_ without the full solve where possible: a fast-path answer
     /// (StaticOptimizer::solveFastPathOnly), else the verified least residual, else
     /// probeSide(solve()).

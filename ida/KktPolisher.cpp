@@ -451,8 +451,10 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
         if (active[i] < 0 && !std::isfinite(f.lower[i])) active[i] = 0;
         if (active[i] > 0 && !std::isfinite(f.upper[i])) active[i] = 0;
     }
-    bool refined = false;    // this active set's face was solved to 1e-3 of the tolerance
-    bool tightFace = false;  // the faces after a release for a small sign are solved as tightly
+    bool refined = false;    // this active set's face was solved with `tight`
+    bool tightFace = false;  // the faces after a release for a small sign are solved so too
+    Settings tight = st;     // the face solve before trusting a small wrong sign
+    tight.stationarityTolerance = 1e-3 * st.stationarityTolerance;
     for (;;) {
         for (int i = 0; i < n_; ++i) {
             if (active[i] < 0) x[i] = f.lower[i];
@@ -460,9 +462,7 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
         }
         std::copy(x.begin(), x.end(), xStart_.begin());
         std::copy(lambda.begin(), lambda.end(), lambdaStart_.begin());
-        Settings faceSt = st;
-        if (tightFace) faceSt.stationarityTolerance = 1e-3 * st.stationarityTolerance;
-        const NewtonResult nr = newton(x, active, lambda, faceSt, out.newtonIterations);
+        const NewtonResult nr = newton(x, active, lambda, tightFace ? tight : st, out.newtonIterations);
         if (nr == NewtonResult::Failed) return out;
         if (nr == NewtonResult::SlidingToBound) {
             refined = false;
@@ -522,8 +522,6 @@ KktPolisher::Outcome KktPolisher::solveOnce(std::vector<double>& x, ActiveSet& a
             // a = 0 whose release took Newton straight back below 0, cycling to the change limit).
             // Solve this face 1000x tighter once before trusting the sign.
             refined = true;
-            Settings tight = st;
-            tight.stationarityTolerance = 1e-3 * st.stationarityTolerance;
             if (newton(x, active, lambda, tight, out.newtonIterations) == NewtonResult::Failed) return out;
             continue;
         }

@@ -81,7 +81,9 @@ JointSpace::JointSpace(const Model& model) {
     outwardOrder_ = children[0];
     for (std::size_t i = 0; i < outwardOrder_.size(); ++i)
         for (int c : children[static_cast<std::size_t>(outwardOrder_[i] + 1)]) outwardOrder_.push_back(c);
+    jointDrivers_.assign(joints.size(), {});
     for (const Driver& d : model.drivers()) {
+        jointDrivers_[static_cast<std::size_t>(d.joint)].push_back(static_cast<int>(driverJoint_.size()));
         driverJoint_.push_back(d.joint);
         driverChild_.push_back(joints[static_cast<std::size_t>(d.joint)].child);
     }
@@ -146,13 +148,17 @@ inline void add(std::array<double, 6>& a, const std::array<double, 6>& b) {
 }
 }  // namespace
 
-void JointSpace::project(const Data& data, const VecX& Q, double* out) {
+void JointSpace::accumulateSubtrees(const Data& data, const VecX& Q) {
     for (std::size_t b = 0; b < subtree_.size(); ++b)
         bodyWrench(data, static_cast<int>(b), Q.data() + 12 * b, subtree_[b]);
     for (auto it = outwardOrder_.rbegin(); it != outwardOrder_.rend(); ++it) {
         const int p = parentBody_[static_cast<std::size_t>(*it)];
         if (p != kGround) add(subtree_[static_cast<std::size_t>(p)], subtree_[static_cast<std::size_t>(*it)]);
     }
+}
+
+void JointSpace::project(const Data& data, const VecX& Q, double* out) {
+    accumulateSubtrees(data, Q);
     for (int k = 0; k < numDrivers(); ++k)
         out[k] = axisMoment(k, subtree_[static_cast<std::size_t>(driverChild_[static_cast<std::size_t>(k)])]);
 }
@@ -175,19 +181,13 @@ void JointSpace::projectMuscle(const Data& data, int muscle, const double* block
 }
 
 void JointSpace::calcReactions(const Model& model, Data& data, const VecX& Q, const double* lambdaDriver) {
-    for (std::size_t b = 0; b < subtree_.size(); ++b)
-        bodyWrench(data, static_cast<int>(b), Q.data() + 12 * b, subtree_[b]);
-    for (auto it = outwardOrder_.rbegin(); it != outwardOrder_.rend(); ++it) {
-        const int p = parentBody_[static_cast<std::size_t>(*it)];
-        if (p != kGround) add(subtree_[static_cast<std::size_t>(p)], subtree_[static_cast<std::size_t>(*it)]);
-    }
+    accumulateSubtrees(data, Q);
     // W of the joint rows on the child = W_subtree(Q) - W of the driver rows on the child.
     const auto& joints = model.joints();
     for (std::size_t ji = 0; ji < joints.size(); ++ji) {
         const Joint& J = joints[ji];
         Wrench w = subtree_[static_cast<std::size_t>(J.child)];
-        for (int k = 0; k < numDrivers(); ++k) {
-            if (driverJoint_[static_cast<std::size_t>(k)] != static_cast<int>(ji)) continue;
+        for (int k : jointDrivers_[ji]) {
             const double* g = rowGradient(data, model.drivers()[static_cast<std::size_t>(k)].row, J.child);
             if (!g) continue;
             double Qd[12];

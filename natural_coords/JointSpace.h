@@ -77,14 +77,17 @@ private:
     using Wrench = std::array<double, 6>;  // force, moment about the ground origin
     void bodyWrench(const Data& data, int body, const double* Q, Wrench& w) const;
     double axisMoment(int driver, const Wrench& w) const;
+    /// subtree_[b] = the wrench of Q on body b and everything outboard of it.
+    void accumulateSubtrees(const Data& data, const VecX& Q);
 
-    std::vector<int> parentBody_;       // per body: the parent's body index, kGround at the root
-    std::vector<int> parentJoint_;      // per body: the joint whose child it is
-    std::vector<int> outwardOrder_;     // bodies, every parent before its children
-    std::vector<int> driverChild_;      // per driver: its joint's child body
-    std::vector<int> driverJoint_;      // per driver
-    std::vector<Vec3d> axis_, centre_;  // per driver, from update()
-    std::vector<Wrench> subtree_;       // per body: workspace of project/calcReactions
+    std::vector<int> parentBody_;                 // per body: the parent's body index, kGround at the root
+    std::vector<int> parentJoint_;                // per body: the joint whose child it is
+    std::vector<int> outwardOrder_;               // bodies, every parent before its children
+    std::vector<int> driverChild_;                // per driver: its joint's child body
+    std::vector<int> driverJoint_;                // per driver
+    std::vector<std::vector<int>> jointDrivers_;  // per joint: its drivers
+    std::vector<Vec3d> axis_, centre_;            // per driver, from update()
+    std::vector<Wrench> subtree_;                 // per body: workspace of project/calcReactions
     std::vector<std::vector<int>> muscleDrivers_;
     /// Per muscle, per entry of muscleDrivers: the muscle's slots (relative to its first) that lie
     /// in the driver's subtree, flattened: slotStart_[k][j] .. slotStart_[k][j + 1) in slots_[k].

@@ -18,7 +18,7 @@ namespace {
 class FullProblem final : public IdaProblem {
 public:
     FullProblem(const nc::Model& model, const nc::Data& d, const std::vector<ActuatorColumn>& actuators)
-        : model_(model), actuators_(actuators) {
+        : model_(model) {
         const int n = d.n, m = d.m, nm = d.nm;
         numEqualities_ = n;
         firstActivation_ = m;
@@ -88,7 +88,6 @@ private:
         }
     }
     const nc::Model& model_;
-    std::vector<ActuatorColumn> actuators_;
     std::vector<RowBlock> rowBlocks_;
     std::vector<ActuatorBlock> actuatorBlocks_;
 };
