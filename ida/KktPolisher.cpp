@@ -319,6 +319,16 @@ KktPolisher::NewtonResult KktPolisher::newton(std::vector<double>& x, const Acti
         }
         const bool withinTolerance = smax <= st.stationarityTolerance * std::max(1.0, gmax) && pmax <= innerTol;
         if (withinTolerance && lastStep <= st.stepTolerance) return NewtonResult::Converged;
+        // A free variable beyond its bound by more than kLeaveFaceAfter of its own last step,
+        // while the steps contract at least twofold (what is left of its path is then at most
+        // that step), is still beyond it when this face has converged: hand back to solve(),
+        // which fixes it at the bound, instead of converging a face that is to be left anyway.
+        if (it > 1 && pmax <= innerTol && lastStep <= 0.5 * prevStep)
+            for (int i = 0; i < n_; ++i) {
+                if (active[i] != 0) continue;
+                const double beyond = std::max(f.lower[i] - x[i], x[i] - f.upper[i]);
+                if (beyond > 0 && beyond > kLeaveFaceAfter * std::fabs(sol_[i])) return NewtonResult::Converged;
+            }
         if (withinTolerance && it > 0 && lastWasNewton) {
             // Where the cost is flat at a bound (a -> 0 under sum sigma^3), Newton only halves
             // the distance each step (x' = x/2 for w x^3): a variable whose last step covered

@@ -171,6 +171,14 @@ private:
     /// A release for a wrong sign below this many stationarity tolerances (scaled) waits for
     /// one solve of the face at 1e-3 of the tolerance (solveOnce).
     static constexpr double kRefineBelow = 10.0;
+    /// Newton leaves a face early when a free variable lies beyond its bound by more than this
+    /// many of its last steps (newton). Where a muscle slides to a = 0 under sum sigma^3 the
+    /// steps only halve, and the drivers taking over its load drift past their bounds at the
+    /// same rate: on the 64-link chains such faces took up to 10 fresh factorisations each to
+    /// converge before the driver was fixed at its bound (frames 145-160; 384 factorisations
+    /// over the run, 215 with the early exit; 1 step would do by the contraction, 4 leaves
+    /// room for variables contracting more slowly than the largest step).
+    static constexpr double kLeaveFaceAfter = 4.0;
     void gradient(const std::vector<double>& x);  // g_ = scaled grad f
     void hessian(const std::vector<double>& x);   // hv_ = scaled Hessian values (pattern)
 
