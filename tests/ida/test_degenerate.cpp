@@ -121,5 +121,26 @@ TEST_P(DegenerateFrame, NeededMuscleStaysAtItsClosedForm) {
     EXPECT_EQ(D.active[2], -1);
 }
 
+TEST_P(DegenerateFrame, DriverDriftingPastItsBoundLeavesTheFaceEarly) {
+    // T just above eps: the driver saturates at +eps and the flexor carries the remainder,
+    // a1 = 1e-3 (closed form, as NeededMuscleStaysAtItsClosedForm). From co-contraction at 0.2
+    // with everything free, the first face's optimum is tau = T, a1 = a2 = 0: both muscles slide
+    // there, halving each step, and the driver follows at the same rate, passing eps while
+    // 0.4 N m short of T. Converging that face first (to a ~ 2e-5, where the stationarity test
+    // passes) made the whole solve 21 Newton steps (dense) and 26 (KLU); leaving it once tau is
+    // beyond eps by 4 of its own steps, 14 and 15.
+    const double torque = kEps + 1e-3 * kR * kF;
+    Degenerate D(torque, GetParam());
+    D.x = {0.0, 0.2, 0.2, 0.4 * kF};
+    const auto out = D.solve();
+    ASSERT_TRUE(out.verified);
+    EXPECT_EQ(D.active[0], +1);
+    EXPECT_EQ(D.x[0], kEps);
+    EXPECT_NEAR(D.x[1], 1e-3, kTol);
+    EXPECT_NEAR(D.x[2], 0.0, kTol);
+    EXPECT_NEAR(D.x[3], 1e-3 * kF, kTol * 2 * kF);  // compression of the flexor alone
+    EXPECT_LT(out.newtonIterations, 18);
+}
+
 }  // namespace
 }  // namespace fsim::ida
