@@ -138,9 +138,11 @@ json opensimIdaCase(const std::string& overlayPath, int repetitions, const CaseO
 /// the natural formulation's refusal as its status (OpenSimGaitCase.cpp).
 json opensimGaitCase(const std::string& overlayPath, double frameRate, const CaseOptions& co);
 /// Item 3: IDA cost of synthetic planar chains against their size (ScalingAndFda.cpp).
+/// Each chain's timed run is made `repeats` times and the median CPU time per frame reported
+/// (one run of the small chains lasts a few ms, so one interruption decides a single run).
 /// `instructionsFile`: instruction counts of scalingCallgrind's run (scripts/bench), or empty.
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
-             json& extra, const std::string& instructionsFile = {});
+             int repeats, json& extra, const std::string& instructionsFile = {});
 /// The same chains under `valgrind --tool=callgrind --instr-atstart=no`: each run's frames after
 /// the first `skip` are instrumented and dumped with the description
 /// "fsim-scaling <formulation> <N> <frames>" (scripts/bench reads the dumps' totals).

@@ -148,11 +148,12 @@ void scalingCallgrind(int minN, int maxN, const std::vector<std::string>& formul
 }
 
 json scaling(int minN, int maxN, const std::vector<std::string>& formulations, double duration, double budget,
-             json& extra, const std::string& instructionsFile) {
+             int repeats, json& extra, const std::string& instructionsFile) {
     const std::map<std::string, double> instructions = readInstructions(instructionsFile);
+    repeats = std::max(repeats, 1);
     out("\nScaling: planar chains, IDA with fatigue, up to %.0f s at 100 Hz (at most ~%.0f s of CPU time each),\n"
-        "steady-state CPU time per frame (frames after the 5th)\n",
-        duration, budget);
+        "steady-state CPU time per frame (frames after the 5th), median of %d runs\n",
+        duration, budget, repeats);
     out("  %-8s %6s %8s %13s %10s %12s %14s %10s %9s %s\n", "formul.", "bodies", "muscles", "us/frame", "x(N/2)",
         "us/muscle", "instr./frame", "x(N/2)", "fastpath", "status");
     json natural = json::array();
@@ -168,7 +169,15 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             const IdaOptions opt = chainIdaOptions(desc, duration);
             progress("scaling " + name + ": N = " + std::to_string(N) + " ...");
             const IdaRun r = runIda(*f, opt, true, 5, budget);
-            const double us = r.steadyUsPerFrame;
+            // The same run again from a fresh formulation; only its time is kept.
+            std::vector<double> times{r.steadyUsPerFrame};
+            for (int k = 1; k < repeats; ++k) {
+                std::unique_ptr<Formulation> again = fsim::formulations::makeFormulation(desc, name);
+                times.push_back(runIda(*again, opt, false, 5, budget).steadyUsPerFrame);
+            }
+            std::sort(times.begin(), times.end());
+            const double us = times.size() % 2 == 1 ? times[times.size() / 2]
+                                                    : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
             // The timed frames again, untimed, with one cold Ipopt solve each: every frame the fast
             // path answered must give the reference's activations to 1e-7. The reference runs
             // Ipopt to tol 1e-11: at the model's 1e-9 a cold natural-coordinate solve leaves a
@@ -232,6 +241,9 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             e["bodies"] = N;
             e["muscles"] = M;
             e["us_per_frame"] = number(us);
+            e["us_per_frame_min"] = number(times.front());
+            e["us_per_frame_max"] = number(times.back());
+            e["timed_runs"] = int(times.size());
             e["doubling_ratio"] = number(dbl);
             e["instructions_per_frame"] = number(instr);
             e["instructions_doubling_ratio"] = number(dblInstr);

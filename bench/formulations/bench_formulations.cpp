@@ -152,7 +152,8 @@ void usage() {
                  "  --scaling-min N --scaling-max N   smallest and largest chain (default 1, 128)\n"
                  "  --scaling-formulations LIST  (default natural,simbody)\n"
                  "  --scaling-duration S  simulated seconds per chain (default 2)\n"
-                 "  --scaling-budget S    CPU seconds of steady frames per chain at most (default 3)\n"
+                 "  --scaling-budget S    CPU seconds of steady frames per chain run at most (default 3)\n"
+                 "  --scaling-repeats K   timed runs per chain, median reported (default 5)\n"
                  "  --scaling-instructions FILE  instructions per chain run (scripts/bench's callgrind pass)\n"
                  "  --scaling-callgrind   only that pass: run the chains under callgrind, dump each run\n"
                  "  --fda-duration S      (default 10)\n"
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
     double gaitRate = 600.0;
     std::string pluginJson, fatigueJson, outPath = "results/bench/bench.json", memShort, memLong;
     CaseOptions co;
-    int scalingMax = 128, scalingMin = 1;
+    int scalingMax = 128, scalingMin = 1, scalingRepeats = 5;
     double scalingDuration = 2.0, scalingBudget = 3.0, fdaDuration = 10.0;
     std::string scalingInstructions;
     bool scalingCallgrindOnly = false;
@@ -211,6 +212,7 @@ int main(int argc, char** argv) {
             else if (a == "--scaling-min") scalingMin = std::max(1, std::stoi(next()));
             else if (a == "--scaling-duration") scalingDuration = std::stod(next());
             else if (a == "--scaling-budget") scalingBudget = std::stod(next());
+            else if (a == "--scaling-repeats") scalingRepeats = std::stoi(next());
             else if (a == "--scaling-instructions") scalingInstructions = next();
             else if (a == "--scaling-callgrind") scalingCallgrindOnly = true;
             else if (a == "--fda-duration") fdaDuration = std::stod(next());
@@ -260,7 +262,7 @@ int main(int argc, char** argv) {
         if (sections.count("scaling")) {
             json extra;
             result["scaling"] = scaling(scalingMin, scalingMax, scalingFormulations, scalingDuration, scalingBudget,
-                                        extra, scalingInstructions);
+                                        scalingRepeats, extra, scalingInstructions);
             result["scaling_other"] = extra;
         }
         double pluginRatio = kNaN, xia = kNaN;
