@@ -46,15 +46,53 @@ LeastResidual::LeastResidual(const ProblemStructure& s, const SolverOptions& o)
     settings_ = makePolishSettings(o, n_ + m_);
 }
 
-const LeastResidual::Result& LeastResidual::solve(const FrameProblem& frame) {
-    Result& R = result_;
-    R = Result();
+void LeastResidual::setFrame(const FrameProblem& frame) {
     std::copy(frame.jacobianValues.begin(), frame.jacobianValues.end(), qp_.jacobianValues.begin());
     std::copy(frame.rhs.begin(), frame.rhs.end(), qp_.rhs.begin());
     std::copy(frame.lower.begin(), frame.lower.end(), qp_.lower.begin());
     std::copy(frame.upper.begin(), frame.upper.end(), qp_.upper.begin());
+    tnlp_->setFrame(&qp_);
+}
+
+void LeastResidual::keepWarm() {
+    warmX_ = wx_;
+    warmLambda_ = wLambda_;
+    warmActive_ = active_;
+    haveWarm_ = true;
+}
+
+const LeastResidual::Result& LeastResidual::solveWarm(const FrameProblem& frame) {
+    if (!haveWarm_) return solve(frame);
+    Result& R = result_;
+    R = Result();
+    setFrame(frame);
+    // Start: the last answer's x within this frame's bounds, r = A x - b (the rows then hold),
+    // its multipliers and active bounds.
+    std::copy(warmX_.begin(), warmX_.end(), wx_.begin());
+    for (int i = 0; i < n_; ++i) wx_[i] = std::min(std::max(wx_[i], qp_.lower[i]), qp_.upper[i]);
+    residualOf(wx_.data());
+    std::copy(resid_.begin(), resid_.end(), wx_.begin() + n_);
+    std::copy(warmLambda_.begin(), warmLambda_.end(), wLambda_.begin());
+    std::copy(warmActive_.begin(), warmActive_.end(), active_.begin());
+    const KktPolisher::Outcome out = polisher_.solve(wx_, active_, wLambda_, wzL_, wzU_, settings_);
+    if (!out.verified) {
+        solve(frame);
+        R.newtonIterations += out.newtonIterations;
+        return R;
+    }
+    R.newtonIterations = out.newtonIterations;
+    R.verified = true;
+    std::copy(wx_.begin(), wx_.begin() + n_, x_.begin());
+    R.residual = residualOf(x_.data());
+    keepWarm();
+    return R;
+}
+
+const LeastResidual::Result& LeastResidual::solve(const FrameProblem& frame) {
+    Result& R = result_;
+    R = Result();
+    setFrame(frame);
     FrameTNLP& T = *tnlp_;
-    T.setFrame(&qp_);
     T.setColdStart(nullptr);
     T.resetSolveRecord();
     Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
@@ -73,6 +111,7 @@ const LeastResidual::Result& LeastResidual::solve(const FrameProblem& frame) {
     const KktPolisher::Outcome out = polisher_.solve(wx_, active_, wLambda_, wzL_, wzU_, settings_);
     R.newtonIterations = out.newtonIterations;
     R.verified = out.verified;
+    if (out.verified) keepWarm();
     R.ipoptResidual = residualOf(xi.data());
     const std::vector<double>& xs = out.verified ? wx_ : xi;
     std::copy(xs.begin(), xs.begin() + n_, x_.begin());

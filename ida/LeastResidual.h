@@ -71,6 +71,12 @@ public:
 
     /// Solve the least-residual problem of `frame` (made by makeFrame for s), cold.
     const Result& solve(const FrameProblem& frame);
+    /// The same answer, first tried without Ipopt: the polish started from the last verified
+    /// answer (its x, active bounds and multipliers; r = A x - b of this frame). A verified
+    /// result is the QP's global minimiser whatever the start, so r* is the cold solve's to the
+    /// KKT test's tolerances; when it does not verify (or there is no earlier answer) this is
+    /// solve(frame). For sequences of nearby frames: the failure-time bisection's probes.
+    const Result& solveWarm(const FrameProblem& frame);
     const Result& result() const { return result_; }
     /// The x part (size n) of the answer: polished when verified, Ipopt's otherwise.
     const std::vector<double>& x() const { return x_; }
@@ -89,6 +95,15 @@ private:
     std::vector<double> resid_;  ///< A x - b
     int nnzA_;                   ///< A's entries (the first of the QP's pattern)
     Result result_;
+    /// The last verified answer ([x; r], multipliers, active set), solveWarm's start.
+    bool haveWarm_ = false;
+    std::vector<double> warmX_, warmLambda_;
+    KktPolisher::ActiveSet warmActive_;
+
+    /// Copy the frame's A, b and bounds into the QP.
+    void setFrame(const FrameProblem& frame);
+    /// Keep a verified answer in wx_, wLambda_, active_ as the next warm start.
+    void keepWarm();
 
     /// max_j |(A x - b)_j| for the x part x (size n) and the frame last solved.
     double residualOf(const double* x);

@@ -324,7 +324,10 @@ Ipopt::ApplicationReturnStatus runIpopt(Ipopt::IpoptApplication& app, const Ipop
 
 double StaticOptimizer::calcLeastResidual(const FrameProblem& frame) {
     checkSizes(structure_, frame);
-    const LeastResidual::Result& L = impl_->leastResidual.solve(frame);
+    // Warm (from the last verified answer, without Ipopt when that verifies) unless the options
+    // ask for cold solves: the benchmarks' reference keeps one cold solve per question.
+    const bool warm = options_.warmStart && options_.activeSetFastPath;
+    const LeastResidual::Result& L = warm ? impl_->leastResidual.solveWarm(frame) : impl_->leastResidual.solve(frame);
     return L.verified ? L.residual : std::numeric_limits<double>::quiet_NaN();
 }
 

@@ -213,7 +213,9 @@ public:
 
     /// The least residual min max_j |(A x - b)_j| over the bounds of `frame` (units of b), from
     /// the least-residual problem verified by the active-set polish (LeastResidual.h); NaN when it
-    /// does not verify. Leaves the warm start and lastResult() as they are.
+    /// does not verify. With warmStart and activeSetFastPath the polish is first started from
+    /// the previous call's verified answer (LeastResidual::solveWarm; Ipopt only if that does not
+    /// verify). Leaves the frames' warm start and lastResult() as they are.
     double calcLeastResidual(const FrameProblem& frame);
 
     /// Forget the previous frame: the next solve() starts cold.

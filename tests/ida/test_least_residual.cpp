@@ -14,8 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <vector>
 
 namespace fsim::ida {
@@ -64,6 +66,36 @@ TEST(LeastResidual, PolishedResidualIsTheClosedFormWhereIpoptsIsNot) {
             EXPECT_GT(r.ipoptResidual - delta, 1e-6) << delta;
         }
     }
+}
+
+TEST(LeastResidual, WarmSolvesGiveTheClosedFormWithoutIpopt) {
+    // A failure-time bisection's probes: nearby frames on both sides of the capacity. Each warm
+    // solve starts from the previous answer; whatever the start, a verified answer is the QP's
+    // minimiser, so every residual is the closed form max(delta, 0) — and beyond the capacity,
+    // where the previous probe's active bounds are this one's, without calling Ipopt.
+    const ProblemStructure s = jointStructure();
+    LeastResidual lr(s, SolverOptions{});
+    FrameProblem f = makeFrame(s);
+    int withoutIpopt = 0;
+    const double deltas[] = {1e-3, 1.5e-6, 0.5e-6, 2e-3, 0.0, -10.0, -1e-7, 3e-6, 1e-3};
+    for (std::size_t k = 0; k < std::size(deltas); ++k) {
+        const double delta = deltas[k];
+        fillJoint(kCapacity + delta, f);
+        const LeastResidual::Result& r = lr.solveWarm(f);
+        ASSERT_TRUE(r.verified) << delta;
+        EXPECT_NEAR(r.residual, std::max(delta, 0.0), kExact) << delta;
+        if (delta > 0) {
+            EXPECT_DOUBLE_EQ(lr.x()[2], 1.0) << delta;
+            EXPECT_DOUBLE_EQ(lr.x()[3], 1.0) << delta;
+        }
+        if (k == 0) {
+            EXPECT_GT(r.ipoptIterations, 0);  // nothing to start from: cold
+        } else if (k < 4) {
+            EXPECT_EQ(r.ipoptIterations, 0) << delta;  // the previous probe's active bounds hold
+        }
+        if (r.ipoptIterations == 0) ++withoutIpopt;
+    }
+    std::printf("[ info ] %d of %zu warm solves without Ipopt\n", withoutIpopt, std::size(deltas));
 }
 
 TEST(LeastResidual, FramesJustAboveAndJustBelowTheThresholdAreClassified) {
