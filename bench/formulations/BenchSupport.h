@@ -8,6 +8,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -70,6 +71,12 @@ inline void progress(const std::string& s) {
 }
 
 inline json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// The middle of v (the upper of the two middle values for an even count); v non-empty.
+inline double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
 
 struct Check {
     std::string name;

@@ -91,19 +91,14 @@ json idaCaseOn(const std::string& label, const model::ModelDescription& desc, co
             bests.push_back(runIda(*f, opt, k == 0, 0));
         }
         // The median run by wall time (the first run keeps the activations for the check).
-        std::vector<double> walls;
-        for (const IdaRun& b : bests) walls.push_back(b.wall);
-        std::vector<double> sorted = walls;
-        std::sort(sorted.begin(), sorted.end());
-        const double medianWall = sorted[sorted.size() / 2];
-        const IdaRun& best0 = bests.front();
-        double medianCpu = 0;
-        {
-            std::vector<double> cpus;
-            for (const IdaRun& b : bests) cpus.push_back(b.cpu);
-            std::sort(cpus.begin(), cpus.end());
-            medianCpu = cpus[cpus.size() / 2];
+        std::vector<double> walls, cpus;
+        for (const IdaRun& b : bests) {
+            walls.push_back(b.wall);
+            cpus.push_back(b.cpu);
         }
+        const double medianWall = median(walls);
+        const double medianCpu = median(cpus);
+        const IdaRun& best0 = bests.front();
         const double bestWallFps = best0.frames / medianWall;
         const double bestFps = best0.frames / medianCpu;  // headline: process CPU time (one core)
 

@@ -175,9 +175,8 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
                 std::unique_ptr<Formulation> again = fsim::formulations::makeFormulation(desc, name);
                 times.push_back(runIda(*again, opt, false, 5, budget).steadyUsPerFrame);
             }
-            std::sort(times.begin(), times.end());
-            const double us = times.size() % 2 == 1 ? times[times.size() / 2]
-                                                    : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
+            const double us = median(times);
+            const auto [fastest, slowest] = std::minmax_element(times.begin(), times.end());
             // The timed frames again, untimed, with one cold Ipopt solve each: every frame the fast
             // path answered must give the reference's activations to 1e-7. The reference runs
             // Ipopt to tol 1e-11: at the model's 1e-9 a cold natural-coordinate solve leaves a
@@ -241,8 +240,8 @@ json scaling(int minN, int maxN, const std::vector<std::string>& formulations, d
             e["bodies"] = N;
             e["muscles"] = M;
             e["us_per_frame"] = number(us);
-            e["us_per_frame_min"] = number(times.front());
-            e["us_per_frame_max"] = number(times.back());
+            e["us_per_frame_min"] = number(*fastest);
+            e["us_per_frame_max"] = number(*slowest);
             e["timed_runs"] = int(times.size());
             e["doubling_ratio"] = number(dbl);
             e["instructions_per_frame"] = number(instr);

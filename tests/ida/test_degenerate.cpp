@@ -56,6 +56,11 @@ struct Degenerate {
         t->setFrame(&f);
     }
     KktPolisher::Outcome solve() { return p.solve(x, active, lambda, zL, zU, KktPolisher::Settings{}); }
+    /// From both muscles co-contracting at 0.2 (the joint compressed by 0.4 F), all free.
+    KktPolisher::Outcome solveFromCoContraction() {
+        x = {0.0, 0.2, 0.2, 0.4 * kF};
+        return solve();
+    }
 };
 
 class DegenerateFrame : public ::testing::TestWithParam<KktPolisher::LinearAlgebra> {};
@@ -67,8 +72,7 @@ constexpr double kTol = 1e-9;
 
 TEST_P(DegenerateFrame, CoContractionSlidesToZero) {
     Degenerate D(kTorque, GetParam());
-    D.x = {0.0, 0.2, 0.2, 0.4 * kF};
-    const auto out = D.solve();
+    const auto out = D.solveFromCoContraction();
     ASSERT_TRUE(out.verified);
     EXPECT_NEAR(D.x[1], 0.0, kTol);
     EXPECT_NEAR(D.x[2], 0.0, kTol);
@@ -112,8 +116,7 @@ TEST_P(DegenerateFrame, NeededMuscleStaysAtItsClosedForm) {
     // wrong signs must not release what belongs at a bound.
     const double torque = kEps + 0.3 * kR * kF;
     Degenerate D(torque, GetParam());
-    D.x = {0.0, 0.2, 0.2, 0.4 * kF};
-    const auto out = D.solve();
+    const auto out = D.solveFromCoContraction();
     ASSERT_TRUE(out.verified);
     EXPECT_NEAR(D.x[1], 0.3, kTol);
     EXPECT_NEAR(D.x[2], 0.0, kTol);
@@ -131,8 +134,7 @@ TEST_P(DegenerateFrame, DriverDriftingPastItsBoundLeavesTheFaceEarly) {
     // beyond eps by 4 of its own steps, 14 and 15.
     const double torque = kEps + 1e-3 * kR * kF;
     Degenerate D(torque, GetParam());
-    D.x = {0.0, 0.2, 0.2, 0.4 * kF};
-    const auto out = D.solve();
+    const auto out = D.solveFromCoContraction();
     ASSERT_TRUE(out.verified);
     EXPECT_EQ(D.active[0], +1);
     EXPECT_EQ(D.x[0], kEps);
